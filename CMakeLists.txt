@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(IAStudio VERSION 0.1.0 LANGUAGES C CXX)
+
+# Interval assignment for swept hex meshing: engine (no Qt/VTK), ui (Qt6 + VTK), app (GUI + CLI).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IASTUDIO_WERROR "Treat warnings as errors" ON)
+option(IASTUDIO_BUILD_TESTS "Build the test suites" ON)
+option(IASTUDIO_BUILD_GUI "Build the Qt GUI" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(IastudioWarnings)
+
+add_subdirectory(engine)
+add_subdirectory(ui)
+add_subdirectory(app)
+
+if(IASTUDIO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,150 @@
+#include "cli_commands.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include "iastudio/error.h"
+#include "iastudio/examples.h"
+#include "iastudio/model_io.h"
+#include "iastudio/model_json.h"
+#include "image_compare.h"
+#include "offscreen_render.h"
+
+namespace iastudio::cli {
+
+namespace {
+
+/// This binary renders in-process with these backends; the others are handed to the sibling
+/// binary (one process can bind gl* either to OSMesa or to the system's GL dispatch, not both).
+#ifdef IASTUDIO_GLVND_RENDERER
+constexpr bool kOsMesaInProcess = false;
+constexpr const char* kSibling = "iastudio-cli";
+#else
+constexpr bool kOsMesaInProcess = true;
+constexpr const char* kSibling = "iastudio-render-gl";
+#endif
+
+std::pair<int, int> parseSize(const std::string& text) {
+  const size_t x = text.find('x');
+  try {
+    if (x != std::string::npos) {
+      size_t used = 0;
+      const int w = std::stoi(text.substr(0, x), &used);
+      if (used == x) {
+        const std::string rest = text.substr(x + 1);
+        const int h = std::stoi(rest, &used);
+        if (used == rest.size()) return {w, h};
+      }
+    }
+  } catch (const std::exception&) {
+  }
+  throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 640x480");
+}
+
+std::optional<ui::PickedEntity> parseHighlight(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  int id = 0;
+  try {
+    id = colon == std::string::npos ? 0 : std::stoi(text.substr(colon + 1));
+  } catch (const std::exception&) {
+  }
+  if ((kind != "curve" && kind != "surface") || id < 1)
+    throw InputError("--highlight " + text + ": expected curve:N or surface:N");
+  return ui::PickedEntity{kind == "curve" ? EntityKind::Curve : EntityKind::Surface, id};
+}
+
+}  // namespace
+
+Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc), argv_(argv) {
+  examples_ = app.add_subcommand("examples", "List the built-in example solids");
+
+  info_ = app.add_subcommand("info", "Print the topology of a model");
+  info_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  info_->add_flag("--json", json_, "Print JSON");
+
+  exportStep_ = app.add_subcommand("export-step", "Write a model (e.g. an example) as STEP");
+  exportStep_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  exportStep_->add_option("--output,-o", output_, "STEP file to write")->required();
+
+  render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
+  render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  render_->add_option("--output,-o", output_, "PNG file to write")->required();
+  render_->add_option("--size", size_, "WIDTHxHEIGHT")->capture_default_str();
+  render_->add_option("--view", view_, "iso, top, front or right")
+      ->check(CLI::IsMember({"iso", "top", "front", "right"}))
+      ->capture_default_str();
+  render_->add_option("--backend", backend_, "osmesa, egl or glx")
+      ->check(CLI::IsMember({"osmesa", "egl", "glx"}))
+      ->capture_default_str();
+  render_->add_option("--reference", reference_, "baseline PNG; exit 0 only when it matches");
+  render_->add_option("--threshold", threshold_, "allowed image error")->capture_default_str();
+  render_->add_option("--highlight", highlight_, "curve:N or surface:N to draw highlighted");
+}
+
+int Commands::run() {
+  if (*examples_) return runExamples();
+  if (*info_) return runInfo();
+  if (*exportStep_) return runExportStep();
+  if (*render_) return runRender();
+  return 2;
+}
+
+int Commands::runExamples() {
+  for (const ExampleInfo& e : listExamples()) std::cout << e.name << "\t" << e.description << "\n";
+  return 0;
+}
+
+int Commands::runInfo() {
+  const Model model = loadModel(model_);
+  std::cout << (json_ ? modelToJson(model) + "\n" : modelSummary(model));
+  return 0;
+}
+
+int Commands::runExportStep() {
+  writeStep(loadModel(model_), output_);
+  std::cout << "wrote " << output_ << "\n";
+  return 0;
+}
+
+int Commands::runRender() {
+  ui::RenderOptions options;
+  std::tie(options.width, options.height) = parseSize(size_);
+  options.view = *ui::parseCameraView(view_);
+  options.backend = ui::parseRenderBackend(backend_);
+  options.highlight = parseHighlight(highlight_);
+  if ((options.backend == ui::RenderBackend::OSMesa) != kOsMesaInProcess) {
+    const auto self = std::filesystem::read_symlink("/proc/self/exe");
+    const std::string sibling = (self.parent_path() / kSibling).string();
+    std::vector<char*> args(argv_, argv_ + argc_);
+    args[0] = const_cast<char*>(sibling.c_str());
+    args.push_back(nullptr);
+    execv(sibling.c_str(), args.data());
+    throw Error("cannot run " + sibling + " for the " + backend_ + " backend");
+  }
+#ifndef IASTUDIO_GLVND_RENDERER
+  options.osMesaContext = ui::createOsMesaContext;
+#endif
+  const Model model = loadModel(model_);
+  try {
+    ui::renderModelToPng(model, options, output_);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("render: ") + e.what());
+  }
+  std::cout << "wrote " << output_ << " (" << options.width << "x" << options.height << ", "
+            << backend_ << ")\n";
+  if (reference_.empty()) return 0;
+  auto directory = std::filesystem::path(output_).parent_path();
+  if (directory.empty()) directory = ".";
+  const ui::ImageComparison comparison =
+      ui::compareWithBaseline(output_, reference_, threshold_, directory.string());
+  (comparison.passed ? std::cout : std::cerr) << comparison.message << "\n";
+  return comparison.passed ? 0 : 1;
+}
+
+}  // namespace iastudio::cli

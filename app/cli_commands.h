@@ -1,0 +1,44 @@
+#pragma once
+// The subcommands of iastudio-cli, declared once on a CLI11 app and run from parsed options.
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace iastudio::cli {
+
+class Commands {
+ public:
+  /// argv is kept to hand a render to the sibling renderer when this binary lacks the backend.
+  Commands(CLI::App& app, int argc, char** argv);
+  /// Runs the parsed subcommand; returns the exit code. Engine errors propagate as exceptions.
+  int run();
+
+ private:
+  int runExamples();
+  int runInfo();
+  int runExportStep();
+  int runRender();
+
+  CLI::App& app_;
+  int argc_;
+  char** argv_;
+  CLI::App* examples_ = nullptr;
+  CLI::App* info_ = nullptr;
+  CLI::App* exportStep_ = nullptr;
+  CLI::App* render_ = nullptr;
+
+  std::string model_;
+  bool json_ = false;
+  std::string output_;
+  std::string size_ = "480x360";
+  std::string view_ = "iso";
+  std::string backend_ = "osmesa";
+  std::string reference_;
+  double threshold_ = 0.15;
+  std::string highlight_;
+};
+
+}  // namespace iastudio::cli

@@ -1,0 +1,29 @@
+// iastudio-cli: the command line over the engine. Exit codes: 0 ok, 1 bad input, 2 usage,
+// 3 internal failure.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli_commands.h"
+#include "iastudio/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"IA Studio: interval assignment for swept hex meshing", "iastudio-cli"};
+  app.require_subcommand(1);
+  iastudio::cli::Commands commands(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return commands.run();
+  } catch (const iastudio::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,20 @@
+# The engine: topology, import, examples and (later) constraints and the solver.
+# No Qt, no VTK. OpenCASCADE stays PRIVATE and out of the public headers.
+find_package(OpenCASCADE CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+
+add_library(iastudio_engine STATIC
+  src/model.cpp
+  src/model_builder.cpp
+  src/model_io.cpp
+  src/model_json.cpp
+  src/examples.cpp
+)
+target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(iastudio_engine
+  PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
+          TKShHealing TKXSBase TKSTEP nlohmann_json::nlohmann_json ZLIB::ZLIB)
+set_target_properties(iastudio_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+iastudio_warnings(iastudio_engine)

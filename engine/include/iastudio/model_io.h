@@ -1,0 +1,23 @@
+#pragma once
+// Reading and writing model files. OpenCASCADE stays behind these functions.
+
+#include <string>
+
+#include "iastudio/topology.h"
+
+namespace iastudio {
+
+/// Reads a STEP (.step, .stp, optionally gzipped: .step.gz, .stp.gz) or BREP (.brep, .brp) file.
+/// Every solid becomes a volume.
+/// @throws ImportError naming the file and the reason: missing, unreadable, empty, not STEP/BREP,
+///         truncated, unreadable by the kernel, or holding no solid.
+[[nodiscard]] Model importModel(const std::string& path);
+
+/// A model named by the user: "example:NAME" for a built-in example, else a file path.
+/// @throws InputError for an unknown example, ImportError for a bad file.
+[[nodiscard]] Model loadModel(const std::string& spec);
+
+/// Writes the model's exact geometry as STEP (AP214). @throws Error when writing fails.
+void writeStep(const Model& model, const std::string& path);
+
+}  // namespace iastudio

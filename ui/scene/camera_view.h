@@ -1,0 +1,23 @@
+#pragma once
+// Named camera views, as in Cubit's "view iso/top/front/right".
+
+#include <optional>
+#include <string>
+
+class vtkRenderer;
+
+namespace iastudio {
+struct BoundingBox;
+}
+
+namespace iastudio::ui {
+
+enum class CameraView { Iso, Top, Front, Right };
+
+/// "iso", "top", "front", "right" -> view; nullopt for anything else.
+[[nodiscard]] std::optional<CameraView> parseCameraView(const std::string& name);
+
+/// Points the renderer's camera at the box from the view's direction and fits it in the view.
+void applyCameraView(vtkRenderer* renderer, CameraView view, const BoundingBox& box);
+
+}  // namespace iastudio::ui

@@ -1,0 +1,56 @@
+#pragma once
+// The VTK scene of a model: shaded surfaces, curves as lines, vertices as points, each cell
+// tagged with its entity id so that picks map back to the model. The scene only draws what the
+// engine computed; it never derives topology itself.
+
+#include <vtkSmartPointer.h>
+
+#include <optional>
+
+#include "iastudio/topology.h"
+#include "scene_style.h"
+
+class vtkActor;
+class vtkPolyData;
+class vtkRenderer;
+class vtkCellPicker;
+
+namespace iastudio::ui {
+
+/// What a pick hit.
+struct PickedEntity {
+  EntityKind kind = EntityKind::Surface;
+  Id id = 0;
+};
+
+class ModelScene {
+ public:
+  explicit ModelScene(const Model& model, SceneStyle style = {});
+  ~ModelScene();
+  ModelScene(const ModelScene&) = delete;
+  ModelScene& operator=(const ModelScene&) = delete;
+
+  /// Adds every actor of the scene to the renderer (and sets its background).
+  void addTo(vtkRenderer* renderer) const;
+  /// Highlights one surface or curve (nullopt clears the highlight).
+  void setHighlight(std::optional<PickedEntity> entity);
+  [[nodiscard]] std::optional<PickedEntity> highlight() const { return highlight_; }
+  /// The curve or surface under display position (x, y) (VTK's pixel convention: origin bottom
+  /// left); curves win over the surface behind them.
+  [[nodiscard]] std::optional<PickedEntity> pick(vtkRenderer* renderer, double x, double y) const;
+
+  [[nodiscard]] vtkActor* surfaceActor() const;
+  [[nodiscard]] vtkActor* curveActor() const;
+
+ private:
+  void recolor();
+
+  SceneStyle style_;
+  vtkSmartPointer<vtkPolyData> surfaces_, curves_, vertices_;
+  vtkSmartPointer<vtkActor> surfaceActor_, curveActor_, vertexActor_, highlightActor_;
+  vtkSmartPointer<vtkPolyData> highlightCurve_;
+  vtkSmartPointer<vtkCellPicker> picker_;
+  std::optional<PickedEntity> highlight_;
+};
+
+}  // namespace iastudio::ui

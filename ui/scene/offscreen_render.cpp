@@ -1,0 +1,80 @@
+#include "offscreen_render.h"
+
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "headless_render_window.h"
+
+namespace iastudio::ui {
+
+namespace {
+
+void writePng(vtkRenderWindow* window, const std::string& output) {
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOn();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  const auto parent = std::filesystem::path(output).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw std::runtime_error("cannot write " + output + ": directory " + parent.string() +
+                             " does not exist");
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(output.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(output))
+    throw std::runtime_error("cannot write " + output);
+}
+
+}  // namespace
+
+void renderModelToPng(const Model& model, const RenderOptions& options, const std::string& output) {
+  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
+    throw std::runtime_error("image size must be between 16x16 and 8192x8192");
+  std::unique_ptr<HeadlessContext> context;
+  vtkSmartPointer<vtkRenderWindow> window;
+  switch (options.backend) {
+    case RenderBackend::OSMesa:
+      if (!options.osMesaContext)
+        throw std::runtime_error("the osmesa backend is not available in this process");
+      context = options.osMesaContext(options.width, options.height);
+      break;
+    case RenderBackend::Egl:
+      context = createEglContext();
+      break;
+    case RenderBackend::Glx:
+      if (!std::getenv("DISPLAY"))
+        throw std::runtime_error("the glx backend needs an X display (DISPLAY is not set); use "
+                                 "osmesa or egl, or run under xvfb-run");
+      window = vtkSmartPointer<vtkRenderWindow>::New();
+      window->SetOffScreenRendering(1);
+      window->SetSize(options.width, options.height);
+      break;
+  }
+  if (context) {
+    auto headless = vtkSmartPointer<HeadlessRenderWindow>::New();
+    headless->attachToCurrentContext(options.width, options.height);
+    window = headless;
+  }
+  window->SetMultiSamples(0);  // identical pixels on every backend run
+  ModelScene scene(model);
+  scene.setHighlight(options.highlight);
+  vtkNew<vtkRenderer> renderer;
+  scene.addTo(renderer);
+  window->AddRenderer(renderer);
+  applyCameraView(renderer, options.view, model.boundingBox());
+  window->Render();
+  writePng(window, output);
+  window->RemoveRenderer(renderer);
+  window->Finalize();
+}
+
+}  // namespace iastudio::ui

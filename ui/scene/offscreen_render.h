@@ -1,0 +1,30 @@
+#pragma once
+// Renders a model's scene to a PNG without a window, for the CLI and the render tests.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "camera_view.h"
+#include "headless_context.h"
+#include "iastudio/topology.h"
+#include "model_scene.h"
+
+namespace iastudio::ui {
+
+struct RenderOptions {
+  int width = 480;
+  int height = 360;
+  CameraView view = CameraView::Iso;
+  RenderBackend backend = RenderBackend::OSMesa;
+  std::optional<PickedEntity> highlight;
+  /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
+  std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;
+};
+
+/// Renders and writes `output` (PNG). @throws std::runtime_error with the reason (no context,
+/// no display for glx, osmesa without a context factory, unwritable output).
+void renderModelToPng(const Model& model, const RenderOptions& options, const std::string& output);
+
+}  // namespace iastudio::ui
