@@ -11,6 +11,13 @@ int main(int argc, char** argv) {
   CLI::App app{"IA Studio: interval assignment for swept hex meshing", "iastudio-cli"};
   app.require_subcommand(1);
   iastudio::cli::Commands commands(app, argc, argv);
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (argc >= 2 && sub->get_name() == argv[1]) known = true;
+  if (!known) {
+    std::cerr << "error: unknown command '" << argv[1] << "' (run with --help for the commands)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

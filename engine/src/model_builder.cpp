@@ -168,6 +168,31 @@ struct Builder {
     return index;
   }
 
+  /// Lexicographic order of points with a tolerance, so that ties survive round-off.
+  bool lessPoint(Vec3 a, Vec3 b) const {
+    const double tol = 1e-7 * std::max(1.0, model->boundingBox().diagonal());
+    for (auto [u, v] : {std::pair{a.x, b.x}, std::pair{a.y, b.y}, std::pair{a.z, b.z}})
+      if (std::abs(u - v) > tol) return u < v;
+    return false;
+  }
+
+  /// A use before its curve has an id: the oriented edge plus its sort key.
+  struct PendingUse {
+    TopoDS_Edge edge;
+    int sense;
+    Vec3 start, mid;
+  };
+
+  bool lessUse(const PendingUse& a, const PendingUse& b) const {
+    if (lessPoint(a.start, b.start)) return true;
+    if (lessPoint(b.start, a.start)) return false;
+    return lessPoint(a.mid, b.mid);
+  }
+
+  /// Walks each wire, then makes the result independent of where the kernel started each wire
+  /// and in which order it lists the inner wires (both change when a STEP file is rewritten):
+  /// a loop starts at its use with the smallest start point (then curve midpoint), and inner
+  /// loops are ordered by that first use.
   void collectLoops() {
     for (size_t f = 0; f < kernel->faces.size(); ++f) {
       const TopoDS_Face& face = kernel->faces[f];
@@ -179,11 +204,10 @@ struct Builder {
         if (!outer.IsNull() && wx.Current().IsSame(outer)) continue;
         wires.push_back(TopoDS::Wire(wx.Current()));
       }
-      for (size_t w = 0; w < wires.size(); ++w) {
-        Loop loop;
-        loop.surface = surface.id;
-        loop.outer = (w == 0);
-        for (BRepTools_WireExplorer ex(wires[w], face); ex.More(); ex.Next()) {
+      std::vector<std::vector<PendingUse>> pending;
+      for (const TopoDS_Wire& wire : wires) {
+        std::vector<PendingUse> uses;
+        for (BRepTools_WireExplorer ex(wire, face); ex.More(); ex.Next()) {
           const TopoDS_Edge& edge = ex.Current();
           if (BRep_Tool::Degenerated(edge)) {
             TopoDS_Vertex v1, v2;
@@ -194,15 +218,34 @@ struct Builder {
                             " excluded (it has no length, so no intervals)");
             continue;
           }
-          const TopAbs_Orientation o = ex.Orientation();
+          // Current().Orientation() is the composed orientation in the wire; the explorer's own
+          // Orientation() is wrong for closed edges (single-edge holes, seams).
+          const TopAbs_Orientation o = ex.Current().Orientation();
           if (o != TopAbs_FORWARD && o != TopAbs_REVERSED) {
             notes.push_back(displayName(EntityKind::Surface, surface.id) +
                             ": internal or external edge excluded from its loops");
             continue;
           }
-          loop.uses.push_back({curveIdOf(edge), o == TopAbs_FORWARD ? 1 : -1});
+          BRepAdaptor_Curve adaptor(edge);
+          const double t = o == TopAbs_FORWARD ? adaptor.FirstParameter() : adaptor.LastParameter();
+          const Vec3 mid = toVec(adaptor.Value(0.5 * (adaptor.FirstParameter() + adaptor.LastParameter())));
+          uses.push_back({edge, o == TopAbs_FORWARD ? 1 : -1, toVec(adaptor.Value(t)), mid});
         }
-        if (loop.uses.empty()) continue;  // a wire of degenerate edges only (sphere pole)
+        if (uses.empty()) continue;  // a wire of degenerate edges only (sphere pole)
+        size_t first = 0;
+        for (size_t i = 1; i < uses.size(); ++i)
+          if (lessUse(uses[i], uses[first])) first = i;
+        std::rotate(uses.begin(), uses.begin() + static_cast<long>(first), uses.end());
+        pending.push_back(std::move(uses));
+      }
+      if (pending.size() > 2)
+        std::sort(pending.begin() + 1, pending.end(),
+                  [this](const auto& a, const auto& b) { return lessUse(a.front(), b.front()); });
+      for (size_t w = 0; w < pending.size(); ++w) {
+        Loop loop;
+        loop.surface = surface.id;
+        loop.outer = (w == 0);
+        for (const PendingUse& use : pending[w]) loop.uses.push_back({curveIdOf(use.edge), use.sense});
         loop.id = static_cast<Id>(loops.size()) + 1;
         surface.loops.push_back(loop.id);
         loops.push_back(loop);

@@ -196,4 +196,14 @@ void writeStep(const Model& model, const std::string& path) {
   }
 }
 
+void writeBrep(const Model& model, const std::string& path) {
+  if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
+  try {
+    if (!BRepTools::Write(model.kernel()->shape, path.c_str()))
+      throw Error("cannot write " + path + ": the file could not be written");
+  } catch (const Standard_Failure& failure) {
+    throw Error("cannot write " + path + ": " + failure.GetMessageString());
+  }
+}
+
 }  // namespace iastudio

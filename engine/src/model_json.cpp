@@ -6,11 +6,11 @@
 namespace iastudio {
 
 namespace {
-nlohmann::json point(Vec3 p) { return nlohmann::json::array({p.x, p.y, p.z}); }
+nlohmann::ordered_json point(Vec3 p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); }
 }  // namespace
 
 std::string modelToJson(const Model& model, int indent) {
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;
   json out;
   out["source"] = model.source();
   json volumes = json::array();

@@ -1,0 +1,75 @@
+find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenCASCADE CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+include(GoogleTest)
+include(RenderTest)
+
+# --- engine suites (mirror engine/src) ---
+add_executable(iastudio_engine_tests
+  engine/topology_test.cpp
+  engine/import_test.cpp
+  engine/model_json_test.cpp
+)
+target_compile_definitions(iastudio_engine_tests PRIVATE
+  IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# Tests may build odd fixtures (a lone face) with the kernel directly.
+target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine GTest::gtest_main
+  TKernel TKMath TKBRep TKTopAlgo TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
+iastudio_warnings(iastudio_engine_tests)
+gtest_discover_tests(iastudio_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# --- CLI: exit codes and messages for every class of bad input ---
+set(DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+function(iastudio_cli_test name exit_code regex)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:iastudio-cli>;${ARGN}"
+            -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${regex}"
+            -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+
+iastudio_cli_test(examples 0 "cam-shaft\tlobed cam.*plate-holes-N" examples)
+iastudio_cli_test(info_summary 0 "example:cam-shaft: 1 volumes, 9 surfaces, 12 loops, 18 curves, 12 vertices"
+                  info example:cam-shaft)
+iastudio_cli_test(info_json 0 "\"volumes\": \\[.*\"surfaces\": \\[.*\"curves\": \\[.*\"vertices\": \\["
+                  info example:cam-shaft --json)
+iastudio_cli_test(info_asset 0 "1 volumes, 13 surfaces, 14 loops, 26 curves, 16 vertices"
+                  info ${CMAKE_SOURCE_DIR}/assets/blind-hole-block.step)
+iastudio_cli_test(missing_file 1 "error: [^\n]*missing.step: file does not exist" info ${DATA}/missing.step)
+iastudio_cli_test(empty_file 1 "error: [^\n]*empty.step: file is empty" info ${DATA}/empty.step)
+iastudio_cli_test(garbage_file 1 "error: [^\n]*garbage.step: not a STEP file" info ${DATA}/garbage.step)
+iastudio_cli_test(truncated_step 1 "error: [^\n]*truncated.step: truncated STEP file" info ${DATA}/truncated.step)
+iastudio_cli_test(no_solid 1 "error: [^\n]*face-only.brep: the file holds no solid" info ${DATA}/face-only.brep)
+iastudio_cli_test(unknown_example 1 "error: unknown example 'nope'" info example:nope)
+iastudio_cli_test(bad_plate_count 1 "error: example plate-holes-0: N must be" info example:plate-holes-0)
+iastudio_cli_test(usage_no_command 2 "A subcommand is required")
+iastudio_cli_test(usage_unknown_command 2 "error: unknown command .bogus." bogus)
+iastudio_cli_test(usage_missing_model 2 "MODEL is required" info)
+iastudio_cli_test(usage_bad_view 2 "sideways" render example:l-block --output x.png --view sideways)
+iastudio_cli_test(render_bad_size 1 "error: --size 12: expected WIDTHxHEIGHT" render example:l-block --output x.png --size 12)
+iastudio_cli_test(render_bad_highlight 1 "expected curve:N or surface:N" render example:l-block --output x.png --highlight edge:3)
+iastudio_cli_test(render_unwritable_output 1 "cannot write /nonexistent-dir/x.png"
+                  render example:l-block --output /nonexistent-dir/x.png)
+iastudio_cli_test(render_missing_baseline 1 "no baseline at [^\n]*missing-baseline.png; the actual image is"
+                  render example:l-block --size 160x120 --output ${IASTUDIO_RENDER_OUTPUT_DIR}/missing.png
+                  --reference ${CMAKE_CURRENT_BINARY_DIR}/missing-baseline.png)
+
+# --- headless render regression tests (OSMesa unless said otherwise) ---
+foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole
+                fig11-a fig11-b fig11-c l-block)
+  iastudio_render_test(${example} example:${example})
+endforeach()
+iastudio_render_test(cam-shaft-top example:cam-shaft VIEW top)
+iastudio_render_test(cam-shaft-front example:cam-shaft VIEW front)
+iastudio_render_test(cam-shaft-asset ${CMAKE_SOURCE_DIR}/assets/cam-shaft.step BASELINE cam-shaft)
+iastudio_render_test(cam-shaft-highlight example:cam-shaft ARGS --highlight surface:7)
+# EGL gives the same pixels as OSMesa: the same baseline serves.
+iastudio_render_test(cam-shaft-egl example:cam-shaft BACKEND egl BASELINE cam-shaft)
+# The comparison can fail: a highlighted curve, a different solid, another view.
+iastudio_render_test(mismatch-highlighted-curve example:cam-shaft BASELINE cam-shaft
+                     EXPECT_MISMATCH ARGS --highlight curve:9)
+iastudio_render_test(mismatch-other-solid example:through-hole-block BASELINE blind-hole-block
+                     EXPECT_MISMATCH)
+iastudio_render_test(mismatch-other-view example:l-block VIEW right BASELINE l-block EXPECT_MISMATCH)

@@ -1,0 +1,153 @@
+// Import of STEP (plain and gzipped) and BREP files, the committed example assets, a real
+// assembly, and a clear error for every kind of bad file.
+
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepTools.hxx>
+#include <TopoDS_Face.hxx>
+#include <gp_Pln.hxx>
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "iastudio/error.h"
+#include "iastudio/examples.h"
+#include "iastudio/model_io.h"
+
+using namespace iastudio;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tempDir() {
+  const fs::path dir = fs::temp_directory_path() / ("iastudio-import-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeFile(const fs::path& path, const std::string& content) {
+  std::ofstream(path, std::ios::binary) << content;
+}
+
+void gzipFile(const fs::path& from, const fs::path& to) {
+  const std::string content = readFile(from);
+  gzFile out = gzopen(to.c_str(), "wb");
+  gzwrite(out, content.data(), static_cast<unsigned>(content.size()));
+  gzclose(out);
+}
+
+/// The reason part of an ImportError for `path`.
+std::string importFailure(const fs::path& path) {
+  try {
+    (void)importModel(path.string());
+  } catch (const ImportError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_EQ(std::string(e.what()), path.string() + ": " + e.reason());
+    return e.reason();
+  }
+  ADD_FAILURE() << "no ImportError for " << path;
+  return {};
+}
+
+/// Same topology and geometry, id by id.
+void expectSameModel(const Model& a, const Model& b) {
+  ASSERT_EQ(a.volumes().size(), b.volumes().size());
+  ASSERT_EQ(a.surfaces().size(), b.surfaces().size());
+  ASSERT_EQ(a.curves().size(), b.curves().size());
+  ASSERT_EQ(a.vertices().size(), b.vertices().size());
+  for (size_t i = 0; i < a.curves().size(); ++i) {
+    EXPECT_LT(norm(a.curves()[i].midpoint - b.curves()[i].midpoint), 1e-6) << "curve " << i + 1;
+    EXPECT_LT(norm(a.curves()[i].startPoint - b.curves()[i].startPoint), 1e-6) << "curve " << i + 1;
+  }
+  for (size_t i = 0; i < a.loops().size(); ++i) EXPECT_EQ(a.loops()[i].uses, b.loops()[i].uses);
+  for (size_t i = 0; i < a.surfaces().size(); ++i)
+    EXPECT_NEAR(a.surfaces()[i].area, b.surfaces()[i].area, 1e-6);
+}
+
+}  // namespace
+
+TEST(Import, StepRoundTripKeepsIdsGeometryAndOrientation) {
+  const fs::path dir = tempDir();
+  for (const char* name : {"cam-shaft", "blind-hole-block", "plate-holes-9"}) {
+    const Model built = buildExample(name);
+    const fs::path file = dir / (std::string(name) + ".step");
+    writeStep(built, file.string());
+    const Model read = importModel(file.string());
+    EXPECT_EQ(read.source(), file.string());
+    expectSameModel(built, read);
+  }
+}
+
+TEST(Import, GzippedStepAndBrepReadTheSame) {
+  const fs::path dir = tempDir();
+  const Model built = buildExample("through-hole-block");
+  writeStep(built, (dir / "block.step").string());
+  gzipFile(dir / "block.step", dir / "block.stp.gz");
+  expectSameModel(built, importModel((dir / "block.stp.gz").string()));
+  writeBrep(built, (dir / "block.brep").string());
+  expectSameModel(built, importModel((dir / "block.brep").string()));
+  // An unknown extension is accepted when the content says what it is.
+  fs::copy_file(dir / "block.step", dir / "block.model", fs::copy_options::overwrite_existing);
+  expectSameModel(built, importModel((dir / "block.model").string()));
+}
+
+TEST(Import, CommittedAssetsMatchTheBuiltInExamples) {
+  for (const ExampleInfo& info : listExamples()) {
+    const std::string name = info.name == "plate-holes-N" ? "plate-holes-4" : info.name;
+    const fs::path asset = fs::path(IASTUDIO_ASSETS_DIR) / (name + ".step");
+    ASSERT_TRUE(fs::exists(asset)) << asset;
+    expectSameModel(buildExample(name), importModel(asset.string()));
+  }
+}
+
+TEST(Import, As1AssemblyHasItsEighteenSolids) {
+  const fs::path as1 = "/usr/share/doc/gmsh-doc/doc/gmsh/demos/boolean/as1-tu-203.stp.gz";
+  ASSERT_TRUE(fs::exists(as1)) << "install gmsh-doc (cmake/setup.sh does)";
+  const Model model = importModel(as1.string());
+  // AS1: 5 solid definitions placed 18 times by the assembly (gmsh 4.8 also counts 18 volumes).
+  EXPECT_EQ(model.volumes().size(), 18u);
+  EXPECT_EQ(model.surfaces().size(), 160u);
+  for (const Volume& v : model.volumes()) EXPECT_FALSE(v.surfaces.empty());
+}
+
+TEST(Import, BadFilesAreRefusedWithTheReason) {
+  const fs::path dir = tempDir();
+  EXPECT_EQ(importFailure(dir / "missing.step"), "file does not exist");
+  EXPECT_EQ(importFailure(dir), "not a regular file");
+
+  writeFile(dir / "empty.step", "");
+  EXPECT_EQ(importFailure(dir / "empty.step"), "file is empty");
+  writeFile(dir / "blank.step", "  \n\n");
+  EXPECT_EQ(importFailure(dir / "blank.step"), "file is empty");
+
+  writeFile(dir / "garbage.step", "this is not a CAD model\n\x01\x02\x03");
+  EXPECT_EQ(importFailure(dir / "garbage.step"),
+            "not a STEP file (it does not start with ISO-10303-21;)");
+  writeFile(dir / "garbage.brep", "this is not a CAD model either");
+  EXPECT_EQ(importFailure(dir / "garbage.brep"), "not a readable BREP file");
+  writeFile(dir / "notes.txt", "hello");
+  EXPECT_NE(importFailure(dir / "notes.txt").find("unsupported format"), std::string::npos);
+
+  writeStep(buildExample("l-block"), (dir / "whole.step").string());
+  const std::string whole = readFile(dir / "whole.step");
+  writeFile(dir / "truncated.step", whole.substr(0, whole.size() / 2));
+  EXPECT_EQ(importFailure(dir / "truncated.step"),
+            "truncated STEP file (no END-ISO-10303-21; at its end)");
+
+  writeFile(dir / "corrupt.step.gz", "\x1f\x8b\x08\x00garbage-after-a-gzip-magic");
+  EXPECT_NE(importFailure(dir / "corrupt.step.gz").find("gzip"), std::string::npos);
+
+  // A face and no solid: nothing to assign intervals to.
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(gp_Pln(gp::Origin(), gp::DZ()), 0, 1, 0, 1);
+  ASSERT_TRUE(BRepTools::Write(face, (dir / "face.brep").c_str()));
+  EXPECT_EQ(importFailure(dir / "face.brep"),
+            "the file holds no solid (1 free surfaces); interval assignment needs volumes");
+  fs::remove_all(dir);
+}
