@@ -14,5 +14,7 @@ target_link_libraries(iastudio-render-gl PRIVATE iastudio_scene iastudio_engine 
 iastudio_warnings(iastudio-render-gl)
 
 if(IASTUDIO_BUILD_GUI)
-  # added with the widgets
+  add_executable(iastudio gui_main.cpp)
+  target_link_libraries(iastudio PRIVATE iastudio_ui)
+  iastudio_warnings(iastudio)
 endif()

@@ -73,3 +73,19 @@ iastudio_render_test(mismatch-highlighted-curve example:cam-shaft BASELINE cam-s
 iastudio_render_test(mismatch-other-solid example:through-hole-block BASELINE blind-hole-block
                      EXPECT_MISMATCH)
 iastudio_render_test(mismatch-other-view example:l-block VIEW right BASELINE l-block EXPECT_MISMATCH)
+
+# --- GUI under Xvfb (one ctest entry: the suite needs an X server to start) ---
+if(IASTUDIO_BUILD_GUI)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_executable(iastudio_ui_tests ui/gui_test.cpp)
+  target_compile_definitions(iastudio_ui_tests PRIVATE
+    IASTUDIO_BASELINE_DIR="${IASTUDIO_BASELINE_DIR}"
+    IASTUDIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    IASTUDIO_TEST_OUTPUT_DIR="${IASTUDIO_RENDER_OUTPUT_DIR}")
+  target_link_libraries(iastudio_ui_tests PRIVATE iastudio_ui Qt6::Test GTest::gtest)
+  iastudio_warnings(iastudio_ui_tests)
+  add_test(NAME ui.gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+                               $<TARGET_FILE:iastudio_ui_tests>)
+  set_tests_properties(ui.gui PROPERTIES LABELS gui TIMEOUT 300)
+endif()

@@ -1,1 +1,12 @@
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
+add_library(iastudio_ui STATIC
+  vtk_view_widget.cpp
+  model_tree.cpp
+  properties_panel.cpp
+  main_window.cpp
+)
+set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
+target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(iastudio_ui PUBLIC iastudio_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+iastudio_warnings(iastudio_ui)

@@ -1,0 +1,23 @@
+#pragma once
+// The side panel: what the engine knows about the selected surface, curve or volume.
+
+#include <QTextBrowser>
+#include <optional>
+
+#include "iastudio/topology.h"
+#include "model_scene.h"
+
+namespace iastudio::ui {
+
+class PropertiesPanel : public QTextBrowser {
+  Q_OBJECT
+
+ public:
+  explicit PropertiesPanel(QWidget* parent = nullptr);
+  void show(const Model* model, std::optional<PickedEntity> entity);
+};
+
+/// The panel's HTML for one entity (also used by tests).
+[[nodiscard]] QString describeEntity(const Model& model, PickedEntity entity);
+
+}  // namespace iastudio::ui

@@ -1,0 +1,201 @@
+#include "vtk_view_widget.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkRenderer.h>
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include "framebuffer_blit.h"
+
+namespace iastudio::ui {
+
+struct VtkViewWidget::Vtk {
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkGenericRenderWindowInteractor> interactor;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  vtkNew<vtkCallbackCommand> makeCurrent, isCurrent, supportsGl, isDirect, renderRequest;
+};
+
+namespace {
+double ratio(const QWidget* w) { return w->devicePixelRatioF(); }
+}  // namespace
+
+VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()) {
+  setMouseTracking(false);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(200, 150);
+  Vtk& v = *vtk_;
+  v.window->AddRenderer(v.renderer);
+  v.window->SetReadyForRendering(false);
+  v.window->SetMultiSamples(0);
+
+  // VTK asks for its context through events; answer with Qt's context, not
+  // QOpenGLWidget::makeCurrent() (that rebinds Qt's FBO behind VTK's framebuffer cache).
+  v.makeCurrent->SetClientData(this);
+  v.makeCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    auto* widget = static_cast<VtkViewWidget*>(self);
+    if (QOpenGLContext* c = widget->context()) c->makeCurrent(c->surface());
+  });
+  v.window->AddObserver(vtkCommand::WindowMakeCurrentEvent, v.makeCurrent);
+  v.isCurrent->SetClientData(this);
+  v.isCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+    auto* widget = static_cast<VtkViewWidget*>(self);
+    *static_cast<bool*>(data) =
+        widget->context() && QOpenGLContext::currentContext() == widget->context();
+  });
+  v.window->AddObserver(vtkCommand::WindowIsCurrentEvent, v.isCurrent);
+  v.supportsGl->SetCallback(
+      [](vtkObject*, unsigned long, void*, void* data) { *static_cast<int*>(data) = 1; });
+  v.window->AddObserver(vtkCommand::WindowSupportsOpenGLEvent, v.supportsGl);
+  v.window->AddObserver(vtkCommand::WindowIsDirectEvent, v.supportsGl);
+
+  // The interactor never renders by itself: its render requests become Qt repaints.
+  v.interactor->SetRenderWindow(v.window);
+  v.interactor->EnableRenderOff();
+  v.interactor->SetInteractorStyle(v.style);
+  v.renderRequest->SetClientData(this);
+  v.renderRequest->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<VtkViewWidget*>(self)->update();
+  });
+  v.interactor->AddObserver(vtkCommand::RenderEvent, v.renderRequest);
+}
+
+VtkViewWidget::~VtkViewWidget() {
+  disconnect(contextHook_);
+  makeCurrent();
+  releaseGraphics();
+  doneCurrent();
+}
+
+void VtkViewWidget::releaseGraphics() {
+  if (initialized_) vtk_->window->ReleaseGraphicsResources(vtk_->window);
+  initialized_ = false;
+}
+
+void VtkViewWidget::initializeGL() {
+  Vtk& v = *vtk_;
+  contextHook_ = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    releaseGraphics();
+    doneCurrent();
+  });
+  v.window->SetOwnContext(false);
+  v.window->SetFrameBlitModeToNoBlit();
+  v.window->SetReadyForRendering(true);
+  v.window->SetSize(static_cast<int>(width() * ratio(this)), static_cast<int>(height() * ratio(this)));
+  v.window->OpenGLInitContext();
+  v.window->SetMapped(1);
+  v.window->SetIsCurrent(true);
+  v.interactor->Initialize();
+  initialized_ = true;
+}
+
+void VtkViewWidget::resizeGL(int w, int h) {
+  const int pw = static_cast<int>(w * ratio(this)), ph = static_cast<int>(h * ratio(this));
+  vtk_->window->SetSize(pw, ph);
+  vtk_->interactor->UpdateSize(pw, ph);
+}
+
+void VtkViewWidget::paintGL() { renderIntoFramebuffer(vtk_->window, defaultFramebufferObject()); }
+
+void VtkViewWidget::setModel(const Model& model) {
+  Vtk& v = *vtk_;
+  v.renderer->RemoveAllViewProps();
+  scene_ = std::make_unique<ModelScene>(model);
+  scene_->addTo(v.renderer);
+  box_ = model.boundingBox();
+  applyCameraView(v.renderer, CameraView::Iso, *box_);
+  update();
+}
+
+void VtkViewWidget::clearModel() {
+  vtk_->renderer->RemoveAllViewProps();
+  scene_.reset();
+  box_.reset();
+  update();
+}
+
+void VtkViewWidget::setHighlight(std::optional<PickedEntity> entity) {
+  if (!scene_) return;
+  scene_->setHighlight(entity);
+  update();
+}
+
+void VtkViewWidget::setCameraView(CameraView view) {
+  if (!box_) return;
+  applyCameraView(vtk_->renderer, view, *box_);
+  update();
+}
+
+std::optional<PickedEntity> VtkViewWidget::pickAt(QPoint p) const {
+  if (!scene_) return std::nullopt;
+  const double r = ratio(this);
+  return scene_->pick(vtk_->renderer, p.x() * r, (height() - p.y()) * r);
+}
+
+QPoint VtkViewWidget::projectToWidget(Vec3 point) const {
+  vtkNew<vtkCoordinate> coordinate;
+  coordinate->SetCoordinateSystemToWorld();
+  coordinate->SetValue(point.x, point.y, point.z);
+  const double* display = coordinate->GetComputedDoubleDisplayValue(vtk_->renderer);
+  const double r = ratio(this);
+  return {static_cast<int>(std::lround(display[0] / r)),
+          static_cast<int>(std::lround(height() - display[1] / r))};
+}
+
+void VtkViewWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
+  const double r = ratio(this);
+  const QPointF p = event->position();
+  vtk_->interactor->SetEventInformationFlipY(
+      static_cast<int>(p.x() * r), static_cast<int>(p.y() * r),
+      (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
+      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+  vtk_->interactor->InvokeEvent(vtkEvent, event);
+}
+
+void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
+  pressPosition_ = event->position().toPoint();
+  switch (event->button()) {
+    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
+    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
+    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
+    default: break;
+  }
+}
+
+void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
+  switch (event->button()) {
+    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
+    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
+    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
+    default: break;
+  }
+  // A click, not a drag: select what is under the cursor.
+  if (event->button() == Qt::LeftButton &&
+      (event->position().toPoint() - pressPosition_).manhattanLength() <= 3)
+    emit entityClicked(pickAt(event->position().toPoint()));
+}
+
+void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
+  forwardMouse(event, vtkCommand::MouseMoveEvent);
+}
+
+void VtkViewWidget::wheelEvent(QWheelEvent* event) {
+  const double r = ratio(this);
+  const QPointF p = event->position();
+  vtk_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * r),
+                                             static_cast<int>(p.y() * r));
+  vtk_->interactor->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
+                                                            : vtkCommand::MouseWheelBackwardEvent,
+                                event);
+}
+
+}  // namespace iastudio::ui

@@ -1,0 +1,66 @@
+#pragma once
+// A VTK render window hosted in our own QOpenGLWidget (never VTK's Qt5-built widget module):
+// mouse rotate/zoom/pan through VTK's trackball style, and clicks reported as picks.
+
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <memory>
+#include <optional>
+
+#include "camera_view.h"
+#include "iastudio/topology.h"
+#include "model_scene.h"
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkRenderer;
+
+namespace iastudio::ui {
+
+class VtkViewWidget : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit VtkViewWidget(QWidget* parent = nullptr);
+  ~VtkViewWidget() override;
+
+  /// Shows a model (replacing the previous one) and fits it in the iso view.
+  void setModel(const Model& model);
+  /// Removes the model from the view.
+  void clearModel();
+  /// Highlights a surface or curve; nullopt clears.
+  void setHighlight(std::optional<PickedEntity> entity);
+  void setCameraView(CameraView view);
+  /// The entity under a widget position (Qt's convention: origin top left, logical pixels).
+  [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
+  /// Widget position (logical pixels) where a model point is drawn; for tests and tooltips.
+  [[nodiscard]] QPoint projectToWidget(Vec3 point) const;
+  [[nodiscard]] const ModelScene* scene() const { return scene_.get(); }
+
+ signals:
+  /// The user clicked (pressed and released without dragging): on an entity or on nothing.
+  void entityClicked(std::optional<iastudio::ui::PickedEntity> entity);
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int width, int height) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+  void releaseGraphics();
+
+  struct Vtk;
+  std::unique_ptr<Vtk> vtk_;
+  std::unique_ptr<ModelScene> scene_;
+  std::optional<BoundingBox> box_;
+  QPoint pressPosition_;
+  bool initialized_ = false;
+  QMetaObject::Connection contextHook_;
+};
+
+}  // namespace iastudio::ui
