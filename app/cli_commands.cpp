@@ -102,7 +102,8 @@ int Commands::runExamples() {
 
 int Commands::runInfo() {
   const Model model = loadModel(model_);
-  std::cout << (json_ ? modelToJson(model) + "\n" : modelSummary(model));
+  const auto sweeps = intendedSweep(model);
+  std::cout << (json_ ? modelToJson(model, sweeps) + "\n" : modelSummary(model, sweeps));
   return 0;
 }
 

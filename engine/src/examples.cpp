@@ -83,8 +83,8 @@ TopoDS_Shape fuse(const TopoDS_Shape& a, const TopoDS_Shape& b) {
 }
 
 TopoDS_Shape throughHoleBlock() {
-  return extrude(polygonWire({{0, 0}, {4, 0}, {4, 3}, {0, 3}}, 0), {circleWire(2, 1.5, 0, 0.75)},
-                 0, 2);
+  return extrude(polygonWire({{0, 0}, {4, 0}, {4, 3}, {0, 3}}, 0), {circleWire(2, 1.5, 0, 0.75)}, 0,
+                 2);
 }
 
 /// Figures 5/6: outer walls split at the hole's depth (two stacked groups of side curves), the
@@ -126,8 +126,9 @@ TopoDS_Shape plateHoles(int n) {
     const int i = k % nx, j = k / nx;
     holes.push_back(circleWire(pitch * (i + 0.5), pitch * (j + 0.5), 0, 0.5));
   }
-  return extrude(polygonWire({{0, 0}, {pitch * nx, 0}, {pitch * nx, pitch * ny}, {0, pitch * ny}}, 0),
-                 holes, 0, 1.0);
+  return extrude(
+      polygonWire({{0, 0}, {pitch * nx, 0}, {pitch * nx, pitch * ny}, {0, pitch * ny}}, 0), holes,
+      0, 1.0);
 }
 
 /// Figure 10: the source (top) has a single loop, but a blind hole opens onto the target.
@@ -153,7 +154,8 @@ struct Entry {
 
 const std::vector<Entry>& fixedExamples() {
   static const std::vector<Entry> entries = {
-      {{"through-hole-block", "box with a cylindrical through hole; one-to-one sweep, two linking sets"},
+      {{"through-hole-block",
+        "box with a cylindrical through hole; one-to-one sweep, two linking sets"},
        throughHoleBlock},
       {{"blind-hole-block",
         "box with a blind hole drilled from the top; the hole bottom is a source at mid depth "
@@ -167,14 +169,17 @@ const std::vector<Entry>& fixedExamples() {
         "box with a blind hole opening onto the target; single-loop source, two linking sets "
         "(paper Fig. 10)"},
        fig10TargetHole},
-      {{"fig11-a", "blind holes from the source and the target side, apart in plan: no potential "
-                   "overlap (paper Fig. 11A)"},
+      {{"fig11-a",
+        "blind holes from the source and the target side, apart in plan: no potential "
+        "overlap (paper Fig. 11A)"},
        [] { return fig11(1.5, 4.5, 1.8, 1.8); }},
-      {{"fig11-b", "coaxial blind holes from the source and the target side: full potential "
-                   "overlap (paper Fig. 11B)"},
+      {{"fig11-b",
+        "coaxial blind holes from the source and the target side: full potential "
+        "overlap (paper Fig. 11B)"},
        [] { return fig11(3.0, 3.0, 1.2, 1.2); }},
-      {{"fig11-c", "blind holes from the source and the target side, offset in plan: partial "
-                   "potential overlap (paper Fig. 11C)"},
+      {{"fig11-c",
+        "blind holes from the source and the target side, offset in plan: partial "
+        "potential overlap (paper Fig. 11C)"},
        [] { return fig11(2.6, 3.4, 1.2, 1.2); }},
       {{"l-block", "extruded L profile; submapped caps with a 270 degree corner"}, lBlock},
   };
@@ -188,9 +193,9 @@ const char* const kPlatePrefix = "plate-holes-";
 std::vector<ExampleInfo> listExamples() {
   std::vector<ExampleInfo> result;
   for (const Entry& e : fixedExamples()) result.push_back(e.info);
-  result.insert(result.begin() + 3,
-                {"plate-holes-N", "plate with N cylindrical through holes in a grid (e.g. "
-                                  "plate-holes-16); for scaling studies"});
+  result.insert(result.begin() + 3, {"plate-holes-N",
+                                     "plate with N cylindrical through holes in a grid (e.g. "
+                                     "plate-holes-16); for scaling studies"});
   return result;
 }
 
@@ -237,6 +242,11 @@ std::vector<SweepDesignation> designateSweepsByDirection(const Model& model, Vec
     result.push_back(sweep);
   }
   return result;
+}
+
+std::vector<SweepDesignation> intendedSweep(const Model& model) {
+  if (model.source().rfind("example:", 0) != 0) return {};
+  return designateSweepsByDirection(model, {0, 0, -1});
 }
 
 }  // namespace iastudio

@@ -7,17 +7,25 @@ namespace iastudio {
 
 std::string kindName(EntityKind kind) {
   switch (kind) {
-    case EntityKind::Volume: return "volume";
-    case EntityKind::Shell: return "shell";
-    case EntityKind::Surface: return "surface";
-    case EntityKind::Loop: return "loop";
-    case EntityKind::Curve: return "curve";
-    case EntityKind::Vertex: return "vertex";
+    case EntityKind::Volume:
+      return "volume";
+    case EntityKind::Shell:
+      return "shell";
+    case EntityKind::Surface:
+      return "surface";
+    case EntityKind::Loop:
+      return "loop";
+    case EntityKind::Curve:
+      return "curve";
+    case EntityKind::Vertex:
+      return "vertex";
   }
   return "entity";
 }
 
-std::string displayName(EntityKind kind, Id id) { return kindName(kind) + " " + std::to_string(id); }
+std::string displayName(EntityKind kind, Id id) {
+  return kindName(kind) + " " + std::to_string(id);
+}
 
 namespace {
 template <typename T>
@@ -53,8 +61,6 @@ std::vector<std::vector<CurveUse>> Model::curveUsesBySurfaceLoop(Id surfaceId) c
 
 const std::vector<Id>& Model::surfacesOfCurve(Id curveId) const { return curve(curveId).surfaces; }
 
-const std::vector<Id>& Model::curvesOfVertex(Id vertexId) const {
-  return vertex(vertexId).curves;
-}
+const std::vector<Id>& Model::curvesOfVertex(Id vertexId) const { return vertex(vertexId).curves; }
 
 }  // namespace iastudio

@@ -46,38 +46,59 @@ Vec3 toVec(const gp_Vec& v) { return {v.X(), v.Y(), v.Z()}; }
 
 std::string curveGeometryName(GeomAbs_CurveType type) {
   switch (type) {
-    case GeomAbs_Line: return "line";
-    case GeomAbs_Circle: return "circle";
-    case GeomAbs_Ellipse: return "ellipse";
-    case GeomAbs_Hyperbola: return "hyperbola";
-    case GeomAbs_Parabola: return "parabola";
-    case GeomAbs_BezierCurve: return "bezier";
-    case GeomAbs_BSplineCurve: return "bspline";
-    case GeomAbs_OffsetCurve: return "offset";
-    default: return "other";
+    case GeomAbs_Line:
+      return "line";
+    case GeomAbs_Circle:
+      return "circle";
+    case GeomAbs_Ellipse:
+      return "ellipse";
+    case GeomAbs_Hyperbola:
+      return "hyperbola";
+    case GeomAbs_Parabola:
+      return "parabola";
+    case GeomAbs_BezierCurve:
+      return "bezier";
+    case GeomAbs_BSplineCurve:
+      return "bspline";
+    case GeomAbs_OffsetCurve:
+      return "offset";
+    default:
+      return "other";
   }
 }
 
 std::string surfaceGeometryName(GeomAbs_SurfaceType type) {
   switch (type) {
-    case GeomAbs_Plane: return "plane";
-    case GeomAbs_Cylinder: return "cylinder";
-    case GeomAbs_Cone: return "cone";
-    case GeomAbs_Sphere: return "sphere";
-    case GeomAbs_Torus: return "torus";
-    case GeomAbs_BezierSurface: return "bezier";
-    case GeomAbs_BSplineSurface: return "bspline";
-    case GeomAbs_SurfaceOfRevolution: return "revolution";
-    case GeomAbs_SurfaceOfExtrusion: return "extrusion";
-    case GeomAbs_OffsetSurface: return "offset";
-    default: return "other";
+    case GeomAbs_Plane:
+      return "plane";
+    case GeomAbs_Cylinder:
+      return "cylinder";
+    case GeomAbs_Cone:
+      return "cone";
+    case GeomAbs_Sphere:
+      return "sphere";
+    case GeomAbs_Torus:
+      return "torus";
+    case GeomAbs_BezierSurface:
+      return "bezier";
+    case GeomAbs_BSplineSurface:
+      return "bspline";
+    case GeomAbs_SurfaceOfRevolution:
+      return "revolution";
+    case GeomAbs_SurfaceOfExtrusion:
+      return "extrusion";
+    case GeomAbs_OffsetSurface:
+      return "offset";
+    default:
+      return "other";
   }
 }
 
 std::string formatPoint(Vec3 p) {
   std::ostringstream s;
   s.precision(6);
-  s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+  auto clean = [](double v) { return std::abs(v) < 1e-9 ? 0.0 : v; };  // no -2.2e-16 in messages
+  s << "(" << clean(p.x) << ", " << clean(p.y) << ", " << clean(p.z) << ")";
   return s.str();
 }
 
@@ -212,8 +233,7 @@ struct Builder {
           if (BRep_Tool::Degenerated(edge)) {
             TopoDS_Vertex v1, v2;
             TopExp::Vertices(edge, v1, v2);
-            notes.push_back(displayName(EntityKind::Surface, surface.id) +
-                            ": degenerate edge at " +
+            notes.push_back(displayName(EntityKind::Surface, surface.id) + ": degenerate edge at " +
                             formatPoint(v1.IsNull() ? Vec3{} : toVec(BRep_Tool::Pnt(v1))) +
                             " excluded (it has no length, so no intervals)");
             continue;
@@ -228,7 +248,8 @@ struct Builder {
           }
           BRepAdaptor_Curve adaptor(edge);
           const double t = o == TopAbs_FORWARD ? adaptor.FirstParameter() : adaptor.LastParameter();
-          const Vec3 mid = toVec(adaptor.Value(0.5 * (adaptor.FirstParameter() + adaptor.LastParameter())));
+          const Vec3 mid =
+              toVec(adaptor.Value(0.5 * (adaptor.FirstParameter() + adaptor.LastParameter())));
           uses.push_back({edge, o == TopAbs_FORWARD ? 1 : -1, toVec(adaptor.Value(t)), mid});
         }
         if (uses.empty()) continue;  // a wire of degenerate edges only (sphere pole)
@@ -245,7 +266,8 @@ struct Builder {
         Loop loop;
         loop.surface = surface.id;
         loop.outer = (w == 0);
-        for (const PendingUse& use : pending[w]) loop.uses.push_back({curveIdOf(use.edge), use.sense});
+        for (const PendingUse& use : pending[w])
+          loop.uses.push_back({curveIdOf(use.edge), use.sense});
         loop.id = static_cast<Id>(loops.size()) + 1;
         surface.loops.push_back(loop.id);
         loops.push_back(loop);
@@ -281,7 +303,8 @@ struct Builder {
         curve.polyline = {curve.startPoint, curve.endPoint};
       } else {
         GCPnts_TangentialDeflection sampler(adaptor, first, last, 0.12, deflection, 3);
-        for (int i = 1; i <= sampler.NbPoints(); ++i) curve.polyline.push_back(toVec(sampler.Value(i)));
+        for (int i = 1; i <= sampler.NbPoints(); ++i)
+          curve.polyline.push_back(toVec(sampler.Value(i)));
       }
     }
     for (size_t c = 0; c < curves.size(); ++c) {
@@ -394,9 +417,18 @@ Model ModelBuilder::build(const TopoDS_Shape& shape, const std::string& source) 
   auto kernel = std::make_shared<GeometryKernel>();
   kernel->shape = shape;
   model.source_ = source;
-  Builder b{&model,          kernel.get(),    model.volumes_,  model.shells_, model.surfaces_,
-            model.loops_,    model.curves_,   model.vertices_, model.notes_,  {},
-            {},              {}};
+  Builder b{&model,
+            kernel.get(),
+            model.volumes_,
+            model.shells_,
+            model.surfaces_,
+            model.loops_,
+            model.curves_,
+            model.vertices_,
+            model.notes_,
+            {},
+            {},
+            {}};
   try {
     Bnd_Box box;
     BRepBndLib::AddOptimal(shape, box, false, false);
@@ -430,8 +462,7 @@ Vec3 Model::surfaceNormalAt(Id surfaceId, Vec3 p) const {
                           formatPoint(p));
     return n;
   } catch (const Standard_Failure& failure) {
-    throw GeometryError(displayName(EntityKind::Surface, s.id) + ": " +
-                        failure.GetMessageString());
+    throw GeometryError(displayName(EntityKind::Surface, s.id) + ": " + failure.GetMessageString());
   }
 }
 

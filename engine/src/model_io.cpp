@@ -1,6 +1,7 @@
 // STEP and BREP reading (plain or gzipped) and STEP writing, with messages that name the file
 // and the reason for every failure the user can cause.
 
+#include <zlib.h>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -10,15 +11,14 @@
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
-#include <zlib.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "geometry_kernel.h"
 #include "iastudio/error.h"
@@ -40,7 +40,8 @@ std::string lower(std::string s) {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// Whole file content; gzip data is inflated (zlib reads plain files through unchanged).
@@ -74,8 +75,9 @@ Format formatOf(const std::string& path, const std::string& content) {
   // Unknown extension: recognise the content, else refuse.
   if (content.find("ISO-10303-21") != std::string::npos) return Format::Step;
   if (content.find("CASCADE Topology") != std::string::npos) return Format::Brep;
-  throw ImportError(path, "unsupported format (expected STEP .step/.stp or BREP .brep/.brp, "
-                          "optionally gzipped)");
+  throw ImportError(path,
+                    "unsupported format (expected STEP .step/.stp or BREP .brep/.brp, "
+                    "optionally gzipped)");
 }
 
 /// A private temporary copy for the kernel readers, which only read from paths.
@@ -86,7 +88,8 @@ class TempFile {
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
     const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
-    if (fd < 0) throw Error("cannot create a temporary file in " + fs::temp_directory_path().string());
+    if (fd < 0)
+      throw Error("cannot create a temporary file in " + fs::temp_directory_path().string());
     path_ = name.data();
     const char* data = content.data();
     size_t left = content.size();
@@ -162,8 +165,8 @@ Model importModel(const std::string& path) {
     const TempFile copy(content, format == Format::Step ? ".step" : ".brep");
     shape = format == Format::Step ? readStep(path, copy.path()) : readBrep(path, copy.path());
   } catch (const Standard_Failure& failure) {
-    throw ImportError(path, std::string("the geometry kernel failed to read it: ") +
-                                failure.GetMessageString());
+    throw ImportError(
+        path, std::string("the geometry kernel failed to read it: ") + failure.GetMessageString());
   }
   TopTools_IndexedMapOfShape solids, faces;
   TopExp::MapShapes(shape, TopAbs_SOLID, solids);

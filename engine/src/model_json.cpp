@@ -9,7 +9,8 @@ namespace {
 nlohmann::ordered_json point(Vec3 p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); }
 }  // namespace
 
-std::string modelToJson(const Model& model, int indent) {
+std::string modelToJson(const Model& model, const std::vector<SweepDesignation>& sweeps,
+                        int indent) {
   using json = nlohmann::ordered_json;
   json out;
   out["source"] = model.source();
@@ -26,8 +27,8 @@ std::string modelToJson(const Model& model, int indent) {
         uses.push_back({{"curve", u.curve}, {"sense", u.sense}});
       loops.push_back(uses);
     }
-    json entry = {{"id", s.id},         {"volume", s.volume},           {"geometry", s.geometry},
-                  {"loops", loops},     {"area", s.area},               {"centroid", point(s.centroid)}};
+    json entry = {{"id", s.id},     {"volume", s.volume}, {"geometry", s.geometry},
+                  {"loops", loops}, {"area", s.area},     {"centroid", point(s.centroid)}};
     if (s.planar) entry["normal"] = point(s.planeNormal);
     surfaces.push_back(entry);
   }
@@ -50,18 +51,24 @@ std::string modelToJson(const Model& model, int indent) {
   out["vertices"] = vertices;
   out["bounding_box"] = {{"min", point(model.boundingBox().min)},
                          {"max", point(model.boundingBox().max)}};
+  if (!sweeps.empty()) {
+    json intended = json::array();
+    for (const SweepDesignation& d : sweeps)
+      intended.push_back({{"volume", d.volume}, {"sources", d.sources}, {"targets", d.targets}});
+    out["intended_sweep"] = intended;
+  }
   out["notes"] = model.notes();
   return out.dump(indent);
 }
 
-std::string modelSummary(const Model& model) {
+std::string modelSummary(const Model& model, const std::vector<SweepDesignation>& sweeps) {
   std::ostringstream s;
   s << model.source() << ": " << model.volumes().size() << " volumes, " << model.surfaces().size()
     << " surfaces, " << model.loops().size() << " loops, " << model.curves().size() << " curves, "
     << model.vertices().size() << " vertices\n";
   for (const Volume& v : model.volumes())
-    s << "  " << displayName(EntityKind::Volume, v.id) << ": " << v.surfaces.size()
-      << " surfaces, " << v.shells.size() << " shells\n";
+    s << "  " << displayName(EntityKind::Volume, v.id) << ": " << v.surfaces.size() << " surfaces, "
+      << v.shells.size() << " shells\n";
   for (const Surface& f : model.surfaces()) {
     s << "  " << displayName(EntityKind::Surface, f.id) << " (" << f.geometry << ", volume "
       << f.volume << "): loops";
@@ -74,6 +81,14 @@ std::string modelSummary(const Model& model) {
     }
     s << "\n";
   }
+  auto names = [](const std::vector<Id>& ids) {
+    std::string text;
+    for (Id id : ids) text += (text.empty() ? "" : ", ") + std::to_string(id);
+    return text.empty() ? std::string("none") : text;
+  };
+  for (const SweepDesignation& d : sweeps)
+    s << "  intended sweep of " << displayName(EntityKind::Volume, d.volume) << ": sources "
+      << names(d.sources) << "; targets " << names(d.targets) << "\n";
   for (const std::string& note : model.notes()) s << "  note: " << note << "\n";
   return s.str();
 }

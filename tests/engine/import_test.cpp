@@ -1,16 +1,17 @@
 // Import of STEP (plain and gzipped) and BREP files, the committed example assets, a real
 // assembly, and a clear error for every kind of bad file.
 
+#include <gtest/gtest.h>
+#include <zlib.h>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepTools.hxx>
 #include <TopoDS_Face.hxx>
 #include <gp_Pln.hxx>
-#include <gtest/gtest.h>
-#include <zlib.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
@@ -22,7 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-  const fs::path dir = fs::temp_directory_path() / ("iastudio-import-test-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("iastudio-import-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -149,5 +151,20 @@ TEST(Import, BadFilesAreRefusedWithTheReason) {
   ASSERT_TRUE(BRepTools::Write(face, (dir / "face.brep").c_str()));
   EXPECT_EQ(importFailure(dir / "face.brep"),
             "the file holds no solid (1 free surfaces); interval assignment needs volumes");
+  fs::remove_all(dir);
+}
+
+TEST(Import, DegenerateEdgesAreExcludedWithANote) {
+  const fs::path dir = tempDir();
+  // A cone's apex is a degenerate edge of its lateral face.
+  const TopoDS_Shape cone = BRepPrimAPI_MakeCone(1.0, 0.0, 2.0).Shape();
+  ASSERT_TRUE(BRepTools::Write(cone, (dir / "cone.brep").c_str()));
+  const Model model = importModel((dir / "cone.brep").string());
+  EXPECT_EQ(model.surfaces().size(), 2u);  // lateral face and base disk
+  EXPECT_EQ(model.curves().size(), 2u);    // base circle and seam; no apex edge
+  ASSERT_EQ(model.notes().size(), 1u);
+  EXPECT_NE(model.notes()[0].find("degenerate edge at (0, 0, 2) excluded"), std::string::npos)
+      << model.notes()[0];
+  for (const Curve& c : model.curves()) EXPECT_GT(c.length, 0);
   fs::remove_all(dir);
 }

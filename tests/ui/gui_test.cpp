@@ -67,11 +67,12 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
   // The same widget with a highlighted surface must not match: the comparison can fail.
   view.setHighlight(PickedEntity{EntityKind::Surface, 7});
   const std::string changed = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-cam-shaft-changed.png";
-  ASSERT_TRUE(view.grabFramebuffer().convertToFormat(QImage::Format_RGB888).save(
-      QString::fromStdString(changed)));
-  const ImageComparison differs = compareWithBaseline(
-      changed, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15,
-      IASTUDIO_TEST_OUTPUT_DIR);
+  ASSERT_TRUE(view.grabFramebuffer()
+                  .convertToFormat(QImage::Format_RGB888)
+                  .save(QString::fromStdString(changed)));
+  const ImageComparison differs =
+      compareWithBaseline(changed, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15,
+                          IASTUDIO_TEST_OUTPUT_DIR);
   EXPECT_FALSE(differs.passed) << differs.message;
 }
 
@@ -83,7 +84,8 @@ TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {
   const Surface& s = model.surface(top);
   Vec3 best{-1e9, 0, 0};
   for (const auto& t : s.display.triangles) {
-    const Vec3 c = (1.0 / 3) * (s.display.points[t[0]] + s.display.points[t[1]] + s.display.points[t[2]]);
+    const Vec3 c =
+        (1.0 / 3) * (s.display.points[t[0]] + s.display.points[t[1]] + s.display.points[t[2]]);
     if (c.x > best.x) best = c;
   }
   const QPoint at = window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
@@ -92,8 +94,7 @@ TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {
   EXPECT_EQ(window_->selection()->kind, EntityKind::Surface);
   EXPECT_EQ(window_->selection()->id, top);
   ASSERT_EQ(window_->tree()->selectedItems().size(), 1);
-  EXPECT_EQ(window_->tree()->selectedItems().front()->text(0),
-            QString("surface %1").arg(top));
+  EXPECT_EQ(window_->tree()->selectedItems().front()->text(0), QString("surface %1").arg(top));
   EXPECT_TRUE(window_->properties()->toHtml().contains(QString("surface %1").arg(top)));
   EXPECT_TRUE(window_->properties()->toPlainText().contains("inner loop"));
   ASSERT_TRUE(window_->view()->scene()->highlight().has_value());

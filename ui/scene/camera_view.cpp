@@ -19,10 +19,17 @@ void applyCameraView(vtkRenderer* renderer, CameraView view, const BoundingBox& 
   Vec3 direction{1, -1, 1};  // from the front-right-top, z up
   Vec3 up{0, 0, 1};
   switch (view) {
-    case CameraView::Iso: break;
-    case CameraView::Top: direction = {0, 0, 1}, up = {0, 1, 0}; break;
-    case CameraView::Front: direction = {0, -1, 0}; break;
-    case CameraView::Right: direction = {1, 0, 0}; break;
+    case CameraView::Iso:
+      break;
+    case CameraView::Top:
+      direction = {0, 0, 1}, up = {0, 1, 0};
+      break;
+    case CameraView::Front:
+      direction = {0, -1, 0};
+      break;
+    case CameraView::Right:
+      direction = {1, 0, 0};
+      break;
   }
   const Vec3 c = box.empty() ? Vec3{} : box.center();
   const Vec3 eye = c + std::max(box.diagonal(), 1.0) * normalized(direction);

@@ -16,9 +16,12 @@ RenderBackend parseRenderBackend(const std::string& name) {
 
 std::string renderBackendName(RenderBackend backend) {
   switch (backend) {
-    case RenderBackend::OSMesa: return "osmesa";
-    case RenderBackend::Egl: return "egl";
-    case RenderBackend::Glx: return "glx";
+    case RenderBackend::OSMesa:
+      return "osmesa";
+    case RenderBackend::Egl:
+      return "egl";
+    case RenderBackend::Glx:
+      return "glx";
   }
   return "?";
 }
@@ -39,9 +42,13 @@ class EglContext : public HeadlessContext {
     EGLConfig config = nullptr;
     EGLint count = 0;
     eglChooseConfig(display_, configAttributes, &config, 1, &count);
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        2,
                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                        EGL_NONE};
     context_ = eglCreateContext(display_, count > 0 ? config : EGLConfig{}, EGL_NO_CONTEXT,
                                 contextAttributes);
     if (context_ == EGL_NO_CONTEXT) throw std::runtime_error("EGL: cannot create a GL 3.2 context");

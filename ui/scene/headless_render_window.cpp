@@ -42,9 +42,8 @@ void HeadlessRenderWindow::attachToCurrentContext(int width, int height) {
   });
   this->AddObserver(vtkCommand::WindowIsCurrentEvent, alwaysCurrent);
   auto yes = vtkSmartPointer<vtkCallbackCommand>::New();
-  yes->SetCallback([](vtkObject*, unsigned long, void*, void* callData) {
-    *static_cast<int*>(callData) = 1;
-  });
+  yes->SetCallback(
+      [](vtkObject*, unsigned long, void*, void* callData) { *static_cast<int*>(callData) = 1; });
   this->AddObserver(vtkCommand::WindowSupportsOpenGLEvent, yes);
   this->AddObserver(vtkCommand::WindowIsDirectEvent, yes);
   this->SetOwnContext(false);

@@ -30,8 +30,8 @@ ImageComparison compareWithBaseline(const std::string& actual, const std::string
   if (std::regex_search(text, match, errorValue)) result.error = std::stod(match[1].str());
   result.passed = status == vtkTesting::PASSED;
   std::ostringstream message;
-  message << (result.passed ? "image matches " : "image differs from ") << baseline
-          << " (error " << result.error << ", threshold " << threshold << ")";
+  message << (result.passed ? "image matches " : "image differs from ") << baseline << " (error "
+          << result.error << ", threshold " << threshold << ")";
   if (!result.passed && text.find("Image sizes do not match") != std::string::npos)
     message << ": image sizes differ";
   if (!result.passed) message << "; difference images are in " << outputDirectory;

@@ -35,8 +35,8 @@ vtkSmartPointer<vtkUnsignedCharArray> colorArray() {
 
 void setColor(vtkUnsignedCharArray* colors, vtkIdType i, const Rgb& c) {
   colors->SetTypedTuple(i, std::array<unsigned char, 3>{static_cast<unsigned char>(c[0] * 255),
-                                                       static_cast<unsigned char>(c[1] * 255),
-                                                       static_cast<unsigned char>(c[2] * 255)}
+                                                        static_cast<unsigned char>(c[1] * 255),
+                                                        static_cast<unsigned char>(c[2] * 255)}
                                .data());
 }
 

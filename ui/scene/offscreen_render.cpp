@@ -52,8 +52,9 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
       break;
     case RenderBackend::Glx:
       if (!std::getenv("DISPLAY"))
-        throw std::runtime_error("the glx backend needs an X display (DISPLAY is not set); use "
-                                 "osmesa or egl, or run under xvfb-run");
+        throw std::runtime_error(
+            "the glx backend needs an X display (DISPLAY is not set); use "
+            "osmesa or egl, or run under xvfb-run");
       window = vtkSmartPointer<vtkRenderWindow>::New();
       window->SetOffScreenRendering(1);
       window->SetSize(options.width, options.height);

@@ -61,7 +61,8 @@ void MainWindow::buildMenus() {
   for (const ExampleInfo& info : listExamples()) {
     QString name = QString::fromStdString(info.name);
     if (name == "plate-holes-N") name = "plate-holes-16";
-    QAction* action = examples->addAction(name, this, [this, name] { openModel("example:" + name); });
+    QAction* action =
+        examples->addAction(name, this, [this, name] { openModel("example:" + name); });
     action->setToolTip(QString::fromStdString(info.description));
     action->setStatusTip(QString::fromStdString(info.description));
   }

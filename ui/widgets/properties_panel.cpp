@@ -50,7 +50,9 @@ QString describeEntity(const Model& model, PickedEntity entity) {
         const Loop& loop = model.loop(loopId);
         QStringList uses, angles;
         for (size_t i = 0; i < loop.uses.size(); ++i) {
-          uses << QString("%1curve %2").arg(loop.uses[i].sense > 0 ? "+" : "-").arg(loop.uses[i].curve);
+          uses << QString("%1curve %2")
+                      .arg(loop.uses[i].sense > 0 ? "+" : "-")
+                      .arg(loop.uses[i].curve);
           angles << QString::number(std::lround(loop.interiorAngles[i] * 180 / M_PI));
           for (Id other : model.curve(loop.uses[i].curve).surfaces)
             if (other != s.id) adjacent.insert(other);
@@ -84,7 +86,8 @@ QString describeEntity(const Model& model, PickedEntity entity) {
       html += row("curves", idList(EntityKind::Curve, v.curves));
       break;
     }
-    default: break;
+    default:
+      break;
   }
   return html + "</table>";
 }

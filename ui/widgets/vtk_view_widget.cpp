@@ -28,7 +28,8 @@ namespace {
 double ratio(const QWidget* w) { return w->devicePixelRatioF(); }
 }  // namespace
 
-VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()) {
+VtkViewWidget::VtkViewWidget(QWidget* parent)
+    : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()) {
   setMouseTracking(false);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 150);
@@ -90,7 +91,8 @@ void VtkViewWidget::initializeGL() {
   v.window->SetOwnContext(false);
   v.window->SetFrameBlitModeToNoBlit();
   v.window->SetReadyForRendering(true);
-  v.window->SetSize(static_cast<int>(width() * ratio(this)), static_cast<int>(height() * ratio(this)));
+  v.window->SetSize(static_cast<int>(width() * ratio(this)),
+                    static_cast<int>(height() * ratio(this)));
   v.window->OpenGLInitContext();
   v.window->SetMapped(1);
   v.window->SetIsCurrent(true);
@@ -154,29 +156,43 @@ QPoint VtkViewWidget::projectToWidget(Vec3 point) const {
 void VtkViewWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
   const double r = ratio(this);
   const QPointF p = event->position();
-  vtk_->interactor->SetEventInformationFlipY(
-      static_cast<int>(p.x() * r), static_cast<int>(p.y() * r),
-      (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+  vtk_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * r),
+                                             static_cast<int>(p.y() * r),
+                                             (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                             (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
   vtk_->interactor->InvokeEvent(vtkEvent, event);
 }
 
 void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
   pressPosition_ = event->position().toPoint();
   switch (event->button()) {
-    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      forwardMouse(event, vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      forwardMouse(event, vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      forwardMouse(event, vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      break;
   }
 }
 
 void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
   switch (event->button()) {
-    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      forwardMouse(event, vtkCommand::LeftButtonReleaseEvent);
+      break;
+    case Qt::MiddleButton:
+      forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent);
+      break;
+    case Qt::RightButton:
+      forwardMouse(event, vtkCommand::RightButtonReleaseEvent);
+      break;
+    default:
+      break;
   }
   // A click, not a drag: select what is under the cursor.
   if (event->button() == Qt::LeftButton &&

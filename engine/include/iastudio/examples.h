@@ -31,6 +31,10 @@ struct SweepDesignation {
 /// @throws InputError for an unknown name or an N out of range.
 [[nodiscard]] Model buildExample(const std::string& name);
 
+/// The intended sweep of a built-in example (every example sweeps along -z); empty for a model
+/// that is not a built-in example.
+[[nodiscard]] std::vector<SweepDesignation> intendedSweep(const Model& model);
+
 /// The examples' convention applied to any model: per volume, planar surfaces whose outward normal
 /// points against `direction` are sources, those pointing along it are targets (within 1e-6).
 [[nodiscard]] std::vector<SweepDesignation> designateSweepsByDirection(const Model& model,

@@ -20,7 +20,8 @@ namespace iastudio {
 /// Writes the model's exact geometry as STEP (AP214). @throws Error when writing fails.
 void writeStep(const Model& model, const std::string& path);
 
-/// Writes the model's exact geometry in OpenCASCADE's BREP format. @throws Error when writing fails.
+/// Writes the model's exact geometry in OpenCASCADE's BREP format. @throws Error when writing
+/// fails.
 void writeBrep(const Model& model, const std::string& path);
 
 }  // namespace iastudio

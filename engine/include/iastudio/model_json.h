@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "iastudio/examples.h"
 #include "iastudio/topology.h"
 
 namespace iastudio {
@@ -10,10 +11,14 @@ namespace iastudio {
 /// {"source", "volumes":[{"id","shells","surfaces"}], "surfaces":[{"id","volume","geometry",
 /// "loops":[[{"curve","sense"}...]...],"area","centroid"}], "curves":[{"id","geometry","length",
 /// "start","end","midpoint","surfaces"}], "vertices":[{"id","point","curves"}], "bounding_box",
-/// "notes"}; points as [x,y,z].
-[[nodiscard]] std::string modelToJson(const Model& model, int indent = 2);
+/// "notes"}; points as [x,y,z]. With sweeps (an example's intended sweep), also
+/// "intended_sweep":[{"volume","sources","targets"}].
+[[nodiscard]] std::string modelToJson(const Model& model,
+                                      const std::vector<SweepDesignation>& sweeps = {},
+                                      int indent = 2);
 
 /// A short human summary: counts per kind, then one line per volume and surface.
-[[nodiscard]] std::string modelSummary(const Model& model);
+[[nodiscard]] std::string modelSummary(const Model& model,
+                                       const std::vector<SweepDesignation>& sweeps = {});
 
 }  // namespace iastudio

@@ -63,8 +63,8 @@ struct Curve {
   Vec3 startPoint, endPoint;
   Vec3 midpoint;  ///< at half the arc length (for a full circle: opposite its vertex)
   Vec3 startTangent, endTangent;  ///< unit tangents along the curve's own direction
-  std::vector<Vec3> polyline;  ///< display polyline from start to end
-  std::vector<Id> surfaces;    ///< surfaces using this curve, ascending, each once
+  std::vector<Vec3> polyline;     ///< display polyline from start to end
+  std::vector<Id> surfaces;       ///< surfaces using this curve, ascending, each once
 };
 
 struct Vertex {
@@ -81,7 +81,7 @@ struct TriangleMesh {
 
 struct Surface {
   Id id = 0;
-  Id volume = 0;  ///< the first volume whose boundary holds it
+  Id volume = 0;          ///< the first volume whose boundary holds it
   std::vector<Id> loops;  ///< outer loop first
   std::string geometry;   ///< "plane", "cylinder", "cone", "sphere", "torus", "bspline", ...
   double area = 0;
