@@ -7,6 +7,8 @@
 #include <iostream>
 #include <vector>
 
+#include "iastudio/constraint_json.h"
+#include "iastudio/constraint_system.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
@@ -72,6 +74,12 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   exportStep_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
   exportStep_->add_option("--output,-o", output_, "STEP file to write")->required();
 
+  constraints_ = app.add_subcommand(
+      "constraints", "Print schemes, vertex types, i-j labels, constraint rows and curve goals");
+  constraints_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  constraints_->add_flag("--json", json_, "Print JSON");
+  settings_.addTo(*constraints_);
+
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
   render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
   render_->add_option("--output,-o", output_, "PNG file to write")->required();
@@ -92,6 +100,7 @@ int Commands::run() {
   if (*info_) return runInfo();
   if (*exportStep_) return runExportStep();
   if (*render_) return runRender();
+  if (*constraints_) return runConstraints();
   return 2;
 }
 
@@ -104,6 +113,14 @@ int Commands::runInfo() {
   const Model model = loadModel(model_);
   const auto sweeps = intendedSweep(model);
   std::cout << (json_ ? modelToJson(model, sweeps) + "\n" : modelSummary(model, sweeps));
+  return 0;
+}
+
+int Commands::runConstraints() {
+  const Model model = loadModel(model_);
+  const ConstraintSystem system = buildSurfaceConstraints(model, settings_.resolve());
+  std::cout << (json_ ? constraintSystemToJson(model, system) + "\n"
+                      : constraintSystemSummary(model, system));
   return 0;
 }
 

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "settings_options.h"
+
 namespace CLI {
 class App;
 }
@@ -21,6 +23,7 @@ class Commands {
   int runInfo();
   int runExportStep();
   int runRender();
+  int runConstraints();
 
   CLI::App& app_;
   int argc_;
@@ -29,6 +32,8 @@ class Commands {
   CLI::App* info_ = nullptr;
   CLI::App* exportStep_ = nullptr;
   CLI::App* render_ = nullptr;
+  CLI::App* constraints_ = nullptr;
+  SettingsOptions settings_;
 
   std::string model_;
   bool json_ = false;

@@ -10,6 +10,13 @@ add_library(iastudio_engine STATIC
   src/model_io.cpp
   src/model_json.cpp
   src/examples.cpp
+  src/vertex_type.cpp
+  src/scheme.cpp
+  src/settings.cpp
+  src/constraint.cpp
+  src/surface_analysis.cpp
+  src/constraint_system.cpp
+  src/constraint_json.cpp
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

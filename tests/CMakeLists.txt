@@ -10,6 +10,8 @@ add_executable(iastudio_engine_tests
   engine/topology_test.cpp
   engine/import_test.cpp
   engine/model_json_test.cpp
+  engine/surface_constraints_test.cpp
+  engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
   IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
@@ -55,6 +57,32 @@ iastudio_cli_test(render_unwritable_output 1 "cannot write /nonexistent-dir/x.pn
 iastudio_cli_test(render_missing_baseline 1 "no baseline at [^\n]*missing-baseline.png; the actual image is"
                   render example:l-block --size 160x120 --output ${IASTUDIO_RENDER_OUTPUT_DIR}/missing.png
                   --reference ${CMAKE_CURRENT_BINARY_DIR}/missing-baseline.png)
+
+# constraints: schemes, rows and goals; bad settings exit 1 naming the entity
+iastudio_cli_test(constraints_l_block 0 "surface 7: submap.*surface 7 \\(submap, i\\): curve 18 = curve 5 \\+ curve 11"
+                  constraints example:l-block)
+iastudio_cli_test(constraints_json 0 "\"surfaces\": \\[.*\"label\": \"\\+i\".*\"constraints\": \\[.*\"curves\": \\["
+                  constraints example:cam-shaft --json)
+iastudio_cli_test(constraints_settings_file 0 "loop minimum, outer loop 7\\): [^\n]* >= 12.*user constraint 1: curve 2 \\+ curve 3 >= curve 4 \\+ curve 5 \\+ 4.*curve 1: 8 hard \\[8, 8\\]"
+                  constraints example:l-block --settings ${DATA}/l-block-settings.json)
+iastudio_cli_test(constraints_scheme_override 0 "surface 1: pave \\(user: pave\\)"
+                  constraints example:l-block --scheme surface:1=pave)
+iastudio_cli_test(constraints_impossible_scheme 1 "error: surface 6: 2 loops, cannot map"
+                  constraints example:through-hole-block --scheme surface:6=map)
+iastudio_cli_test(constraints_nan_size 1 "error: default size: size must be a positive number \\(got nan\\)"
+                  constraints example:through-hole-block --size nan)
+iastudio_cli_test(constraints_zero_size 1 "error: default size: size must be a positive number \\(got 0\\)"
+                  constraints example:through-hole-block --size 0)
+iastudio_cli_test(constraints_negative_size 1 "size must be a positive number \\(got -2\\)"
+                  constraints example:through-hole-block --size -2)
+iastudio_cli_test(constraints_crossed_bounds 1 "error: curve 7: lower bound 5 exceeds upper bound 3"
+                  constraints example:through-hole-block --settings ${DATA}/crossed-bounds.json)
+iastudio_cli_test(constraints_missing_curve 1 "error: user constraint 1 'c2 \\+ c99 = 4': curve 99 does not exist"
+                  constraints example:through-hole-block --constraint "c2 + c99 = 4")
+iastudio_cli_test(constraints_missing_settings 1 "error: [^\n]*nope.json: cannot open the settings file"
+                  constraints example:l-block --settings ${DATA}/nope.json)
+iastudio_cli_test(constraints_bad_fix 1 "error: --fix curve:x=3: expected curve:N=K"
+                  constraints example:l-block --fix curve:x=3)
 
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole

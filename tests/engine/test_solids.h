@@ -1,0 +1,25 @@
+#pragma once
+// Small solids the examples do not cover, built with the kernel for tests only: extruded polygon
+// profiles with polygonal holes (a U-block, a plate with a square hole, random profiles).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "iastudio/topology.h"
+
+namespace iastudio::test {
+
+using Polygon = std::vector<std::pair<double, double>>;
+
+/// Extrudes the outer polygon (counter-clockwise) with polygonal holes from z = 0 to `height`
+/// and imports it through a BREP file, as a user's model would come in.
+[[nodiscard]] Model extrudedProfile(const Polygon& outer, const std::vector<Polygon>& holes,
+                                    double height);
+
+/// The curve whose midpoint is `p` (within 1e-6). Fails the test when there is none.
+[[nodiscard]] Id curveAt(const Model& model, Vec3 p);
+/// The surface whose centroid is `p` (within 1e-6).
+[[nodiscard]] Id surfaceAt(const Model& model, Vec3 p);
+
+}  // namespace iastudio::test
