@@ -92,7 +92,10 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
       ->capture_default_str();
   render_->add_option("--reference", reference_, "baseline PNG; exit 0 only when it matches");
   render_->add_option("--threshold", threshold_, "allowed image error")->capture_default_str();
-  render_->add_option("--highlight", highlight_, "curve:N or surface:N to draw highlighted");
+  render_->add_option("--highlight", highlight_,
+                      "curve:N or surface:N to draw highlighted (a surface with its vertex types "
+                      "and i-j labels)");
+  settings_.addTo(*render_, "--interval-size");
 }
 
 int Commands::run() {
@@ -149,6 +152,11 @@ int Commands::runRender() {
   options.osMesaContext = ui::createOsMesaContext;
 #endif
   const Model model = loadModel(model_);
+  if (options.highlight && options.highlight->kind == EntityKind::Surface) {
+    (void)model.surface(options.highlight->id);
+    const ConstraintSystem system = buildSurfaceConstraints(model, settings_.resolve());
+    options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
+  }
   try {
     ui::renderModelToPng(model, options, output_);
   } catch (const std::runtime_error& e) {

@@ -8,9 +8,9 @@
 
 namespace iastudio::cli {
 
-void SettingsOptions::addTo(CLI::App& command) {
+void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
   command.add_option("--settings", file_, "settings file (JSON)");
-  command.add_option("--size", size_, "default interval size");
+  command.add_option(sizeOption, size_, "default interval size");
   command.add_option("--scheme", schemes_, "surface:N=map|submap|pave|triprimitive");
   command.add_option("--fix", fixes_, "curve:N=K fixes curve N at K intervals (hard)");
   command.add_option("--goal", goals_, "curve:N=G sets a soft goal of G intervals");

@@ -16,7 +16,9 @@ namespace iastudio::cli {
 
 class SettingsOptions {
  public:
-  void addTo(CLI::App& command);
+  /// `sizeOption` names the default-size option (render uses --size for the image, so it
+  /// passes "--interval-size").
+  void addTo(CLI::App& command, const std::string& sizeOption = "--size");
   /// The settings file (if any) with the options applied.
   /// @throws InputError for a malformed option ("--fix curve:x=3: expected curve:N=K").
   [[nodiscard]] Settings resolve() const;

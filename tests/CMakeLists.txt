@@ -93,6 +93,9 @@ iastudio_render_test(cam-shaft-top example:cam-shaft VIEW top)
 iastudio_render_test(cam-shaft-front example:cam-shaft VIEW front)
 iastudio_render_test(cam-shaft-asset ${CMAKE_SOURCE_DIR}/assets/cam-shaft.step BASELINE cam-shaft)
 iastudio_render_test(cam-shaft-highlight example:cam-shaft ARGS --highlight surface:7)
+# A selected surface with its vertex types (C/S/E/R glyphs) and i-j labelled arrows.
+iastudio_render_test(l-block-cap-overlay example:l-block SIZE 480x360 ARGS --highlight surface:8)
+iastudio_render_test(cam-shaft-flank-overlay example:cam-shaft SIZE 480x360 ARGS --highlight surface:3)
 # EGL gives the same pixels as OSMesa: the same baseline serves.
 iastudio_render_test(cam-shaft-egl example:cam-shaft BACKEND egl BASELINE cam-shaft)
 # The comparison can fail: a highlighted curve, a different solid, another view.

@@ -5,16 +5,25 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSpinBox>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTest>
 #include <QTreeWidgetItem>
 #include <filesystem>
 
+#include "curve_panel.h"
 #include "iastudio/examples.h"
 #include "image_compare.h"
 #include "main_window.h"
+#include "message_panel.h"
+#include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "surface_panel.h"
 #include "vtk_view_widget.h"
 
 using namespace iastudio;
@@ -65,7 +74,7 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
                           IASTUDIO_TEST_OUTPUT_DIR);
   EXPECT_TRUE(result.passed) << result.message;
   // The same widget with a highlighted surface must not match: the comparison can fail.
-  view.setHighlight(PickedEntity{EntityKind::Surface, 7});
+  view.setHighlight(PickedEntity{EntityKind::Curve, 9});  // drawn thick and orange
   const std::string changed = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-cam-shaft-changed.png";
   ASSERT_TRUE(view.grabFramebuffer()
                   .convertToFormat(QImage::Format_RGB888)
@@ -160,6 +169,86 @@ TEST_F(GuiTest, ABadFileIsReportedAndTheOpenModelStays) {
   EXPECT_FALSE(window_->openModel(QString(IASTUDIO_DATA_DIR) + "/truncated.step"));
   EXPECT_TRUE(errors_.back().contains("truncated STEP file"));
   EXPECT_EQ(window_->model()->surfaces().size(), 9u);
+}
+
+namespace {
+/// The first mapped flank of the cam (a planar side face).
+Id camFlank(const Model& model) {
+  for (const Surface& s : model.surfaces())
+    if (s.planar && std::abs(s.planeNormal.z) < 0.1) return s.id;
+  return 0;
+}
+/// Picks an entry of a combo box as a user would (activated is what the panels listen to).
+void choose(QComboBox* box, const QString& text) {
+  const int index = box->findText(text);
+  ASSERT_GE(index, 0) << text.toStdString();
+  box->setCurrentIndex(index);
+  emit box->activated(index);
+}
+}  // namespace
+
+TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
+  const Id flank = camFlank(*window_->model());
+  ASSERT_NE(flank, 0);
+  window_->select(PickedEntity{EntityKind::Surface, flank});
+  EXPECT_GT(window_->view()->scene()->overlayPropCount(), 4u);  // glyphs, arrows, labels
+  SurfacePanel* panel = window_->surfacePanel();
+  EXPECT_TRUE(panel->isVisible());
+  EXPECT_EQ(panel->schemeBox()->currentText(), "automatic (map)");
+  EXPECT_EQ(panel->vertexTable()->rowCount(), 4);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 2);  // map: i row and j row
+  EXPECT_TRUE(panel->constraintTable()->item(0, 1)->text().startsWith("map-"));
+
+  // The user paves it: the engine recomputes, the table follows.
+  choose(panel->schemeBox(), "pave");
+  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::Pave);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 2);
+  EXPECT_EQ(panel->constraintTable()->item(0, 1)->text(), "pave-even");
+
+  // A vertex typed as a side leaves three corners: the automatic choice becomes triprimitive.
+  choose(panel->schemeBox(), "automatic (user)");
+  auto* type = qobject_cast<QComboBox*>(panel->vertexTable()->cellWidget(0, 3));
+  ASSERT_NE(type, nullptr);
+  choose(type, "side");
+  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::TriPrimitive);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 5);  // even, minimum, three sides
+  EXPECT_TRUE(window_->messages()->latest().isEmpty());
+}
+
+TEST_F(GuiTest, AnImpossibleSchemeIsRefusedAndNothingIsLost) {
+  Id top = 0;
+  for (const Surface& s : window_->model()->surfaces())
+    if (s.planar && s.planeNormal.z > 0.5 && s.loops.size() == 2) top = s.id;
+  window_->select(PickedEntity{EntityKind::Surface, top});
+  const Settings before = window_->session()->settings();
+  choose(window_->surfacePanel()->schemeBox(), "map");
+  EXPECT_TRUE(
+      window_->messages()->latest().contains(QString("surface %1: 2 loops, cannot map").arg(top)))
+      << window_->messages()->latest().toStdString();
+  EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(before));
+  EXPECT_EQ(window_->surfacePanel()->schemeBox()->currentIndex(), 0);  // back to automatic
+}
+
+TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
+  window_->select(PickedEntity{EntityKind::Curve, 3});
+  CurvePanel* panel = window_->curvePanel();
+  ASSERT_TRUE(panel->isVisible());
+  panel->intervalsBox()->setValue(8);
+  emit panel->intervalsBox()->editingFinished();
+  choose(panel->firmnessBox(), "hard");
+  const CurveGoal& goal = window_->session()->system().curves[2];
+  EXPECT_EQ(goal.firmness, Firmness::Hard);
+  EXPECT_DOUBLE_EQ(goal.goal, 8);
+  EXPECT_EQ(goal.lo, 8);
+  EXPECT_TRUE(panel->goalLabel()->text().startsWith("8 (hard"));
+
+  // Crossed bounds are refused with the curve named; the hard 8 stays.
+  choose(panel->firmnessBox(), "default");
+  panel->loBox()->setValue(5);
+  panel->hiBox()->setValue(3);
+  emit panel->hiBox()->editingFinished();
+  EXPECT_EQ(window_->messages()->latest(), "curve 3: lower bound 5 exceeds upper bound 3");
+  EXPECT_EQ(window_->session()->settings().curves.at(3).hi, std::nullopt);
 }
 
 int main(int argc, char** argv) {

@@ -1,17 +1,23 @@
 #include "model_scene.h"
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
+#include <vtkConeSource.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3D.h>
 #include <vtkIntArray.h>
 #include <vtkMapper.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 namespace iastudio::ui {
@@ -159,7 +165,8 @@ ModelScene::~ModelScene() = default;
 vtkActor* ModelScene::surfaceActor() const { return surfaceActor_; }
 vtkActor* ModelScene::curveActor() const { return curveActor_; }
 
-void ModelScene::addTo(vtkRenderer* renderer) const {
+void ModelScene::addTo(vtkRenderer* renderer) {
+  renderer_ = renderer;
   renderer->SetBackground(style_.background.data());
   renderer->SetBackground2(style_.backgroundTop.data());
   renderer->GradientBackgroundOn();
@@ -169,23 +176,125 @@ void ModelScene::addTo(vtkRenderer* renderer) const {
   renderer->AddActor(highlightActor_);
 }
 
+namespace {
+
+vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, Vec3 at, const Rgb& color,
+                                               int size) {
+  auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  actor->SetInput(text.c_str());
+  actor->SetPosition(at.x, at.y, at.z);
+  vtkTextProperty* p = actor->GetTextProperty();
+  p->SetColor(color.data());
+  p->SetFontSize(size);
+  p->BoldOn();
+  p->SetJustificationToCentered();
+  p->SetVerticalJustificationToCentered();
+  p->SetBackgroundColor(1, 1, 1);
+  p->SetBackgroundOpacity(0.75);
+  actor->PickableOff();
+  return actor;
+}
+
+}  // namespace
+
+void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
+  if (renderer_)
+    for (const auto& prop : overlayProps_) renderer_->RemoveViewProp(prop);
+  overlayProps_.clear();
+  if (!overlay) return;
+  const double diagonal = std::max(1e-9, surfaces_->GetLength());
+
+  // Vertex types: coloured spheres with the type's letter beside them.
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  auto colors = colorArray();
+  for (const VertexGlyph& g : overlay->vertices) {
+    const vtkIdType id = points->InsertNextPoint(g.position.x, g.position.y, g.position.z);
+    verts->InsertNextCell(1, &id);
+    colors->InsertNextTypedTuple(
+        std::array<unsigned char, 3>{static_cast<unsigned char>(vertexTypeColor(g.type)[0] * 255),
+                                     static_cast<unsigned char>(vertexTypeColor(g.type)[1] * 255),
+                                     static_cast<unsigned char>(vertexTypeColor(g.type)[2] * 255)}
+            .data());
+    overlayProps_.push_back(label(vertexTypeLetter(g.type), g.position + 0.03 * diagonal * g.normal,
+                                  vertexTypeColor(g.type), 15));
+  }
+  auto glyphs = vtkSmartPointer<vtkPolyData>::New();
+  glyphs->SetPoints(points);
+  glyphs->SetVerts(verts);
+  glyphs->GetPointData()->SetScalars(colors);
+  auto glyphActor = actorFor(glyphs, false);
+  glyphActor->GetMapper()->ScalarVisibilityOn();
+  glyphActor->GetProperty()->SetPointSize(13);
+  glyphActor->GetProperty()->RenderPointsAsSpheresOn();
+  glyphActor->PickableOff();
+  overlayProps_.push_back(glyphActor);
+
+  // Curve uses: a cone along the walking direction, coloured and labelled with the i-j label.
+  auto at = vtkSmartPointer<vtkPoints>::New();
+  auto directions = vtkSmartPointer<vtkFloatArray>::New();
+  directions->SetName("direction");
+  directions->SetNumberOfComponents(3);
+  auto useColors = colorArray();
+  for (const UseMark& u : overlay->uses) {
+    at->InsertNextPoint(u.position.x, u.position.y, u.position.z);
+    directions->InsertNextTuple3(u.direction.x, u.direction.y, u.direction.z);
+    const Rgb c = u.text.empty() ? style_.curve : labelColor(u.label);
+    useColors->InsertNextTypedTuple(std::array<unsigned char, 3>{
+        static_cast<unsigned char>(c[0] * 255), static_cast<unsigned char>(c[1] * 255),
+        static_cast<unsigned char>(c[2] * 255)}
+                                        .data());
+    if (!u.text.empty())
+      overlayProps_.push_back(label(u.text, u.position + 0.035 * diagonal * u.normal, c, 17));
+  }
+  auto marks = vtkSmartPointer<vtkPolyData>::New();
+  marks->SetPoints(at);
+  marks->GetPointData()->SetVectors(directions);
+  marks->GetPointData()->SetScalars(useColors);
+  vtkNew<vtkConeSource> cone;
+  cone->SetHeight(0.045 * diagonal);
+  cone->SetRadius(0.014 * diagonal);
+  cone->SetResolution(16);
+  auto arrows = vtkSmartPointer<vtkGlyph3D>::New();
+  arrows->SetInputData(marks);
+  arrows->SetSourceConnection(cone->GetOutputPort());
+  arrows->SetVectorModeToUseVector();
+  arrows->OrientOn();
+  arrows->SetScaleModeToDataScalingOff();
+  arrows->SetColorModeToColorByScalar();
+  arrows->Update();
+  auto arrowData = vtkSmartPointer<vtkPolyData>::New();
+  arrowData->DeepCopy(arrows->GetOutput());
+  auto arrowMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  arrowMapper->SetInputData(arrowData);
+  arrowMapper->SetScalarModeToUsePointData();
+  arrowMapper->SetColorModeToDirectScalars();
+  auto arrowActor = vtkSmartPointer<vtkActor>::New();
+  arrowActor->SetMapper(arrowMapper);
+  arrowActor->PickableOff();
+  overlayProps_.push_back(arrowActor);
+
+  if (renderer_)
+    for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
+}
+
 void ModelScene::setHighlight(std::optional<PickedEntity> entity) {
   highlight_ = entity;
   recolor();
 }
 
 void ModelScene::recolor() {
-  auto paint = [this](vtkPolyData* data, EntityKind kind, const Rgb& normal) {
+  auto paint = [this](vtkPolyData* data, EntityKind kind, const Rgb& normal, const Rgb& lit) {
     auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityId));
     auto* colors = vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars());
     for (vtkIdType i = 0; i < data->GetNumberOfCells(); ++i) {
-      const bool lit = highlight_ && highlight_->kind == kind && highlight_->id == ids->GetValue(i);
-      setColor(colors, i, lit ? style_.highlight : normal);
+      const bool on = highlight_ && highlight_->kind == kind && highlight_->id == ids->GetValue(i);
+      setColor(colors, i, on ? lit : normal);
     }
     colors->Modified();
   };
-  paint(surfaces_, EntityKind::Surface, style_.surface);
-  paint(curves_, EntityKind::Curve, style_.curve);
+  paint(surfaces_, EntityKind::Surface, style_.surface, style_.highlightSurface);
+  paint(curves_, EntityKind::Curve, style_.curve, style_.highlight);
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();

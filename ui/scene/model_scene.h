@@ -6,14 +6,17 @@
 #include <vtkSmartPointer.h>
 
 #include <optional>
+#include <vector>
 
 #include "iastudio/topology.h"
 #include "scene_style.h"
+#include "surface_overlay.h"
 
 class vtkActor;
 class vtkPolyData;
 class vtkRenderer;
 class vtkCellPicker;
+class vtkProp;
 
 namespace iastudio::ui {
 
@@ -31,10 +34,15 @@ class ModelScene {
   ModelScene& operator=(const ModelScene&) = delete;
 
   /// Adds every actor of the scene to the renderer (and sets its background).
-  void addTo(vtkRenderer* renderer) const;
+  void addTo(vtkRenderer* renderer);
   /// Highlights one surface or curve (nullopt clears the highlight).
   void setHighlight(std::optional<PickedEntity> entity);
   [[nodiscard]] std::optional<PickedEntity> highlight() const { return highlight_; }
+  /// Draws a surface's vertex types and curve-use labels (nullptr removes them). Takes effect in
+  /// the renderer given to addTo.
+  void setSurfaceOverlay(const SurfaceOverlay* overlay);
+  /// Number of overlay props now in the scene (glyphs, arrows, labels), for tests.
+  [[nodiscard]] size_t overlayPropCount() const { return overlayProps_.size(); }
   /// The curve or surface under display position (x, y) (VTK's pixel convention: origin bottom
   /// left); curves win over the surface behind them.
   [[nodiscard]] std::optional<PickedEntity> pick(vtkRenderer* renderer, double x, double y) const;
@@ -51,6 +59,8 @@ class ModelScene {
   vtkSmartPointer<vtkPolyData> highlightCurve_;
   vtkSmartPointer<vtkCellPicker> picker_;
   std::optional<PickedEntity> highlight_;
+  vtkRenderer* renderer_ = nullptr;  // the renderer given to addTo (not owned)
+  std::vector<vtkSmartPointer<vtkProp>> overlayProps_;
 };
 
 }  // namespace iastudio::ui

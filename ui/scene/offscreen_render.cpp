@@ -70,6 +70,7 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   scene.setHighlight(options.highlight);
   vtkNew<vtkRenderer> renderer;
   scene.addTo(renderer);
+  if (options.overlay) scene.setSurfaceOverlay(&*options.overlay);
   window->AddRenderer(renderer);
   applyCameraView(renderer, options.view, model.boundingBox());
   window->Render();

@@ -19,6 +19,7 @@ struct RenderOptions {
   CameraView view = CameraView::Iso;
   RenderBackend backend = RenderBackend::OSMesa;
   std::optional<PickedEntity> highlight;
+  std::optional<SurfaceOverlay> overlay;  ///< vertex types and labels of one surface
   /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
   std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;
 };

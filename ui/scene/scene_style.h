@@ -14,7 +14,8 @@ struct SceneStyle {
   Rgb surface{0.70, 0.76, 0.84};
   Rgb curve{0.08, 0.09, 0.12};
   Rgb vertex{0.55, 0.10, 0.10};
-  Rgb highlight{1.00, 0.55, 0.05};
+  Rgb highlight{1.00, 0.55, 0.05};         ///< a selected curve
+  Rgb highlightSurface{1.00, 0.90, 0.55};  ///< a selected surface (pale: its labels stay legible)
   double curveWidth = 2.0;
   double highlightCurveWidth = 5.0;
   double vertexSize = 7.0;

@@ -5,6 +5,10 @@ add_library(iastudio_ui STATIC
   model_tree.cpp
   properties_panel.cpp
   main_window.cpp
+  model_session.cpp
+  surface_panel.cpp
+  curve_panel.cpp
+  message_panel.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
 target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

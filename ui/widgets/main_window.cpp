@@ -6,12 +6,19 @@
 #include <QFileDialog>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 
+#include "curve_panel.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
+#include "message_panel.h"
+#include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "surface_overlay.h"
+#include "surface_panel.h"
 #include "vtk_view_widget.h"
 
 namespace iastudio::ui {
@@ -27,11 +34,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   treeDock->setWidget(tree_);
   addDockWidget(Qt::LeftDockWidgetArea, treeDock);
 
-  properties_ = new PropertiesPanel(this);
-  auto* propertiesDock = new QDockWidget(tr("Properties"), this);
-  propertiesDock->setObjectName("propertiesDock");
-  propertiesDock->setWidget(properties_);
-  addDockWidget(Qt::RightDockWidgetArea, propertiesDock);
+  buildInspector();
 
   connect(view_, &VtkViewWidget::entityClicked, this,
           [this](std::optional<PickedEntity> entity) { select(entity); });
@@ -43,6 +46,66 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+const Model* MainWindow::model() const { return session_ ? &session_->model() : nullptr; }
+
+void MainWindow::buildInspector() {
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  properties_ = new PropertiesPanel(splitter);
+  editors_ = new QStackedWidget(splitter);
+  editors_->addWidget(new QWidget(editors_));
+  surfacePanel_ = new SurfacePanel(editors_);
+  curvePanel_ = new CurvePanel(editors_);
+  editors_->addWidget(surfacePanel_);
+  editors_->addWidget(curvePanel_);
+  splitter->addWidget(properties_);
+  splitter->addWidget(editors_);
+  splitter->setStretchFactor(1, 2);
+  auto* dock = new QDockWidget(tr("Properties"), this);
+  dock->setObjectName("propertiesDock");
+  dock->setWidget(splitter);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+
+  messages_ = new MessagePanel(this);
+  auto* messagesDock = new QDockWidget(tr("Messages"), this);
+  messagesDock->setObjectName("messagesDock");
+  messagesDock->setWidget(messages_);
+  addDockWidget(Qt::BottomDockWidgetArea, messagesDock);
+  resizeDocks({dock}, {400}, Qt::Horizontal);
+  resizeDocks({messagesDock}, {90}, Qt::Vertical);
+
+  connect(surfacePanel_, &SurfacePanel::schemeChosen, this,
+          [this](Id surface, std::optional<Scheme> scheme) {
+            Settings s = session_->settings();
+            s.surfaces[surface].scheme = scheme;
+            applySettings(s);
+          });
+  connect(surfacePanel_, &SurfacePanel::vertexTypeChosen, this,
+          [this](Id surface, Id vertex, std::optional<VertexType> type) {
+            Settings s = session_->settings();
+            if (type)
+              s.surfaces[surface].vertexTypes[vertex] = *type;
+            else
+              s.surfaces[surface].vertexTypes.erase(vertex);
+            applySettings(s);
+          });
+  connect(curvePanel_, &CurvePanel::edited, this, [this](Id curve, CurveSettings edited) {
+    Settings s = session_->settings();
+    s.curves[curve] = edited;
+    applySettings(s);
+  });
+}
+
+bool MainWindow::applySettings(const Settings& settings) {
+  if (!session_) return false;
+  if (auto refusal = session_->apply(settings)) {
+    messages_->report(*refusal);
+    statusBar()->showMessage(*refusal);
+    refreshSelection();  // the panels show the settings that stayed
+    return false;
+  }
+  return true;
+}
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -81,11 +144,11 @@ void MainWindow::buildMenus() {
 }
 
 bool MainWindow::openModel(const QString& spec) {
-  std::unique_ptr<Model> loaded;
+  std::unique_ptr<ModelSession> loaded;
   {
     QApplication::setOverrideCursor(Qt::WaitCursor);
     try {
-      loaded = std::make_unique<Model>(loadModel(spec.toStdString()));
+      loaded = std::make_unique<ModelSession>(loadModel(spec.toStdString()));
     } catch (const std::exception& e) {
       QApplication::restoreOverrideCursor();
       reportError(QString::fromStdString(e.what()));
@@ -93,29 +156,56 @@ bool MainWindow::openModel(const QString& spec) {
     }
     QApplication::restoreOverrideCursor();
   }
-  model_ = std::move(loaded);
+  session_ = std::move(loaded);
+  connect(session_.get(), &ModelSession::changed, this, &MainWindow::refreshSelection);
+  const Model& model = session_->model();
   selection_.reset();
-  view_->setModel(*model_);
-  tree_->setModel(model_.get());
-  properties_->show(nullptr, std::nullopt);
+  view_->setModel(model);
+  tree_->setModel(&model);
+  refreshSelection();
   setWindowTitle(tr("IA Studio - %1").arg(spec));
   statusBar()->showMessage(tr("%1: %2 volumes, %3 surfaces, %4 curves, %5 vertices")
                                .arg(spec)
-                               .arg(model_->volumes().size())
-                               .arg(model_->surfaces().size())
-                               .arg(model_->curves().size())
-                               .arg(model_->vertices().size()));
+                               .arg(model.volumes().size())
+                               .arg(model.surfaces().size())
+                               .arg(model.curves().size())
+                               .arg(model.vertices().size()));
   return true;
 }
 
 void MainWindow::select(std::optional<PickedEntity> entity) {
-  if (!model_) return;
+  if (!session_) return;
   selection_ = entity;
+  tree_->selectEntity(entity);
+  refreshSelection();
+}
+
+void MainWindow::refreshSelection() {
+  if (!session_) {
+    properties_->show(nullptr, std::nullopt);
+    editors_->setCurrentIndex(0);
+    return;
+  }
+  const Model& model = session_->model();
+  const std::optional<PickedEntity>& entity = selection_;
   const bool drawable =
       entity && (entity->kind == EntityKind::Surface || entity->kind == EntityKind::Curve);
   view_->setHighlight(drawable ? entity : std::nullopt);
-  tree_->selectEntity(entity);
-  properties_->show(model_.get(), entity);
+  properties_->show(&model, entity);
+  if (entity && entity->kind == EntityKind::Surface) {
+    const SurfaceAnalysis& a = session_->system().surfaces.at(static_cast<size_t>(entity->id - 1));
+    const SurfaceOverlay overlay = makeSurfaceOverlay(model, a);
+    view_->setSurfaceOverlay(&overlay);
+    surfacePanel_->show(model, session_->system(), session_->settings(), entity->id);
+    editors_->setCurrentWidget(surfacePanel_);
+  } else if (entity && entity->kind == EntityKind::Curve) {
+    view_->setSurfaceOverlay(nullptr);
+    curvePanel_->show(model, session_->system(), session_->settings(), entity->id);
+    editors_->setCurrentWidget(curvePanel_);
+  } else {
+    view_->setSurfaceOverlay(nullptr);
+    editors_->setCurrentIndex(0);
+  }
 }
 
 void MainWindow::setErrorReporter(std::function<void(const QString&)> reporter) {
@@ -124,6 +214,7 @@ void MainWindow::setErrorReporter(std::function<void(const QString&)> reporter) 
 
 void MainWindow::reportError(const QString& message) {
   statusBar()->showMessage(message);
+  messages_->report(message);
   if (errorReporter_) {
     errorReporter_(message);
     return;

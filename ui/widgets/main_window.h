@@ -7,6 +7,9 @@
 #include <memory>
 #include <optional>
 
+class QStackedWidget;
+
+#include "iastudio/settings.h"
 #include "iastudio/topology.h"
 #include "model_scene.h"
 
@@ -15,6 +18,10 @@ namespace iastudio::ui {
 class VtkViewWidget;
 class ModelTree;
 class PropertiesPanel;
+class ModelSession;
+class SurfacePanel;
+class CurvePanel;
+class MessagePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -29,10 +36,17 @@ class MainWindow : public QMainWindow {
   /// Selects an entity in the view, the tree and the properties panel.
   void select(std::optional<PickedEntity> entity);
 
-  /// Replaces the error dialog (tests capture messages instead of showing a modal box).
+  /// Applies new settings through the session; a refusal goes to the message panel.
+  bool applySettings(const Settings& settings);
+
+  /// Replaces the error dialog for failed loads (tests capture messages instead of a modal box).
   void setErrorReporter(std::function<void(const QString&)> reporter);
 
-  [[nodiscard]] const Model* model() const { return model_.get(); }
+  [[nodiscard]] const Model* model() const;
+  [[nodiscard]] ModelSession* session() const { return session_.get(); }
+  [[nodiscard]] SurfacePanel* surfacePanel() const { return surfacePanel_; }
+  [[nodiscard]] CurvePanel* curvePanel() const { return curvePanel_; }
+  [[nodiscard]] MessagePanel* messages() const { return messages_; }
   [[nodiscard]] std::optional<PickedEntity> selection() const { return selection_; }
   [[nodiscard]] VtkViewWidget* view() const { return view_; }
   [[nodiscard]] ModelTree* tree() const { return tree_; }
@@ -40,13 +54,19 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void buildInspector();
   void reportError(const QString& message);
+  void refreshSelection();
 
-  std::unique_ptr<Model> model_;
+  std::unique_ptr<ModelSession> session_;
   std::optional<PickedEntity> selection_;
   VtkViewWidget* view_ = nullptr;
   ModelTree* tree_ = nullptr;
   PropertiesPanel* properties_ = nullptr;
+  SurfacePanel* surfacePanel_ = nullptr;
+  CurvePanel* curvePanel_ = nullptr;
+  MessagePanel* messages_ = nullptr;
+  QStackedWidget* editors_ = nullptr;
   std::function<void(const QString&)> errorReporter_;
 };
 

@@ -131,6 +131,12 @@ void VtkViewWidget::setHighlight(std::optional<PickedEntity> entity) {
   update();
 }
 
+void VtkViewWidget::setSurfaceOverlay(const SurfaceOverlay* overlay) {
+  if (!scene_) return;
+  scene_->setSurfaceOverlay(overlay);
+  update();
+}
+
 void VtkViewWidget::setCameraView(CameraView view) {
   if (!box_) return;
   applyCameraView(vtk_->renderer, view, *box_);

@@ -31,6 +31,8 @@ class VtkViewWidget : public QOpenGLWidget {
   /// Highlights a surface or curve; nullopt clears.
   void setHighlight(std::optional<PickedEntity> entity);
   void setCameraView(CameraView view);
+  /// Draws (or with nullptr removes) a surface's vertex types and curve-use labels.
+  void setSurfaceOverlay(const SurfaceOverlay* overlay);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).
   [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
   /// Widget position (logical pixels) where a model point is drawn; for tests and tooltips.

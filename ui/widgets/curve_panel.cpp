@@ -1,0 +1,80 @@
+#include "curve_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QSpinBox>
+
+namespace iastudio::ui {
+
+CurvePanel::CurvePanel(QWidget* parent) : QWidget(parent) {
+  auto* form = new QFormLayout(this);
+  title_ = new QLabel(this);
+  form->addRow(title_);
+  goal_ = new QLabel(this);
+  form->addRow(tr("goal"), goal_);
+  intervals_ = new QDoubleSpinBox(this);
+  intervals_->setRange(0, 1e6);
+  intervals_->setDecimals(2);
+  intervals_->setSpecialValueText(tr("from size"));
+  form->addRow(tr("intervals"), intervals_);
+  size_ = new QDoubleSpinBox(this);
+  size_->setRange(0, 1e9);
+  size_->setDecimals(4);
+  size_->setSpecialValueText(tr("inherited"));
+  form->addRow(tr("size"), size_);
+  firmness_ = new QComboBox(this);
+  firmness_->addItems({"default", "soft", "hard"});
+  form->addRow(tr("firmness"), firmness_);
+  lo_ = new QSpinBox(this);
+  lo_->setRange(1, 1000000);
+  form->addRow(tr("lower bound"), lo_);
+  hi_ = new QSpinBox(this);
+  hi_->setRange(0, 1000000);
+  hi_->setSpecialValueText(tr("none"));
+  form->addRow(tr("upper bound"), hi_);
+
+  for (QDoubleSpinBox* box : {intervals_, size_})
+    connect(box, &QDoubleSpinBox::editingFinished, this, &CurvePanel::emitEdited);
+  for (QSpinBox* box : {lo_, hi_})
+    connect(box, &QSpinBox::editingFinished, this, &CurvePanel::emitEdited);
+  connect(firmness_, &QComboBox::activated, this, &CurvePanel::emitEdited);
+}
+
+void CurvePanel::show(const Model& model, const ConstraintSystem& system, const Settings& settings,
+                      Id curve) {
+  filling_ = true;
+  curve_ = curve;
+  const Curve& c = model.curve(curve);
+  const CurveGoal& g = system.curves.at(static_cast<size_t>(curve - 1));
+  CurveSettings user;
+  if (auto it = settings.curves.find(curve); it != settings.curves.end()) user = it->second;
+  title_->setText(QString("<b>%1</b> (%2, length %3)")
+                      .arg(QString::fromStdString(displayName(EntityKind::Curve, curve)),
+                           QString::fromStdString(c.geometry), QString::number(c.length, 'g', 5)));
+  goal_->setText(QString("%1 (%2%3)")
+                     .arg(QString::number(g.goal, 'g', 5),
+                          QString::fromStdString(firmnessName(g.firmness)),
+                          g.size > 0 ? QString(", size %1").arg(g.size, 0, 'g', 4) : QString()));
+  intervals_->setValue(user.intervals.value_or(0));
+  size_->setValue(user.size.value_or(0));
+  firmness_->setCurrentIndex(static_cast<int>(user.firmness.value_or(g.firmness)));
+  lo_->setValue(static_cast<int>(user.lo.value_or(1)));
+  hi_->setValue(static_cast<int>(user.hi.value_or(0)));
+  filling_ = false;
+}
+
+void CurvePanel::emitEdited() {
+  if (filling_ || curve_ == 0) return;
+  CurveSettings s;
+  if (intervals_->value() > 0) s.intervals = intervals_->value();
+  if (size_->value() > 0) s.size = size_->value();
+  const auto firmness = static_cast<Firmness>(firmness_->currentIndex());
+  if (firmness != Firmness::Default) s.firmness = firmness;  // a bare count is soft
+  if (lo_->value() > 1) s.lo = lo_->value();
+  if (hi_->value() > 0) s.hi = hi_->value();
+  emit edited(curve_, s);
+}
+
+}  // namespace iastudio::ui

@@ -1,0 +1,125 @@
+#include "surface_panel.h"
+
+#include <QComboBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace iastudio::ui {
+
+namespace {
+
+constexpr Scheme kSchemes[] = {Scheme::Map, Scheme::Submap, Scheme::Pave, Scheme::TriPrimitive};
+constexpr VertexType kTypes[] = {VertexType::End, VertexType::Corner, VertexType::Side,
+                                 VertexType::Reversal};
+
+QTableWidget* table(const QStringList& headers, QWidget* parent) {
+  auto* t = new QTableWidget(0, static_cast<int>(headers.size()), parent);
+  t->setHorizontalHeaderLabels(headers);
+  t->verticalHeader()->setVisible(false);
+  t->horizontalHeader()->setStretchLastSection(true);
+  t->setSelectionBehavior(QAbstractItemView::SelectRows);
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  return t;
+}
+
+QTableWidgetItem* cell(const QString& text) { return new QTableWidgetItem(text); }
+
+}  // namespace
+
+SurfacePanel::SurfacePanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  title_ = new QLabel(this);
+  layout->addWidget(title_);
+  scheme_ = new QComboBox(this);
+  scheme_->setObjectName("schemeBox");
+  scheme_->addItem(tr("automatic"));
+  for (Scheme s : kSchemes) scheme_->addItem(QString::fromStdString(schemeName(s)));
+  layout->addWidget(scheme_);
+  reason_ = new QLabel(this);
+  reason_->setWordWrap(true);
+  layout->addWidget(reason_);
+  layout->addWidget(new QLabel(tr("Vertex types"), this));
+  vertices_ = table({tr("vertex"), tr("loop"), tr("angle"), tr("type")}, this);
+  layout->addWidget(vertices_, 1);
+  layout->addWidget(new QLabel(tr("Constraints"), this));
+  rows_ = table({tr("#"), tr("kind"), tr("row")}, this);
+  layout->addWidget(rows_, 1);
+
+  connect(scheme_, &QComboBox::activated, this, [this](int index) {
+    if (filling_) return;
+    emit schemeChosen(surface_,
+                      index == 0 ? std::nullopt : std::optional<Scheme>(kSchemes[index - 1]));
+  });
+}
+
+void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
+                        const Settings& settings, Id surface) {
+  filling_ = true;
+  surface_ = surface;
+  const SurfaceAnalysis& a = system.surfaces.at(static_cast<size_t>(surface - 1));
+  const SurfaceSettings* user = nullptr;
+  if (auto it = settings.surfaces.find(surface); it != settings.surfaces.end()) user = &it->second;
+  title_->setText(QString("<b>%1</b>: %2")
+                      .arg(QString::fromStdString(displayName(EntityKind::Surface, surface)),
+                           QString::fromStdString(schemeName(a.scheme))));
+  int index = 0;
+  if (user && user->scheme)
+    for (int i = 0; i < 4; ++i)
+      if (kSchemes[i] == *user->scheme) index = i + 1;
+  scheme_->setItemText(0, tr("automatic (%1)")
+                              .arg(QString::fromStdString(a.userScheme ? std::string("user")
+                                                                       : schemeName(a.scheme))));
+  scheme_->setCurrentIndex(index);
+  reason_->setText(QString::fromStdString(a.reason));
+
+  vertices_->setRowCount(0);
+  for (const LoopLabels& l : a.loops) {
+    const Loop& loop = model.loop(l.loop);
+    for (size_t k = 0; k < loop.uses.size(); ++k) {
+      const int row = vertices_->rowCount();
+      vertices_->insertRow(row);
+      const Id vertex = loop.vertices[k];
+      vertices_->setItem(row, 0, cell(QString::number(vertex)));
+      vertices_->setItem(row, 1,
+                         cell(QString("%1 %2").arg(l.outer ? "outer" : "inner").arg(l.loop)));
+      vertices_->setItem(row, 2,
+                         cell(QString::number(std::lround(loop.interiorAngles[k] * 180 / M_PI))));
+      auto* type = new QComboBox(vertices_);
+      type->addItem(tr("auto"));
+      for (VertexType t : kTypes) type->addItem(QString::fromStdString(vertexTypeName(t)));
+      const bool overridden = user && user->vertexTypes.count(vertex);
+      int current = 0;
+      for (int i = 0; i < 4; ++i)
+        if (kTypes[i] == l.vertexTypes[k]) current = i + 1;
+      type->setItemText(0, tr("auto (%1)")
+                               .arg(QString::fromStdString(
+                                   vertexTypeName(classifyInteriorAngle(loop.interiorAngles[k])))));
+      type->setCurrentIndex(overridden ? current : 0);
+      connect(type, &QComboBox::activated, this, [this, vertex](int i) {
+        emit vertexTypeChosen(surface_, vertex,
+                              i == 0 ? std::nullopt : std::optional<VertexType>(kTypes[i - 1]));
+      });
+      vertices_->setCellWidget(row, 3, type);
+    }
+  }
+  vertices_->resizeColumnsToContents();
+
+  rows_->setRowCount(0);
+  for (const ConstraintRow& r : system.rows) {
+    if (r.origin.entityKind != EntityKind::Surface || r.origin.entity != surface) continue;
+    const int row = rows_->rowCount();
+    rows_->insertRow(row);
+    rows_->setItem(row, 0, cell(QString::number(r.id)));
+    rows_->setItem(row, 1, cell(QString::fromStdString(r.origin.kind)));
+    const std::string& text = r.text;
+    rows_->setItem(row, 2, cell(QString::fromStdString(text.substr(text.find(": ") + 2))));
+  }
+  rows_->resizeColumnsToContents();
+  filling_ = false;
+}
+
+}  // namespace iastudio::ui
