@@ -121,9 +121,16 @@ int Commands::runInfo() {
 
 int Commands::runConstraints() {
   const Model model = loadModel(model_);
-  const ConstraintSystem system = buildSurfaceConstraints(model, settings_.resolve());
+  const ConstraintSystem system =
+      buildConstraintSystem(model, settings_.resolve(model.volumes().size()));
   std::cout << (json_ ? constraintSystemToJson(model, system) + "\n"
                       : constraintSystemSummary(model, system));
+  if (!system.reduction.consistent()) {
+    std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
+              << system.reduction.conflictValue << ":\n"
+              << system.reduction.conflictText;
+    return 1;
+  }
   return 0;
 }
 
@@ -154,7 +161,7 @@ int Commands::runRender() {
   const Model model = loadModel(model_);
   if (options.highlight && options.highlight->kind == EntityKind::Surface) {
     (void)model.surface(options.highlight->id);
-    const ConstraintSystem system = buildSurfaceConstraints(model, settings_.resolve());
+    const ConstraintSystem system = buildConstraintSystem(model, settings_.resolve(model.volumes().size()));
     options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
   }
   try {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <regex>
+#include <sstream>
 
 #include "iastudio/error.h"
 
@@ -16,6 +17,11 @@ void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
   command.add_option("--goal", goals_, "curve:N=G sets a soft goal of G intervals");
   command.add_option("--vertex-type", vertexTypes_, "surface:N:vertex:M=end|corner|side|reversal");
   command.add_option("--constraint", constraints_, "user row, e.g. \"c2 + c3 >= c4 + 4\"");
+  command.add_option("--sweep", sweeps_, "volume:N:source=A,B:target=C sweeps volume N");
+  command.add_option("--sweep-direction", sweepDirection_,
+                     "X,Y,Z sweeps every volume along this direction (planar surfaces facing "
+                     "against it are sources, along it targets)");
+  command.add_flag("--auto-sweep", autoSweep_, "find a sweep direction for every volume");
 }
 
 namespace {
@@ -28,7 +34,8 @@ std::smatch expect(const std::string& option, const std::string& value, const st
 }
 }  // namespace
 
-Settings SettingsOptions::resolve() const {
+Settings SettingsOptions::resolve(size_t volumes) const {
+  const size_t volumes_ = volumes;
   Settings s = file_.empty() ? Settings{} : readSettingsFile(file_);
   if (!size_.empty()) {
     size_t used = 0;
@@ -69,6 +76,35 @@ Settings SettingsOptions::resolve() const {
     s.surfaces[std::stoi(m[1])].vertexTypes[std::stoi(m[2])] = *parsed;
   }
   s.constraints.insert(s.constraints.end(), constraints_.begin(), constraints_.end());
+  static const std::regex sweep(R"(volume:(\d+):source=([\d,]+):target=([\d,]+))");
+  auto ids = [](const std::string& text) {
+    std::vector<Id> result;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');)
+      if (!item.empty()) result.push_back(std::stoi(item));
+    return result;
+  };
+  for (const std::string& v : sweeps_) {
+    const auto m = expect("--sweep", v, sweep, "volume:N:source=A,B:target=C");
+    SweepSettings w;
+    w.sources = ids(m[2]);
+    w.targets = ids(m[3]);
+    s.sweeps[std::stoi(m[1])] = w;
+  }
+  if (!sweepDirection_.empty() || autoSweep_) {
+    if (!sweepDirection_.empty() && autoSweep_)
+      throw InputError("--sweep-direction and --auto-sweep exclude each other");
+    SweepSettings w;
+    if (autoSweep_) {
+      w.automatic = true;
+    } else {
+      static const std::regex vector(R"(\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*)");
+      const auto m = expect("--sweep-direction", sweepDirection_, vector, "X,Y,Z");
+      w.direction = Vec3{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+    }
+    for (Id volume = 1; volume <= static_cast<Id>(volumes_); ++volume)
+      if (!s.sweeps.count(volume)) s.sweeps[volume] = w;
+  }
   return s;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Command-line options that change the settings, declared once for every subcommand that takes
-// them (constraints, and later solve/export): --settings, --size, --scheme, --fix, --goal,
-// --vertex-type, --constraint. Command-line values override the settings file.
+// them (constraints, render, and later solve/export): --settings, --size, --scheme, --fix, --goal,
+// --vertex-type, --constraint, --sweep, --sweep-direction, --auto-sweep. Command-line values override the settings file.
 
 #include <string>
 #include <vector>
@@ -19,14 +19,17 @@ class SettingsOptions {
   /// `sizeOption` names the default-size option (render uses --size for the image, so it
   /// passes "--interval-size").
   void addTo(CLI::App& command, const std::string& sizeOption = "--size");
-  /// The settings file (if any) with the options applied.
+  /// The settings file (if any) with the options applied; `volumes` is the model's volume count
+  /// (--sweep-direction and --auto-sweep apply to every volume without a --sweep of its own).
   /// @throws InputError for a malformed option ("--fix curve:x=3: expected curve:N=K").
-  [[nodiscard]] Settings resolve() const;
+  [[nodiscard]] Settings resolve(size_t volumes) const;
 
  private:
   std::string file_;
   std::string size_;
-  std::vector<std::string> schemes_, fixes_, goals_, vertexTypes_, constraints_;
+  std::vector<std::string> schemes_, fixes_, goals_, vertexTypes_, constraints_, sweeps_;
+  std::string sweepDirection_;
+  bool autoSweep_ = false;
 };
 
 }  // namespace iastudio::cli

@@ -3,6 +3,7 @@
 find_package(OpenCASCADE CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Boost REQUIRED)  # header-only Boost.Geometry, for projected overlaps
 
 add_library(iastudio_engine STATIC
   src/model.cpp
@@ -17,9 +18,12 @@ add_library(iastudio_engine STATIC
   src/surface_analysis.cpp
   src/constraint_system.cpp
   src/constraint_json.cpp
+  src/reduction.cpp
+  src/sweep.cpp
+  src/sweep_projection.cpp
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 target_link_libraries(iastudio_engine
   PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
           TKShHealing TKXSBase TKSTEP nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -64,6 +64,53 @@ std::string constraintSystemToJson(const Model& model, const ConstraintSystem& s
                       {"hi", g.hi ? json(*g.hi) : json(nullptr)},
                       {"size", g.size}});
   out["curves"] = curves;
+  json sets = json::array(), groups = json::array(), paths = json::array();
+  for (const VolumeSweep& sweep : system.sweeps) {
+    const Id v = sweep.spec.volume;
+    for (const LinkingSet& l : sweep.linkingSets)
+      sets.push_back({{"id", l.id},
+                      {"volume", v},
+                      {"kind", linkingSetKindName(l.kind)},
+                      {"surfaces", l.surfaces},
+                      {"groups", l.groups}});
+    for (const SweepGroup& g : sweep.groups) {
+      json loops = json::array();
+      for (size_t k = 0; k < g.loops.size(); ++k)
+        loops.push_back({{"curves", g.loops[k]},
+                         {"outer", static_cast<bool>(g.loopIsOuter[k])},
+                         {"position", {g.loopPositions[k].x, g.loopPositions[k].y, g.loopPositions[k].z}}});
+      json level = json::array();
+      for (const Term& t : sweep.levels[static_cast<size_t>(g.id - 1)]) level.push_back({t.curve, t.coefficient});
+      groups.push_back({{"id", g.id},
+                        {"volume", v},
+                        {"role", g.source ? "source" : "target"},
+                        {"surfaces", g.surfaces},
+                        {"position", {g.position.x, g.position.y, g.position.z}},
+                        {"loops", loops},
+                        {"level", level}});
+    }
+    for (const SweepPath& p : sweep.paths) {
+      json uses = json::array();
+      for (const PathStep& st : p.steps) uses.push_back({{"curve", st.curve}, {"weight", st.weight}});
+      paths.push_back({{"id", p.id},
+                       {"volume", v},
+                       {"linking_set", p.linkingSet},
+                       {"source", p.fromGroup},
+                       {"target", p.toGroup},
+                       {"from_loop", p.fromLoop},
+                       {"blind", p.blind},
+                       {"uses", uses}});
+    }
+  }
+  out["linking_sets"] = sets;
+  out["groups"] = groups;
+  out["paths"] = paths;
+  const Reduction& r = system.reduction;
+  out["reduction"] = {{"equality_rows", r.equalityRows},
+                      {"independent", r.independent},
+                      {"redundant", r.redundant},
+                      {"consistent", r.consistent()},
+                      {"conflict", r.conflict}};
   return out.dump(indent);
 }
 
@@ -85,6 +132,37 @@ std::string constraintSystemSummary(const Model& model, const ConstraintSystem& 
   }
   s << system.rows.size() << " constraints\n";
   for (const ConstraintRow& r : system.rows) s << "  " << r.id << ". " << r.text << "\n";
+  for (const VolumeSweep& sweep : system.sweeps) {
+    const std::string v = displayName(EntityKind::Volume, sweep.spec.volume);
+    for (const SweepGroup& g : sweep.groups) {
+      s << v << " " << (g.source ? "source" : "target") << " group " << g.id << ": surfaces";
+      for (Id id : g.surfaces) s << " " << id;
+      s << "; " << g.loops.size() << (g.loops.size() == 1 ? " loop" : " loops") << "\n";
+    }
+    for (const LinkingSet& l : sweep.linkingSets) {
+      s << v << " linking set " << l.id << " (" << linkingSetKindName(l.kind) << "): surfaces";
+      for (Id id : l.surfaces) s << " " << id;
+      s << "; groups";
+      for (int g : l.groups) s << " " << g;
+      s << "\n";
+    }
+    for (const SweepPath& p : sweep.paths) {
+      s << v << " path " << p.id << " (linking set " << p.linkingSet << ", group " << p.fromGroup << " loop "
+        << p.fromLoop << " -> group " << p.toGroup << (p.blind ? ", blind" : "") << "):";
+      for (const PathStep& st : p.steps) s << " " << (st.weight > 0 ? "+" : st.weight < 0 ? "-" : "0") << "c" << st.curve;
+      s << "\n";
+    }
+    for (const std::string& note : sweep.notes) s << v << " note: " << note << "\n";
+  }
+  const Reduction& r = system.reduction;
+  s << "reduction: " << r.equalityRows << " equalities, " << r.independent.size() << " independent, "
+    << r.redundant.size() << " redundant";
+  if (!r.redundant.empty()) {
+    s << " (rows";
+    for (int id : r.redundant) s << " " << id;
+    s << ")";
+  }
+  s << (r.consistent() ? "" : ", INCONSISTENT") << "\n";
   s << "curves (goal, firmness, bounds)\n";
   for (const CurveGoal& g : system.curves) {
     s << "  " << displayName(EntityKind::Curve, g.curve) << ": " << g.goal << " "

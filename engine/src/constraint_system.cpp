@@ -1,6 +1,7 @@
 #include "iastudio/constraint_system.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <functional>
 
@@ -90,7 +91,8 @@ std::vector<CurveGoal> curveGoals(const Model& model, const Settings& settings) 
 }
 
 std::vector<ConstraintRow> surfaceRows(const Model& model, const SurfaceAnalysis& a,
-                                       const SurfaceSettings* settings, int firstId) {
+                                       const SurfaceSettings* settings, int firstId,
+                                       bool schemeRows) {
   std::vector<ConstraintRow> rows;
   const std::string scheme = schemeName(a.scheme);
   auto origin = [&](const std::string& kind, const std::string& label) {
@@ -101,7 +103,7 @@ std::vector<ConstraintRow> surfaceRows(const Model& model, const SurfaceAnalysis
   for (const LoopLabels& l : a.loops) {
     const Loop& loop = model.loop(l.loop);
     for (const CurveUse& u : loop.uses) all.push_back({u.curve, 1});
-    if (a.scheme != Scheme::Map && a.scheme != Scheme::Submap) continue;
+    if (!schemeRows || (a.scheme != Scheme::Map && a.scheme != Scheme::Submap)) continue;
     std::vector<Term> iTerms, jTerms;
     for (size_t k = 0; k < loop.uses.size(); ++k) {
       const long sign = isPlus(l.labels[k]) ? 1 : -1;
@@ -113,11 +115,11 @@ std::vector<ConstraintRow> surfaceRows(const Model& model, const SurfaceAnalysis
     rows.push_back(
         makeRow(jTerms, RowSense::Equal, 0, origin(scheme + "-j", scheme + ", j" + where)));
   }
-  if (a.scheme == Scheme::Pave) {
+  if (schemeRows && a.scheme == Scheme::Pave) {
     rows.push_back(makeRow(all, RowSense::Even, 0, origin("pave-even", "pave, even")));
     rows.push_back(makeRow(all, RowSense::GreaterEqual, 4, origin("pave-min", "pave, minimum")));
   }
-  if (a.scheme == Scheme::TriPrimitive) {
+  if (schemeRows && a.scheme == Scheme::TriPrimitive) {
     rows.push_back(makeRow(all, RowSense::Even, 0, origin("tri-even", "triprimitive, even")));
     rows.push_back(
         makeRow(all, RowSense::GreaterEqual, 6, origin("tri-min", "triprimitive, minimum")));
@@ -155,24 +157,65 @@ std::vector<ConstraintRow> surfaceRows(const Model& model, const SurfaceAnalysis
   return rows;
 }
 
-ConstraintSystem buildSurfaceConstraints(const Model& model, const Settings& settings) {
+ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings) {
   validateSettings(model, settings);
   ConstraintSystem system;
   system.curves = curveGoals(model, settings);
+  std::vector<const SurfaceSettings*> surfaceSettings;
   for (const Surface& s : model.surfaces()) {
     const SurfaceSettings* ss = nullptr;
     if (auto it = settings.surfaces.find(s.id); it != settings.surfaces.end()) ss = &it->second;
+    surfaceSettings.push_back(ss);
     system.surfaces.push_back(analyzeSurface(model, s.id, ss));
-    auto rows =
-        surfaceRows(model, system.surfaces.back(), ss, static_cast<int>(system.rows.size()) + 1);
+  }
+  std::vector<SweepSpec> specs;
+  std::map<Id, Id> projectedTargets;  // target surface -> its volume
+  for (const auto& [volume, w] : settings.sweeps) {
+    SweepSpec spec;
+    if (w.automatic)
+      spec = autoSweep(model, volume, system.surfaces);
+    else if (w.direction)
+      spec = sweepByDirection(model, volume, *w.direction);
+    else
+      spec = {volume, w.sources, w.targets, std::nullopt};
+    for (Id t : spec.targets) projectedTargets[t] = volume;
+    specs.push_back(spec);
+  }
+  for (const Surface& s : model.surfaces()) {
+    SurfaceAnalysis& a = system.surfaces[static_cast<size_t>(s.id - 1)];
+    const auto target = projectedTargets.find(s.id);
+    if (target != projectedTargets.end())
+      a.reason += "; target of " + displayName(EntityKind::Volume, target->second) +
+                  ", meshed by projection: no scheme rows";
+    auto rows = surfaceRows(model, a, surfaceSettings[static_cast<size_t>(s.id - 1)],
+                            static_cast<int>(system.rows.size()) + 1,
+                            target == projectedTargets.end());
     system.rows.insert(system.rows.end(), rows.begin(), rows.end());
   }
   for (size_t i = 0; i < settings.constraints.size(); ++i) {
-    ConstraintRow row =
-        parseUserConstraint(settings.constraints[i], static_cast<int>(i) + 1, model);
+    ConstraintRow row = parseUserConstraint(settings.constraints[i], static_cast<int>(i) + 1, model);
     row.id = static_cast<int>(system.rows.size()) + 1;
     system.rows.push_back(row);
   }
+  for (const SweepSpec& spec : specs) {
+    VolumeSweep sweep =
+        analyzeSweep(model, system.surfaces, spec, static_cast<int>(system.rows.size()) + 1);
+    system.rows.insert(system.rows.end(), sweep.rows.begin(), sweep.rows.end());
+    system.sweeps.push_back(std::move(sweep));
+  }
+  // Fixed curves join the elimination, so contradictory fixed counts are caught with the rows.
+  std::vector<ConstraintRow> fixed;
+  for (const CurveGoal& g : system.curves) {
+    if (g.firmness != Firmness::Hard) continue;
+    ConstraintRow r;
+    r.id = static_cast<int>(system.rows.size() + fixed.size()) + 1;
+    r.origin = {"fixed", EntityKind::Curve, g.curve, "fixed"};
+    r.terms = {{g.curve, 1}};
+    r.rhs = g.lo;
+    r.text = displayName(EntityKind::Curve, g.curve) + " fixed = " + std::to_string(g.lo);
+    fixed.push_back(r);
+  }
+  system.reduction = reduceEqualities(system.rows, fixed);
   return system;
 }
 

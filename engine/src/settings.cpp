@@ -85,7 +85,7 @@ class SettingsReader {
 
   Settings read(const json& doc) const {
     object(doc, "document");
-    known(doc, "document", {"format", "size", "volumes", "surfaces", "curves", "constraints"});
+    known(doc, "document", {"format", "size", "volumes", "surfaces", "curves", "constraints", "sweeps"});
     if (doc.contains("format") && text(doc["format"], "format") != "iastudio-settings/1")
       fail("format", "expected \"iastudio-settings/1\", got " + doc["format"].dump());
     Settings s;
@@ -148,6 +148,36 @@ class SettingsReader {
         if (it->contains("lo")) c.lo = whole((*it)["lo"], f + ".lo");
         if (it->contains("hi")) c.hi = whole((*it)["hi"], f + ".hi");
         s.curves[id(it.key(), f)] = c;
+      }
+    }
+    if (doc.contains("sweeps")) {
+      object(doc["sweeps"], "sweeps");
+      for (auto it = doc["sweeps"].begin(); it != doc["sweeps"].end(); ++it) {
+        const std::string f = "sweeps." + it.key();
+        object(*it, f);
+        known(*it, f, {"sources", "targets", "direction", "auto"});
+        SweepSettings sweep;
+        for (const char* side : {"sources", "targets"}) {
+          if (!it->contains(side)) continue;
+          const json& ids = (*it)[side];
+          if (!ids.is_array()) fail(f + "." + side, "expected an array of surface ids");
+          for (size_t i = 0; i < ids.size(); ++i) {
+            const long v = whole(ids[i], f + "." + side + "[" + std::to_string(i) + "]");
+            if (v < 1) fail(f + "." + side + "[" + std::to_string(i) + "]", "not a surface id");
+            (std::string(side) == "sources" ? sweep.sources : sweep.targets).push_back(static_cast<Id>(v));
+          }
+        }
+        if (it->contains("direction")) {
+          const json& d = (*it)["direction"];
+          if (!d.is_array() || d.size() != 3) fail(f + ".direction", "expected [x, y, z]");
+          sweep.direction = Vec3{number(d[0], f + ".direction"), number(d[1], f + ".direction"),
+                                 number(d[2], f + ".direction")};
+        }
+        if (it->contains("auto")) {
+          if (!(*it)["auto"].is_boolean()) fail(f + ".auto", "expected true or false");
+          sweep.automatic = (*it)["auto"].get<bool>();
+        }
+        s.sweeps[id(it.key(), f)] = sweep;
       }
     }
     if (doc.contains("constraints")) {
@@ -217,6 +247,14 @@ std::string settingsToJson(const Settings& s) {
     doc["curves"][std::to_string(id)] = j;
   }
   if (!s.constraints.empty()) doc["constraints"] = s.constraints;
+  for (const auto& [id, w] : s.sweeps) {
+    json j = json::object();
+    if (!w.sources.empty()) j["sources"] = w.sources;
+    if (!w.targets.empty()) j["targets"] = w.targets;
+    if (w.direction) j["direction"] = {w.direction->x, w.direction->y, w.direction->z};
+    if (w.automatic) j["auto"] = true;
+    doc["sweeps"][std::to_string(id)] = j;
+  }
   return doc.dump(2);
 }
 
@@ -273,6 +311,18 @@ void validateSettings(const Model& model, const Settings& s) {
   }
   for (size_t i = 0; i < s.constraints.size(); ++i)
     (void)parseUserConstraint(s.constraints[i], static_cast<int>(i) + 1, model);
+  for (const auto& [id, w] : s.sweeps) {
+    (void)model.volume(id);
+    const std::string who = displayName(EntityKind::Volume, id);
+    const int modes = (!w.sources.empty() || !w.targets.empty()) + (w.direction.has_value()) + w.automatic;
+    if (modes != 1)
+      throw InputError(who + ": give a sweep as sources and targets, or a direction, or auto (one of them)");
+    if (w.direction && !(std::isfinite(w.direction->x) && std::isfinite(w.direction->y) &&
+                         std::isfinite(w.direction->z) && norm(*w.direction) > 0))
+      throw InputError(who + ": sweep direction must be a finite non-zero vector");
+    for (const auto* ids : {&w.sources, &w.targets})
+      for (Id surface : *ids) (void)model.surface(surface);
+  }
 }
 
 }  // namespace iastudio

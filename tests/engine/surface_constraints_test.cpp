@@ -73,7 +73,7 @@ std::multiset<Row> rowsOf(const ConstraintSystem& system, Id surface) {
 }
 
 ConstraintSystem build(const Model& model, const Settings& settings = {}) {
-  return buildSurfaceConstraints(model, settings);
+  return buildConstraintSystem(model, settings);
 }
 
 }  // namespace
@@ -386,7 +386,7 @@ TEST(SurfaceConstraints, GoalsFollowSizePrecedenceAndFirmness) {
 namespace {
 std::string failure(const Model& m, const Settings& s) {
   try {
-    (void)buildSurfaceConstraints(m, s);
+    (void)buildConstraintSystem(m, s);
   } catch (const InputError& e) {
     return e.what();
   }

@@ -7,11 +7,11 @@ namespace iastudio::ui {
 ModelSession::ModelSession(Model model, QObject* parent)
     : QObject(parent),
       model_(std::move(model)),
-      system_(buildSurfaceConstraints(model_, settings_)) {}
+      system_(buildConstraintSystem(model_, settings_)) {}
 
 std::optional<QString> ModelSession::apply(const Settings& settings) {
   try {
-    ConstraintSystem system = buildSurfaceConstraints(model_, settings);
+    ConstraintSystem system = buildConstraintSystem(model_, settings);
     settings_ = settings;
     system_ = std::move(system);
   } catch (const std::exception& e) {

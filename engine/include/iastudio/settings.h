@@ -10,8 +10,9 @@
 //   "surfaces": {"4": {"size": 0.3, "scheme": "pave", "loop_min": 4,
 //                      "vertex_types": {"7": "corner"}}},
 //   "curves":   {"3": {"intervals": 8, "firmness": "hard", "lo": 2, "hi": 20, "size": 0.2}},
-//   "constraints": ["c2 + c3 >= c4 + c5 + 4"]
-// }
+//   "constraints": ["c2 + c3 >= c4 + c5 + 4"],
+//   "sweeps":   {"1": {"sources": [3, 5], "targets": [9]}}   // or {"direction": [0, 0, -1]}
+// }                                                          // or {"auto": true}
 
 #include <map>
 #include <optional>
@@ -48,8 +49,16 @@ struct VolumeSettings {
   std::optional<double> size;
 };
 
+/// A volume's sweep: explicit sources and targets, or a direction, or found automatically.
+struct SweepSettings {
+  std::vector<Id> sources, targets;
+  std::optional<Vec3> direction;
+  bool automatic = false;
+};
+
 struct Settings {
   std::optional<double> size;
+  std::map<Id, SweepSettings> sweeps;  ///< by volume
   std::map<Id, VolumeSettings> volumes;
   std::map<Id, SurfaceSettings> surfaces;
   std::map<Id, CurveSettings> curves;

@@ -1,0 +1,720 @@
+// The sweep graph and the volume rows; see sweep.h for the method and the decisions.
+
+#include "iastudio/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "iastudio/error.h"
+#include "sweep_projection.h"
+
+namespace iastudio {
+
+std::string linkingSetKindName(LinkingSetKind kind) {
+  switch (kind) {
+    case LinkingSetKind::OuterShell: return "outer shell";
+    case LinkingSetKind::ThroughHole: return "through hole";
+    case LinkingSetKind::BlindHole: return "blind hole";
+    case LinkingSetKind::BossStep: return "boss/step";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string list(const std::vector<Id>& ids) {
+  std::string s;
+  for (Id id : ids) s += (s.empty() ? "" : ", ") + std::to_string(id);
+  return s;
+}
+
+/// Simple union-find over small dense indices.
+struct UnionFind {
+  std::vector<size_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  size_t find(size_t x) { return parent[x] == x ? x : parent[x] = find(parent[x]); }
+  void join(size_t a, size_t b) { parent[find(a)] = find(b); }
+};
+
+using Form = std::map<Id, long>;  // linear form in curve intervals
+
+std::vector<Term> toTerms(const Form& f) {
+  std::vector<Term> t;
+  for (const auto& [c, v] : f)
+    if (v != 0) t.push_back({c, v});
+  return t;
+}
+
+class SweepBuilder {
+ public:
+  SweepBuilder(const Model& m, const std::vector<SurfaceAnalysis>& a, const SweepSpec& spec, int firstId)
+      : m_(m), analyses_(a), firstId_(firstId) {
+    result_.spec = spec;
+    who_ = displayName(EntityKind::Volume, spec.volume);
+  }
+
+  VolumeSweep build() {
+    validate();
+    estimateDirection();
+    orientLinkingSurfaces();
+    buildGroups();
+    buildLinkingSets();
+    buildGraph();
+    searchPaths();
+    pathRows();
+    treeAndCycleRows();
+    orderRows();
+    return std::move(result_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& why) const { throw InputError(who_ + ": " + why); }
+
+  // ---- designation -----------------------------------------------------------------------
+  void validate() {
+    const Volume& volume = m_.volume(result_.spec.volume);
+    const std::set<Id> inVolume(volume.surfaces.begin(), volume.surfaces.end());
+    if (result_.spec.sources.empty()) fail("no source surface");
+    if (result_.spec.targets.empty()) fail("no target surface");
+    for (const auto* ids : {&result_.spec.sources, &result_.spec.targets}) {
+      for (Id s : *ids) {
+        (void)m_.surface(s);
+        if (!inVolume.count(s)) fail(displayName(EntityKind::Surface, s) + " is not on this volume");
+      }
+    }
+    sources_.insert(result_.spec.sources.begin(), result_.spec.sources.end());
+    targets_.insert(result_.spec.targets.begin(), result_.spec.targets.end());
+    for (Id s : sources_)
+      if (targets_.count(s)) fail(displayName(EntityKind::Surface, s) + " is both a source and a target");
+    for (Id s : volume.surfaces)
+      if (!sources_.count(s) && !targets_.count(s)) linking_.insert(s);
+    for (Id s : sources_)
+      for (Id loopId : m_.surface(s).loops)
+        for (const CurveUse& u : m_.loop(loopId).uses)
+          for (Id other : m_.curve(u.curve).surfaces)
+            if (targets_.count(other))
+              fail("source " + displayName(EntityKind::Surface, s) + " and target " +
+                   displayName(EntityKind::Surface, other) + " share " +
+                   displayName(EntityKind::Curve, u.curve) + ": no layer between them");
+    for (Id s : linking_) {
+      const SurfaceAnalysis& a = analyses_.at(static_cast<size_t>(s - 1));
+      if ((a.scheme != Scheme::Map && a.scheme != Scheme::Submap) || !a.labelsValid)
+        fail("linking " + displayName(EntityKind::Surface, s) + " must be mapped or submapped, but is " +
+             schemeName(a.scheme) + " (" + a.reason + ")");
+    }
+  }
+
+  Vec3 normalOf(Id surface, Vec3 at) const {
+    try {
+      return m_.surfaceNormalAt(surface, at);
+    } catch (const std::exception&) {
+      return m_.surface(surface).planeNormal;
+    }
+  }
+
+  void estimateDirection() {
+    if (result_.spec.direction) {
+      dir_ = normalized(*result_.spec.direction);
+    } else {
+      Vec3 sum{};
+      for (Id s : sources_) sum = sum - m_.surface(s).area * normalOf(s, m_.surface(s).centroid);
+      for (Id t : targets_) sum = sum + m_.surface(t).area * normalOf(t, m_.surface(t).centroid);
+      dir_ = normalized(sum);
+    }
+    if (norm(dir_) < 0.5) fail("cannot tell the sweep direction from its sources and targets");
+  }
+
+  // ---- orientation of the linking surfaces -------------------------------------------------
+
+  struct UseRef {
+    Id surface;
+    size_t loop, index;  // index into the analysis' loops and the loop's uses
+  };
+
+  /// Walking direction of a use near its curve's middle, and that point.
+  std::pair<Vec3, Vec3> walkAtMiddle(const CurveUse& use) const {
+    const Curve& c = m_.curve(use.curve);
+    Vec3 along = c.endPoint - c.startPoint;
+    if (c.polyline.size() > 2) {
+      const size_t i = c.polyline.size() / 2;
+      along = c.polyline[i] - c.polyline[i - 1];
+    }
+    if (norm(along) == 0) along = c.startTangent;
+    return {c.midpoint, use.sense > 0 ? normalized(along) : -normalized(along)};
+  }
+
+  /// Direction into the surface from the middle of a use (left of the walking direction).
+  Vec3 inwardAt(Id surface, const CurveUse& use) const {
+    const auto [at, walk] = walkAtMiddle(use);
+    return normalized(cross(normalOf(surface, at), walk));
+  }
+
+  void orientLinkingSurfaces() {
+    rotation_.assign(m_.surfaces().size() + 1, -1);
+    // Uses of every curve on linking surfaces.
+    std::map<Id, std::vector<UseRef>> linkingUses;
+    for (Id s : linking_) {
+      const SurfaceAnalysis& a = analyses_[static_cast<size_t>(s - 1)];
+      for (size_t l = 0; l < a.loops.size(); ++l) {
+        const Loop& loop = m_.loop(a.loops[l].loop);
+        for (size_t k = 0; k < loop.uses.size(); ++k) linkingUses[loop.uses[k].curve].push_back({s, l, k});
+      }
+    }
+    std::deque<Id> queue;
+    auto require = [&](Id s, int rotation, const std::string& because) {
+      if (rotation_[static_cast<size_t>(s)] == -1) {
+        rotation_[static_cast<size_t>(s)] = rotation;
+        reason_[s] = because;
+        queue.push_back(s);
+      } else if (rotation_[static_cast<size_t>(s)] != rotation) {
+        fail("linking " + displayName(EntityKind::Surface, s) +
+             " cannot have its j direction run from source to target (" + reason_[s] + ", but " + because + ")");
+      }
+    };
+    // Seeds: uses on a source or target; the surface's side of the curve says top or bottom.
+    for (Id s : linking_) {
+      const SurfaceAnalysis& a = analyses_[static_cast<size_t>(s - 1)];
+      for (size_t l = 0; l < a.loops.size(); ++l) {
+        const Loop& loop = m_.loop(a.loops[l].loop);
+        for (size_t k = 0; k < loop.uses.size(); ++k) {
+          const CurveUse& use = loop.uses[k];
+          for (Id g : m_.curve(use.curve).surfaces) {
+            const bool isSource = sources_.count(g) > 0;
+            if (!isSource && !targets_.count(g)) continue;
+            const Vec3 n = normalOf(g, m_.curve(use.curve).midpoint);
+            const Vec3 sweepHere = isSource ? -n : n;
+            const double side = dot(inwardAt(s, use), sweepHere);
+            if (std::abs(side) < 0.05)
+              fail("linking " + displayName(EntityKind::Surface, s) + " meets " +
+                   (isSource ? "source " : "target ") + displayName(EntityKind::Surface, g) + " at " +
+                   displayName(EntityKind::Curve, use.curve) + " without leaving it along the sweep");
+            const Label want = side > 0 ? Label::PlusI : Label::MinusI;
+            const int rotation = (static_cast<int>(want) - static_cast<int>(a.loops[l].labels[k]) + 8) % 4;
+            require(s, rotation,
+                    displayName(EntityKind::Curve, use.curve) + " on " + (isSource ? "source " : "target ") +
+                        displayName(EntityKind::Surface, g) + " is its " + (side > 0 ? "top" : "bottom") + " edge");
+          }
+        }
+      }
+    }
+    // Propagate across curves shared by linking surfaces.
+    while (!queue.empty()) {
+      const Id s = queue.front();
+      queue.pop_front();
+      const SurfaceAnalysis& a = analyses_[static_cast<size_t>(s - 1)];
+      for (size_t l = 0; l < a.loops.size(); ++l) {
+        const Loop& loop = m_.loop(a.loops[l].loop);
+        for (size_t k = 0; k < loop.uses.size(); ++k) {
+          const CurveUse& use = loop.uses[k];
+          const Label mine = effectiveLabel(s, l, k);
+          for (const UseRef& other : linkingUses[use.curve]) {
+            if (other.surface == s) continue;
+            const SurfaceAnalysis& b = analyses_[static_cast<size_t>(other.surface - 1)];
+            const CurveUse& theirs = m_.loop(b.loops[other.loop].loop).uses[other.index];
+            Label want;
+            if (!isI(mine)) {
+              // Same weight along the curve: +j where both walk it the same way as the sweep.
+              const int weight = (mine == Label::PlusJ ? 1 : -1) * use.sense;
+              want = weight * theirs.sense > 0 ? Label::PlusJ : Label::MinusJ;
+            } else {
+              // An i-curve: the other surface's side of it, against this one's j direction.
+              const Vec3 sweepHere = mine == Label::PlusI ? inwardAt(s, use) : -inwardAt(s, use);
+              want = dot(inwardAt(other.surface, theirs), sweepHere) > 0 ? Label::PlusI : Label::MinusI;
+            }
+            const int rotation =
+                (static_cast<int>(want) - static_cast<int>(b.loops[other.loop].labels[other.index]) + 8) % 4;
+            require(other.surface, rotation,
+                    "it shares " + displayName(EntityKind::Curve, use.curve) + " with " +
+                        displayName(EntityKind::Surface, s));
+          }
+        }
+      }
+    }
+    for (Id s : linking_)
+      if (rotation_[static_cast<size_t>(s)] == -1)
+        fail(displayName(EntityKind::Surface, s) + " touches no source or target");
+    // Weights along each curve's own direction; every linking use must agree.
+    result_.curveWeight.assign(m_.curves().size() + 1, 0);
+    std::vector<bool> seen(m_.curves().size() + 1, false);
+    for (Id s : linking_) {
+      const SurfaceAnalysis& a = analyses_[static_cast<size_t>(s - 1)];
+      for (size_t l = 0; l < a.loops.size(); ++l) {
+        const Loop& loop = m_.loop(a.loops[l].loop);
+        for (size_t k = 0; k < loop.uses.size(); ++k) {
+          const Label label = effectiveLabel(s, l, k);
+          const Id c = loop.uses[k].curve;
+          const int w = isI(label) ? 0 : (label == Label::PlusJ ? 1 : -1) * loop.uses[k].sense;
+          const bool onGroup = std::any_of(m_.curve(c).surfaces.begin(), m_.curve(c).surfaces.end(),
+                                           [&](Id g) { return sources_.count(g) || targets_.count(g); });
+          if (onGroup && w != 0)
+            fail(displayName(EntityKind::Curve, c) + " bounds a source or target yet runs along the sweep on " +
+                 displayName(EntityKind::Surface, s));
+          if (seen[static_cast<size_t>(c)] && result_.curveWeight[static_cast<size_t>(c)] != w)
+            fail(displayName(EntityKind::Curve, c) + " runs along the sweep on one linking surface and " +
+                 "not on another (" + displayName(EntityKind::Surface, s) + ")");
+          seen[static_cast<size_t>(c)] = true;
+          result_.curveWeight[static_cast<size_t>(c)] = w;
+        }
+      }
+    }
+  }
+
+  Label effectiveLabel(Id s, size_t l, size_t k) const {
+    return rotated(analyses_[static_cast<size_t>(s - 1)].loops[l].labels[k], rotation_[static_cast<size_t>(s)]);
+  }
+
+  // ---- groups (super-vertices) and their loops (sub-vertices) --------------------------------
+
+  void buildGroups() {
+    for (bool source : {true, false}) {
+      const std::set<Id>& members = source ? sources_ : targets_;
+      const std::vector<Id> ids(members.begin(), members.end());
+      std::map<Id, size_t> index;
+      for (size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
+      UnionFind uf(ids.size());
+      for (Id s : ids)
+        for (Id loopId : m_.surface(s).loops)
+          for (const CurveUse& u : m_.loop(loopId).uses)
+            for (Id other : m_.curve(u.curve).surfaces)
+              if (other != s && index.count(other)) uf.join(index[s], index[other]);
+      std::map<size_t, std::vector<Id>> components;
+      for (Id s : ids) components[uf.find(index[s])].push_back(s);
+      std::vector<std::vector<Id>> ordered;
+      for (auto& [root, surfaces] : components) ordered.push_back(surfaces);
+      std::sort(ordered.begin(), ordered.end());
+      for (const auto& surfaces : ordered) addGroup(source, surfaces);
+    }
+  }
+
+  void addGroup(bool source, const std::vector<Id>& surfaces) {
+    SweepGroup g;
+    g.id = static_cast<int>(result_.groups.size()) + 1;
+    g.source = source;
+    g.surfaces = surfaces;
+    std::map<Id, int> uses;
+    double area = 0;
+    Vec3 weighted{};
+    for (Id s : surfaces) {
+      area += m_.surface(s).area;
+      weighted = weighted + m_.surface(s).area * m_.surface(s).centroid;
+      for (Id loopId : m_.surface(s).loops)
+        for (const CurveUse& u : m_.loop(loopId).uses) ++uses[u.curve];
+    }
+    g.position = area > 0 ? (1.0 / area) * weighted : m_.surface(surfaces.front()).centroid;
+    // Remaining curves: used once within the group; their connected components are the loops.
+    std::vector<Id> remaining;
+    for (const auto& [c, n] : uses)
+      if (n == 1) remaining.push_back(c);
+    UnionFind uf(m_.vertices().size() + 1);
+    for (Id c : remaining) uf.join(static_cast<size_t>(m_.curve(c).start), static_cast<size_t>(m_.curve(c).end));
+    std::map<size_t, std::vector<Id>> loops;
+    for (Id c : remaining) loops[uf.find(static_cast<size_t>(m_.curve(c).start))].push_back(c);
+    double biggest = -1;
+    size_t outer = 0;
+    for (auto& [root, curves] : loops) {
+      BoundingBox box;
+      Vec3 sum{};
+      size_t count = 0;
+      for (Id c : curves)
+        for (const Vec3& p : m_.curve(c).polyline) {
+          box.add(p - dot(p, dir_) * dir_);
+          sum = sum + p;
+          ++count;
+        }
+      if (box.diagonal() > biggest) biggest = box.diagonal(), outer = g.loops.size();
+      g.loops.push_back(curves);
+      g.loopPositions.push_back((1.0 / static_cast<double>(std::max<size_t>(count, 1))) * sum);
+    }
+    g.loopIsOuter.assign(g.loops.size(), false);
+    if (!g.loops.empty()) g.loopIsOuter[outer] = true;
+    for (Id s : surfaces)
+      for (Id loopId : m_.surface(s).loops)
+        for (const CurveUse& u : m_.loop(loopId).uses)
+          for (Id v : {m_.curve(u.curve).start, m_.curve(u.curve).end}) groupOf_[v] = g.id;
+    for (size_t k = 0; k < g.loops.size(); ++k)
+      for (Id c : g.loops[k]) loopOfCurve_[c] = {g.id, static_cast<int>(k)};
+    result_.groups.push_back(g);
+  }
+
+  // ---- linking sets ------------------------------------------------------------------------
+
+  void buildLinkingSets() {
+    const std::vector<Id> ids(linking_.begin(), linking_.end());
+    std::map<Id, size_t> index;
+    for (size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
+    UnionFind uf(ids.size());
+    for (Id s : ids)
+      for (Id loopId : m_.surface(s).loops)
+        for (const CurveUse& u : m_.loop(loopId).uses)
+          for (Id other : m_.curve(u.curve).surfaces)
+            if (other != s && index.count(other)) uf.join(index[s], index[other]);
+    std::map<size_t, std::vector<Id>> components;
+    for (Id s : ids) components[uf.find(index[s])].push_back(s);
+    std::vector<std::vector<Id>> ordered;
+    for (auto& [root, surfaces] : components) ordered.push_back(surfaces);
+    std::sort(ordered.begin(), ordered.end());
+    for (const auto& surfaces : ordered) {
+      LinkingSet set;
+      set.id = static_cast<int>(result_.linkingSets.size()) + 1;
+      set.surfaces = surfaces;
+      std::map<int, bool> attachedOuter;  // group -> attached through its outer loop
+      for (Id s : surfaces) {
+        linkingSetOf_[s] = set.id;
+        for (Id loopId : m_.surface(s).loops)
+          for (const CurveUse& u : m_.loop(loopId).uses)
+            if (auto it = loopOfCurve_.find(u.curve); it != loopOfCurve_.end()) {
+              const SweepGroup& g = result_.groups[static_cast<size_t>(it->second.first - 1)];
+              attachedOuter[g.id] = attachedOuter[g.id] || g.loopIsOuter[static_cast<size_t>(it->second.second)];
+            }
+      }
+      for (const auto& [g, outer] : attachedOuter) set.groups.push_back(g);
+      set.kind = classify(set, attachedOuter);
+      result_.linkingSets.push_back(set);
+    }
+  }
+
+  double along(const SweepGroup& g) const { return dot(g.position, dir_); }
+
+  LinkingSetKind classify(const LinkingSet& set, const std::map<int, bool>& attachedOuter) {
+    bool anySource = false, anyTarget = false, allOuter = true;
+    for (const auto& [g, outer] : attachedOuter) {
+      (result_.groups[static_cast<size_t>(g - 1)].source ? anySource : anyTarget) = true;
+      allOuter = allOuter && outer;
+    }
+    if (attachedOuter.size() < 2)
+      fail("linking surfaces " + list(set.surfaces) + " touch only one source or target group");
+    if (anySource && anyTarget) return allOuter ? LinkingSetKind::OuterShell : LinkingSetKind::ThroughHole;
+    // Two sources (or two targets): which end is the opening (inner loop) and which the end wall?
+    double opening = 0, end = 0;
+    int openings = 0, ends = 0;
+    for (const auto& [g, outer] : attachedOuter) {
+      if (outer)
+        end += along(result_.groups[static_cast<size_t>(g - 1)]), ++ends;
+      else
+        opening += along(result_.groups[static_cast<size_t>(g - 1)]), ++openings;
+    }
+    if (!openings || !ends) return LinkingSetKind::BossStep;
+    const bool endBelow = end / ends > opening / openings;
+    return endBelow == anySource ? LinkingSetKind::BlindHole : LinkingSetKind::BossStep;
+  }
+
+  // ---- the graph ---------------------------------------------------------------------------
+
+  struct Edge {
+    Id curve;
+    Id other;  // vertex at the far end
+    int walk;  // weight walking towards `other`
+  };
+
+  void buildGraph() {
+    adjacency_.assign(m_.vertices().size() + 1, {});
+    for (Id s : linking_)
+      for (Id loopId : m_.surface(s).loops)
+        for (const CurveUse& u : m_.loop(loopId).uses) graphCurves_.insert(u.curve);
+    for (auto it = graphCurves_.begin(); it != graphCurves_.end();) {
+      const Curve& c = m_.curve(*it);
+      const bool onGroup = std::any_of(c.surfaces.begin(), c.surfaces.end(),
+                                       [&](Id g) { return sources_.count(g) || targets_.count(g); });
+      if (onGroup) {
+        it = graphCurves_.erase(it);
+        continue;
+      }
+      const int w = result_.curveWeight[static_cast<size_t>(c.id)];
+      if (w != 0 && node(c.start) == node(c.end))
+        fail(displayName(EntityKind::Curve, c.id) + " runs along the sweep from a super-vertex back to itself");
+      adjacency_[static_cast<size_t>(c.start)].push_back({c.id, c.end, w});
+      adjacency_[static_cast<size_t>(c.end)].push_back({c.id, c.start, -w});
+      ++it;
+    }
+  }
+
+  /// Collapsed node of a vertex: -group for group vertices, the vertex id otherwise.
+  long node(Id v) const {
+    auto it = groupOf_.find(v);
+    return it == groupOf_.end() ? v : -it->second;
+  }
+
+  std::vector<Id> groupVertices(int group) const {
+    std::vector<Id> vs;
+    for (const auto& [v, g] : groupOf_)
+      if (g == group) vs.push_back(v);
+    return vs;
+  }
+
+  // ---- the paper's searches ------------------------------------------------------------------
+
+  void searchPaths() {
+    for (const SweepGroup& g : result_.groups)
+      for (size_t k = 0; k < g.loops.size(); ++k) search(g, k);
+  }
+
+  void search(const SweepGroup& start, size_t loopIndex) {
+    struct Parent {
+      Id vertex = 0;  // previous vertex (0: start)
+      Id curve = 0;   // curve walked to get here (0: a jump inside a super-vertex)
+      int walk = 0;
+    };
+    std::map<Id, Parent> parent;
+    std::deque<Id> queue;
+    std::set<Id> startLoop;
+    for (Id c : start.loops[loopIndex]) startLoop.insert(m_.curve(c).start), startLoop.insert(m_.curve(c).end);
+    for (Id v : startLoop) parent[v] = {}, queue.push_back(v);
+    int reached = 0, lastEntered = 0;
+    Id end = 0;
+    while (!queue.empty() && reached == 0) {
+      const Id v = queue.front();
+      queue.pop_front();
+      for (const Edge& e : adjacency_[static_cast<size_t>(v)]) {
+        if (parent.count(e.other)) continue;
+        const auto g = groupOf_.find(e.other);
+        if (g != groupOf_.end() && g->second == start.id) continue;  // blacked out
+        parent[e.other] = {v, e.curve, e.walk};
+        if (g == groupOf_.end()) {
+          queue.push_back(e.other);
+          continue;
+        }
+        const SweepGroup& entered = result_.groups[static_cast<size_t>(g->second - 1)];
+        if (entered.source != start.source) {
+          reached = entered.id;
+          end = e.other;
+          break;
+        }
+        // Same kind: collapse the super-vertex and search on from all of it.
+        lastEntered = entered.id;
+        end = e.other;
+        queue.push_back(e.other);
+        for (Id w : groupVertices(entered.id))
+          if (!parent.count(w)) parent[w] = {e.other, 0, 0}, queue.push_back(w);
+      }
+    }
+    SweepPath path;
+    path.fromGroup = start.id;
+    path.fromLoop = static_cast<int>(loopIndex) + 1;
+    path.toGroup = reached ? reached : lastEntered;
+    path.blind = reached == 0;
+    if (path.toGroup == 0) {
+      result_.notes.push_back("loop " + std::to_string(loopIndex + 1) + " of group " + std::to_string(start.id) +
+                              " leads to no other source or target");
+      return;
+    }
+    // A blind search ends where it entered the hole's bottom.
+    if (path.blind) {
+      for (const auto& [v, p] : parent)
+        if (p.curve != 0 && groupOf_.count(v) && groupOf_.at(v) == lastEntered) end = v;
+    }
+    for (Id v = end; parent.at(v).vertex != 0 || parent.at(v).curve != 0; v = parent.at(v).vertex) {
+      const Parent& p = parent.at(v);
+      if (p.curve != 0) path.steps.push_back({p.curve, p.walk, p.vertex, v});
+      if (p.vertex == 0) break;
+    }
+    std::reverse(path.steps.begin(), path.steps.end());
+    if (path.steps.empty()) return;
+    for (Id s : m_.curve(path.steps.front().curve).surfaces)
+      if (linkingSetOf_.count(s)) path.linkingSet = linkingSetOf_.at(s);
+    path.id = static_cast<int>(result_.paths.size()) + 1;
+    result_.paths.push_back(path);
+  }
+
+  // ---- rows --------------------------------------------------------------------------------
+
+  ConstraintRow row(const Form& f, RowSense sense, long rhs, const std::string& kind, const std::string& label) {
+    ConstraintRow r;
+    r.origin = {kind, EntityKind::Volume, result_.spec.volume, label};
+    r.terms = toTerms(f);
+    r.sense = sense;
+    r.rhs = rhs;
+    r.text = formatRow(r);
+    return r;
+  }
+
+  void add(ConstraintRow r) {
+    if (r.terms.empty()) return;
+    r.id = firstId_ + static_cast<int>(result_.rows.size());
+    result_.rows.push_back(std::move(r));
+  }
+
+  static Form weightOf(const SweepPath& p, int sign) {
+    Form f;
+    for (const PathStep& s : p.steps)
+      if (s.weight != 0) f[s.curve] += sign * s.weight;
+    return f;
+  }
+
+  std::string setLabel(int set) const {
+    return set ? linkingSetKindName(result_.linkingSets[static_cast<size_t>(set - 1)].kind) : "path";
+  }
+
+  void pathRows() {
+    std::map<std::pair<int, int>, std::vector<std::pair<const SweepPath*, int>>> byPair;
+    for (const SweepPath& p : result_.paths) {
+      const int a = std::min(p.fromGroup, p.toGroup), b = std::max(p.fromGroup, p.toGroup);
+      byPair[{a, b}].push_back({&p, p.fromGroup == a ? 1 : -1});
+    }
+    for (const auto& [pair, paths] : byPair) {
+      for (size_t i = 1; i < paths.size(); ++i) {
+        Form f = weightOf(*paths[i].first, paths[i].second);
+        for (const auto& [c, v] : weightOf(*paths[i - 1].first, paths[i - 1].second)) f[c] -= v;
+        const int setA = paths[i].first->linkingSet, setB = paths[i - 1].first->linkingSet;
+        add(row(f, RowSense::Equal, 0, "sweep-path",
+                setLabel(setA) + ", linking set " + std::to_string(setA) + " vs " + std::to_string(setB)));
+      }
+    }
+  }
+
+  void treeAndCycleRows() {
+    // Breadth-first spanning forest of the collapsed graph, roots at groups in id order.
+    std::map<long, Form> level;
+    std::set<Id> treeCurves;
+    std::vector<long> roots;
+    for (const SweepGroup& g : result_.groups) roots.push_back(-g.id);
+    for (const Vertex& v : m_.vertices()) roots.push_back(v.id);
+    for (long root : roots) {
+      if (level.count(root)) continue;
+      if (root > 0 && (groupOf_.count(static_cast<Id>(root)) || adjacency_[static_cast<size_t>(root)].empty())) continue;
+      level[root] = {};
+      component_[root] = root;
+      std::deque<long> queue{root};
+      while (!queue.empty()) {
+        const long n = queue.front();
+        queue.pop_front();
+        std::vector<Id> vertices = n < 0 ? groupVertices(static_cast<int>(-n)) : std::vector<Id>{static_cast<Id>(n)};
+        for (Id v : vertices)
+          for (const Edge& e : adjacency_[static_cast<size_t>(v)]) {
+            const long to = node(e.other);
+            if (level.count(to)) continue;
+            Form f = level[n];
+            if (e.walk != 0) f[e.curve] += e.walk;
+            level[to] = f;
+            component_[to] = root;
+            treeCurves.insert(e.curve);
+            queue.push_back(to);
+          }
+      }
+    }
+    for (Id c : graphCurves_) {
+      if (treeCurves.count(c)) continue;
+      const Curve& curve = m_.curve(c);
+      Form f = level[node(curve.start)];
+      f[c] += result_.curveWeight[static_cast<size_t>(c)];
+      for (const auto& [k, v] : level[node(curve.end)]) f[k] -= v;
+      add(row(f, RowSense::Equal, 0, "sweep-cycle", "cycle through " + displayName(EntityKind::Curve, c)));
+    }
+    for (const SweepGroup& g : result_.groups) result_.levels.push_back(toTerms(level[-g.id]));
+    levels_ = std::move(level);
+  }
+
+  void orderRows() {
+    std::set<int> blindEnds;  // groups that close a blind hole
+    for (const LinkingSet& set : result_.linkingSets)
+      if (set.kind == LinkingSetKind::BlindHole)
+        for (int g : set.groups) blindEnds.insert(g);
+    const double scale = m_.boundingBox().diagonal();
+    for (const SweepGroup& s : result_.groups) {
+      if (!s.source) continue;
+      for (const SweepGroup& t : result_.groups) {
+        if (t.source) continue;
+        if (component_[-s.id] != component_[-t.id]) {
+          result_.notes.push_back("source group " + std::to_string(s.id) + " and target group " +
+                                  std::to_string(t.id) + " are not connected by linking surfaces");
+          continue;
+        }
+        if (along(s) >= along(t) - 1e-6 * scale) continue;  // not before it along the sweep
+        if (projectedOverlapArea(m_, s.surfaces, t.surfaces, dir_) <= 1e-6 * scale * scale) continue;
+        Form f = levels_[-t.id];
+        for (const auto& [c, v] : levels_[-s.id]) f[c] -= v;
+        const auto terms = toTerms(f);
+        const bool automatic = !terms.empty() && std::all_of(terms.begin(), terms.end(),
+                                                             [](const Term& x) { return x.coefficient > 0; });
+        if (automatic) continue;
+        const bool blind = blindEnds.count(s.id) || blindEnds.count(t.id);
+        add(row(f, RowSense::GreaterEqual, 1, "sweep-order",
+                std::string(blind ? "blind hole" : "layer order") + ", source group " + std::to_string(s.id) +
+                    " above target group " + std::to_string(t.id)));
+      }
+    }
+  }
+
+  const Model& m_;
+  const std::vector<SurfaceAnalysis>& analyses_;
+  int firstId_;
+  VolumeSweep result_;
+  std::string who_;
+  std::set<Id> sources_, targets_, linking_;
+  Vec3 dir_;
+  std::vector<int> rotation_;
+  std::map<Id, std::string> reason_;
+  std::map<Id, int> groupOf_;                       // vertex -> group
+  std::map<Id, std::pair<int, int>> loopOfCurve_;   // boundary curve -> (group, loop index)
+  std::map<Id, int> linkingSetOf_;
+  std::set<Id> graphCurves_;
+  std::vector<std::vector<Edge>> adjacency_;
+  std::map<long, Form> levels_;
+  std::map<long, long> component_;
+};
+
+}  // namespace
+
+SweepSpec sweepByDirection(const Model& model, Id volume, Vec3 direction) {
+  const Vec3 d = normalized(direction);
+  if (norm(d) == 0) throw InputError(displayName(EntityKind::Volume, volume) + ": sweep direction is zero");
+  SweepSpec spec;
+  spec.volume = volume;
+  spec.direction = d;
+  for (Id s : model.volume(volume).surfaces) {
+    const Surface& surface = model.surface(s);
+    if (!surface.planar) continue;
+    const double c = dot(surface.planeNormal, d);
+    if (c < -1 + 1e-6) spec.sources.push_back(s);
+    if (c > 1 - 1e-6) spec.targets.push_back(s);
+  }
+  return spec;
+}
+
+VolumeSweep analyzeSweep(const Model& model, const std::vector<SurfaceAnalysis>& surfaces,
+                         const SweepSpec& spec, int firstRowId) {
+  return SweepBuilder(model, surfaces, spec, firstRowId).build();
+}
+
+SweepSpec autoSweep(const Model& model, Id volume, const std::vector<SurfaceAnalysis>& surfaces) {
+  struct Candidate {
+    Vec3 direction;
+    double area;
+  };
+  std::vector<Candidate> candidates;
+  for (Id s : model.volume(volume).surfaces) {
+    const Surface& f = model.surface(s);
+    if (!f.planar) continue;
+    const Vec3 d = -f.planeNormal;  // this surface would be a source
+    bool known = false;
+    for (const Candidate& c : candidates) known = known || norm(c.direction - d) < 1e-6;
+    if (known) continue;
+    double area = 0;
+    for (Id t : model.volume(volume).surfaces)
+      if (model.surface(t).planar && std::abs(dot(model.surface(t).planeNormal, d)) > 1 - 1e-6)
+        area += model.surface(t).area;
+    candidates.push_back({d, area});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.area > b.area; });
+  std::string tried;
+  for (const Candidate& c : candidates) {
+    const SweepSpec spec = sweepByDirection(model, volume, c.direction);
+    try {
+      (void)analyzeSweep(model, surfaces, spec, 1);
+      return spec;
+    } catch (const InputError& e) {
+      std::ostringstream s;
+      s << "\n  (" << c.direction.x << ", " << c.direction.y << ", " << c.direction.z << "): " << e.what();
+      tried += s.str();
+    }
+  }
+  throw InputError(displayName(EntityKind::Volume, volume) + ": no sweep direction fits" +
+                   (tried.empty() ? std::string(" (no planar surface to sweep from)") : ":" + tried));
+}
+
+}  // namespace iastudio
