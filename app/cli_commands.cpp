@@ -161,7 +161,8 @@ int Commands::runRender() {
   const Model model = loadModel(model_);
   if (options.highlight && options.highlight->kind == EntityKind::Surface) {
     (void)model.surface(options.highlight->id);
-    const ConstraintSystem system = buildConstraintSystem(model, settings_.resolve(model.volumes().size()));
+    const ConstraintSystem system =
+        buildConstraintSystem(model, settings_.resolve(model.volumes().size()));
     options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
   }
   try {

@@ -98,7 +98,8 @@ Settings SettingsOptions::resolve(size_t volumes) const {
     if (autoSweep_) {
       w.automatic = true;
     } else {
-      static const std::regex vector(R"(\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*)");
+      static const std::regex vector(
+          R"(\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*)");
       const auto m = expect("--sweep-direction", sweepDirection_, vector, "X,Y,Z");
       w.direction = Vec3{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
     }

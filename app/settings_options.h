@@ -1,7 +1,8 @@
 #pragma once
 // Command-line options that change the settings, declared once for every subcommand that takes
 // them (constraints, render, and later solve/export): --settings, --size, --scheme, --fix, --goal,
-// --vertex-type, --constraint, --sweep, --sweep-direction, --auto-sweep. Command-line values override the settings file.
+// --vertex-type, --constraint, --sweep, --sweep-direction, --auto-sweep. Command-line values
+// override the settings file.
 
 #include <string>
 #include <vector>

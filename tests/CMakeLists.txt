@@ -11,6 +11,8 @@ add_executable(iastudio_engine_tests
   engine/import_test.cpp
   engine/model_json_test.cpp
   engine/surface_constraints_test.cpp
+  engine/sweep_test.cpp
+  engine/sweep_property_test.cpp
   engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
@@ -18,7 +20,7 @@ target_compile_definitions(iastudio_engine_tests PRIVATE
 # Tests may build odd fixtures (a lone face) with the kernel directly.
 target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine GTest::gtest_main
-  TKernel TKMath TKBRep TKTopAlgo TKPrim TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  TKernel TKMath TKBRep TKTopAlgo TKPrim TKBO TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
 iastudio_warnings(iastudio_engine_tests)
 gtest_discover_tests(iastudio_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

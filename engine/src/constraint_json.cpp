@@ -76,11 +76,13 @@ std::string constraintSystemToJson(const Model& model, const ConstraintSystem& s
     for (const SweepGroup& g : sweep.groups) {
       json loops = json::array();
       for (size_t k = 0; k < g.loops.size(); ++k)
-        loops.push_back({{"curves", g.loops[k]},
-                         {"outer", static_cast<bool>(g.loopIsOuter[k])},
-                         {"position", {g.loopPositions[k].x, g.loopPositions[k].y, g.loopPositions[k].z}}});
+        loops.push_back(
+            {{"curves", g.loops[k]},
+             {"outer", static_cast<bool>(g.loopIsOuter[k])},
+             {"position", {g.loopPositions[k].x, g.loopPositions[k].y, g.loopPositions[k].z}}});
       json level = json::array();
-      for (const Term& t : sweep.levels[static_cast<size_t>(g.id - 1)]) level.push_back({t.curve, t.coefficient});
+      for (const Term& t : sweep.levels[static_cast<size_t>(g.id - 1)])
+        level.push_back({t.curve, t.coefficient});
       groups.push_back({{"id", g.id},
                         {"volume", v},
                         {"role", g.source ? "source" : "target"},
@@ -91,7 +93,8 @@ std::string constraintSystemToJson(const Model& model, const ConstraintSystem& s
     }
     for (const SweepPath& p : sweep.paths) {
       json uses = json::array();
-      for (const PathStep& st : p.steps) uses.push_back({{"curve", st.curve}, {"weight", st.weight}});
+      for (const PathStep& st : p.steps)
+        uses.push_back({{"curve", st.curve}, {"weight", st.weight}});
       paths.push_back({{"id", p.id},
                        {"volume", v},
                        {"linking_set", p.linkingSet},
@@ -147,16 +150,18 @@ std::string constraintSystemSummary(const Model& model, const ConstraintSystem& 
       s << "\n";
     }
     for (const SweepPath& p : sweep.paths) {
-      s << v << " path " << p.id << " (linking set " << p.linkingSet << ", group " << p.fromGroup << " loop "
-        << p.fromLoop << " -> group " << p.toGroup << (p.blind ? ", blind" : "") << "):";
-      for (const PathStep& st : p.steps) s << " " << (st.weight > 0 ? "+" : st.weight < 0 ? "-" : "0") << "c" << st.curve;
+      s << v << " path " << p.id << " (linking set " << p.linkingSet << ", group " << p.fromGroup
+        << " loop " << p.fromLoop << " -> group " << p.toGroup << (p.blind ? ", blind" : "")
+        << "):";
+      for (const PathStep& st : p.steps)
+        s << " " << (st.weight > 0 ? "+" : st.weight < 0 ? "-" : "0") << "c" << st.curve;
       s << "\n";
     }
     for (const std::string& note : sweep.notes) s << v << " note: " << note << "\n";
   }
   const Reduction& r = system.reduction;
-  s << "reduction: " << r.equalityRows << " equalities, " << r.independent.size() << " independent, "
-    << r.redundant.size() << " redundant";
+  s << "reduction: " << r.equalityRows << " equalities, " << r.independent.size()
+    << " independent, " << r.redundant.size() << " redundant";
   if (!r.redundant.empty()) {
     s << " (rows";
     for (int id : r.redundant) s << " " << id;

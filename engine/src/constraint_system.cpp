@@ -1,9 +1,9 @@
 #include "iastudio/constraint_system.h"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "iastudio/error.h"
 
@@ -187,13 +187,14 @@ ConstraintSystem buildConstraintSystem(const Model& model, const Settings& setti
     if (target != projectedTargets.end())
       a.reason += "; target of " + displayName(EntityKind::Volume, target->second) +
                   ", meshed by projection: no scheme rows";
-    auto rows = surfaceRows(model, a, surfaceSettings[static_cast<size_t>(s.id - 1)],
-                            static_cast<int>(system.rows.size()) + 1,
-                            target == projectedTargets.end());
+    auto rows =
+        surfaceRows(model, a, surfaceSettings[static_cast<size_t>(s.id - 1)],
+                    static_cast<int>(system.rows.size()) + 1, target == projectedTargets.end());
     system.rows.insert(system.rows.end(), rows.begin(), rows.end());
   }
   for (size_t i = 0; i < settings.constraints.size(); ++i) {
-    ConstraintRow row = parseUserConstraint(settings.constraints[i], static_cast<int>(i) + 1, model);
+    ConstraintRow row =
+        parseUserConstraint(settings.constraints[i], static_cast<int>(i) + 1, model);
     row.id = static_cast<int>(system.rows.size()) + 1;
     system.rows.push_back(row);
   }

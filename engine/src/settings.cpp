@@ -85,7 +85,8 @@ class SettingsReader {
 
   Settings read(const json& doc) const {
     object(doc, "document");
-    known(doc, "document", {"format", "size", "volumes", "surfaces", "curves", "constraints", "sweeps"});
+    known(doc, "document",
+          {"format", "size", "volumes", "surfaces", "curves", "constraints", "sweeps"});
     if (doc.contains("format") && text(doc["format"], "format") != "iastudio-settings/1")
       fail("format", "expected \"iastudio-settings/1\", got " + doc["format"].dump());
     Settings s;
@@ -164,7 +165,8 @@ class SettingsReader {
           for (size_t i = 0; i < ids.size(); ++i) {
             const long v = whole(ids[i], f + "." + side + "[" + std::to_string(i) + "]");
             if (v < 1) fail(f + "." + side + "[" + std::to_string(i) + "]", "not a surface id");
-            (std::string(side) == "sources" ? sweep.sources : sweep.targets).push_back(static_cast<Id>(v));
+            (std::string(side) == "sources" ? sweep.sources : sweep.targets)
+                .push_back(static_cast<Id>(v));
           }
         }
         if (it->contains("direction")) {
@@ -314,9 +316,11 @@ void validateSettings(const Model& model, const Settings& s) {
   for (const auto& [id, w] : s.sweeps) {
     (void)model.volume(id);
     const std::string who = displayName(EntityKind::Volume, id);
-    const int modes = (!w.sources.empty() || !w.targets.empty()) + (w.direction.has_value()) + w.automatic;
+    const int modes =
+        (!w.sources.empty() || !w.targets.empty()) + (w.direction.has_value()) + w.automatic;
     if (modes != 1)
-      throw InputError(who + ": give a sweep as sources and targets, or a direction, or auto (one of them)");
+      throw InputError(
+          who + ": give a sweep as sources and targets, or a direction, or auto (one of them)");
     if (w.direction && !(std::isfinite(w.direction->x) && std::isfinite(w.direction->y) &&
                          std::isfinite(w.direction->z) && norm(*w.direction) > 0))
       throw InputError(who + ": sweep direction must be a finite non-zero vector");

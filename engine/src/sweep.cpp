@@ -17,10 +17,14 @@ namespace iastudio {
 
 std::string linkingSetKindName(LinkingSetKind kind) {
   switch (kind) {
-    case LinkingSetKind::OuterShell: return "outer shell";
-    case LinkingSetKind::ThroughHole: return "through hole";
-    case LinkingSetKind::BlindHole: return "blind hole";
-    case LinkingSetKind::BossStep: return "boss/step";
+    case LinkingSetKind::OuterShell:
+      return "outer shell";
+    case LinkingSetKind::ThroughHole:
+      return "through hole";
+    case LinkingSetKind::BlindHole:
+      return "blind hole";
+    case LinkingSetKind::BossStep:
+      return "boss/step";
   }
   return "?";
 }
@@ -52,7 +56,8 @@ std::vector<Term> toTerms(const Form& f) {
 
 class SweepBuilder {
  public:
-  SweepBuilder(const Model& m, const std::vector<SurfaceAnalysis>& a, const SweepSpec& spec, int firstId)
+  SweepBuilder(const Model& m, const std::vector<SurfaceAnalysis>& a, const SweepSpec& spec,
+               int firstId)
       : m_(m), analyses_(a), firstId_(firstId) {
     result_.spec = spec;
     who_ = displayName(EntityKind::Volume, spec.volume);
@@ -84,13 +89,15 @@ class SweepBuilder {
     for (const auto* ids : {&result_.spec.sources, &result_.spec.targets}) {
       for (Id s : *ids) {
         (void)m_.surface(s);
-        if (!inVolume.count(s)) fail(displayName(EntityKind::Surface, s) + " is not on this volume");
+        if (!inVolume.count(s))
+          fail(displayName(EntityKind::Surface, s) + " is not on this volume");
       }
     }
     sources_.insert(result_.spec.sources.begin(), result_.spec.sources.end());
     targets_.insert(result_.spec.targets.begin(), result_.spec.targets.end());
     for (Id s : sources_)
-      if (targets_.count(s)) fail(displayName(EntityKind::Surface, s) + " is both a source and a target");
+      if (targets_.count(s))
+        fail(displayName(EntityKind::Surface, s) + " is both a source and a target");
     for (Id s : volume.surfaces)
       if (!sources_.count(s) && !targets_.count(s)) linking_.insert(s);
     for (Id s : sources_)
@@ -104,8 +111,9 @@ class SweepBuilder {
     for (Id s : linking_) {
       const SurfaceAnalysis& a = analyses_.at(static_cast<size_t>(s - 1));
       if ((a.scheme != Scheme::Map && a.scheme != Scheme::Submap) || !a.labelsValid)
-        fail("linking " + displayName(EntityKind::Surface, s) + " must be mapped or submapped, but is " +
-             schemeName(a.scheme) + " (" + a.reason + ")");
+        fail("linking " + displayName(EntityKind::Surface, s) +
+             " must be mapped or submapped, but is " + schemeName(a.scheme) + " (" + a.reason +
+             ")");
     }
   }
 
@@ -162,7 +170,8 @@ class SweepBuilder {
       const SurfaceAnalysis& a = analyses_[static_cast<size_t>(s - 1)];
       for (size_t l = 0; l < a.loops.size(); ++l) {
         const Loop& loop = m_.loop(a.loops[l].loop);
-        for (size_t k = 0; k < loop.uses.size(); ++k) linkingUses[loop.uses[k].curve].push_back({s, l, k});
+        for (size_t k = 0; k < loop.uses.size(); ++k)
+          linkingUses[loop.uses[k].curve].push_back({s, l, k});
       }
     }
     std::deque<Id> queue;
@@ -173,7 +182,8 @@ class SweepBuilder {
         queue.push_back(s);
       } else if (rotation_[static_cast<size_t>(s)] != rotation) {
         fail("linking " + displayName(EntityKind::Surface, s) +
-             " cannot have its j direction run from source to target (" + reason_[s] + ", but " + because + ")");
+             " cannot have its j direction run from source to target (" + reason_[s] + ", but " +
+             because + ")");
       }
     };
     // Seeds: uses on a source or target; the surface's side of the curve says top or bottom.
@@ -191,13 +201,16 @@ class SweepBuilder {
             const double side = dot(inwardAt(s, use), sweepHere);
             if (std::abs(side) < 0.05)
               fail("linking " + displayName(EntityKind::Surface, s) + " meets " +
-                   (isSource ? "source " : "target ") + displayName(EntityKind::Surface, g) + " at " +
-                   displayName(EntityKind::Curve, use.curve) + " without leaving it along the sweep");
+                   (isSource ? "source " : "target ") + displayName(EntityKind::Surface, g) +
+                   " at " + displayName(EntityKind::Curve, use.curve) +
+                   " without leaving it along the sweep");
             const Label want = side > 0 ? Label::PlusI : Label::MinusI;
-            const int rotation = (static_cast<int>(want) - static_cast<int>(a.loops[l].labels[k]) + 8) % 4;
+            const int rotation =
+                (static_cast<int>(want) - static_cast<int>(a.loops[l].labels[k]) + 8) % 4;
             require(s, rotation,
-                    displayName(EntityKind::Curve, use.curve) + " on " + (isSource ? "source " : "target ") +
-                        displayName(EntityKind::Surface, g) + " is its " + (side > 0 ? "top" : "bottom") + " edge");
+                    displayName(EntityKind::Curve, use.curve) + " on " +
+                        (isSource ? "source " : "target ") + displayName(EntityKind::Surface, g) +
+                        " is its " + (side > 0 ? "top" : "bottom") + " edge");
           }
         }
       }
@@ -224,10 +237,12 @@ class SweepBuilder {
             } else {
               // An i-curve: the other surface's side of it, against this one's j direction.
               const Vec3 sweepHere = mine == Label::PlusI ? inwardAt(s, use) : -inwardAt(s, use);
-              want = dot(inwardAt(other.surface, theirs), sweepHere) > 0 ? Label::PlusI : Label::MinusI;
+              want = dot(inwardAt(other.surface, theirs), sweepHere) > 0 ? Label::PlusI
+                                                                         : Label::MinusI;
             }
-            const int rotation =
-                (static_cast<int>(want) - static_cast<int>(b.loops[other.loop].labels[other.index]) + 8) % 4;
+            const int rotation = (static_cast<int>(want) -
+                                  static_cast<int>(b.loops[other.loop].labels[other.index]) + 8) %
+                                 4;
             require(other.surface, rotation,
                     "it shares " + displayName(EntityKind::Curve, use.curve) + " with " +
                         displayName(EntityKind::Surface, s));
@@ -249,14 +264,17 @@ class SweepBuilder {
           const Label label = effectiveLabel(s, l, k);
           const Id c = loop.uses[k].curve;
           const int w = isI(label) ? 0 : (label == Label::PlusJ ? 1 : -1) * loop.uses[k].sense;
-          const bool onGroup = std::any_of(m_.curve(c).surfaces.begin(), m_.curve(c).surfaces.end(),
-                                           [&](Id g) { return sources_.count(g) || targets_.count(g); });
+          const bool onGroup =
+              std::any_of(m_.curve(c).surfaces.begin(), m_.curve(c).surfaces.end(),
+                          [&](Id g) { return sources_.count(g) || targets_.count(g); });
           if (onGroup && w != 0)
-            fail(displayName(EntityKind::Curve, c) + " bounds a source or target yet runs along the sweep on " +
+            fail(displayName(EntityKind::Curve, c) +
+                 " bounds a source or target yet runs along the sweep on " +
                  displayName(EntityKind::Surface, s));
           if (seen[static_cast<size_t>(c)] && result_.curveWeight[static_cast<size_t>(c)] != w)
-            fail(displayName(EntityKind::Curve, c) + " runs along the sweep on one linking surface and " +
-                 "not on another (" + displayName(EntityKind::Surface, s) + ")");
+            fail(displayName(EntityKind::Curve, c) +
+                 " runs along the sweep on one linking surface and " + "not on another (" +
+                 displayName(EntityKind::Surface, s) + ")");
           seen[static_cast<size_t>(c)] = true;
           result_.curveWeight[static_cast<size_t>(c)] = w;
         }
@@ -265,7 +283,8 @@ class SweepBuilder {
   }
 
   Label effectiveLabel(Id s, size_t l, size_t k) const {
-    return rotated(analyses_[static_cast<size_t>(s - 1)].loops[l].labels[k], rotation_[static_cast<size_t>(s)]);
+    return rotated(analyses_[static_cast<size_t>(s - 1)].loops[l].labels[k],
+                   rotation_[static_cast<size_t>(s)]);
   }
 
   // ---- groups (super-vertices) and their loops (sub-vertices) --------------------------------
@@ -311,7 +330,8 @@ class SweepBuilder {
     for (const auto& [c, n] : uses)
       if (n == 1) remaining.push_back(c);
     UnionFind uf(m_.vertices().size() + 1);
-    for (Id c : remaining) uf.join(static_cast<size_t>(m_.curve(c).start), static_cast<size_t>(m_.curve(c).end));
+    for (Id c : remaining)
+      uf.join(static_cast<size_t>(m_.curve(c).start), static_cast<size_t>(m_.curve(c).end));
     std::map<size_t, std::vector<Id>> loops;
     for (Id c : remaining) loops[uf.find(static_cast<size_t>(m_.curve(c).start))].push_back(c);
     double biggest = -1;
@@ -369,7 +389,8 @@ class SweepBuilder {
           for (const CurveUse& u : m_.loop(loopId).uses)
             if (auto it = loopOfCurve_.find(u.curve); it != loopOfCurve_.end()) {
               const SweepGroup& g = result_.groups[static_cast<size_t>(it->second.first - 1)];
-              attachedOuter[g.id] = attachedOuter[g.id] || g.loopIsOuter[static_cast<size_t>(it->second.second)];
+              attachedOuter[g.id] =
+                  attachedOuter[g.id] || g.loopIsOuter[static_cast<size_t>(it->second.second)];
             }
       }
       for (const auto& [g, outer] : attachedOuter) set.groups.push_back(g);
@@ -388,7 +409,8 @@ class SweepBuilder {
     }
     if (attachedOuter.size() < 2)
       fail("linking surfaces " + list(set.surfaces) + " touch only one source or target group");
-    if (anySource && anyTarget) return allOuter ? LinkingSetKind::OuterShell : LinkingSetKind::ThroughHole;
+    if (anySource && anyTarget)
+      return allOuter ? LinkingSetKind::OuterShell : LinkingSetKind::ThroughHole;
     // Two sources (or two targets): which end is the opening (inner loop) and which the end wall?
     double opening = 0, end = 0;
     int openings = 0, ends = 0;
@@ -418,15 +440,17 @@ class SweepBuilder {
         for (const CurveUse& u : m_.loop(loopId).uses) graphCurves_.insert(u.curve);
     for (auto it = graphCurves_.begin(); it != graphCurves_.end();) {
       const Curve& c = m_.curve(*it);
-      const bool onGroup = std::any_of(c.surfaces.begin(), c.surfaces.end(),
-                                       [&](Id g) { return sources_.count(g) || targets_.count(g); });
+      const bool onGroup = std::any_of(c.surfaces.begin(), c.surfaces.end(), [&](Id g) {
+        return sources_.count(g) || targets_.count(g);
+      });
       if (onGroup) {
         it = graphCurves_.erase(it);
         continue;
       }
       const int w = result_.curveWeight[static_cast<size_t>(c.id)];
       if (w != 0 && node(c.start) == node(c.end))
-        fail(displayName(EntityKind::Curve, c.id) + " runs along the sweep from a super-vertex back to itself");
+        fail(displayName(EntityKind::Curve, c.id) +
+             " runs along the sweep from a super-vertex back to itself");
       adjacency_[static_cast<size_t>(c.start)].push_back({c.id, c.end, w});
       adjacency_[static_cast<size_t>(c.end)].push_back({c.id, c.start, -w});
       ++it;
@@ -462,7 +486,8 @@ class SweepBuilder {
     std::map<Id, Parent> parent;
     std::deque<Id> queue;
     std::set<Id> startLoop;
-    for (Id c : start.loops[loopIndex]) startLoop.insert(m_.curve(c).start), startLoop.insert(m_.curve(c).end);
+    for (Id c : start.loops[loopIndex])
+      startLoop.insert(m_.curve(c).start), startLoop.insert(m_.curve(c).end);
     for (Id v : startLoop) parent[v] = {}, queue.push_back(v);
     int reached = 0, lastEntered = 0;
     Id end = 0;
@@ -498,8 +523,8 @@ class SweepBuilder {
     path.toGroup = reached ? reached : lastEntered;
     path.blind = reached == 0;
     if (path.toGroup == 0) {
-      result_.notes.push_back("loop " + std::to_string(loopIndex + 1) + " of group " + std::to_string(start.id) +
-                              " leads to no other source or target");
+      result_.notes.push_back("loop " + std::to_string(loopIndex + 1) + " of group " +
+                              std::to_string(start.id) + " leads to no other source or target");
       return;
     }
     // A blind search ends where it entered the hole's bottom.
@@ -522,7 +547,8 @@ class SweepBuilder {
 
   // ---- rows --------------------------------------------------------------------------------
 
-  ConstraintRow row(const Form& f, RowSense sense, long rhs, const std::string& kind, const std::string& label) {
+  ConstraintRow row(const Form& f, RowSense sense, long rhs, const std::string& kind,
+                    const std::string& label) {
     ConstraintRow r;
     r.origin = {kind, EntityKind::Volume, result_.spec.volume, label};
     r.terms = toTerms(f);
@@ -546,7 +572,8 @@ class SweepBuilder {
   }
 
   std::string setLabel(int set) const {
-    return set ? linkingSetKindName(result_.linkingSets[static_cast<size_t>(set - 1)].kind) : "path";
+    return set ? linkingSetKindName(result_.linkingSets[static_cast<size_t>(set - 1)].kind)
+               : "path";
   }
 
   void pathRows() {
@@ -561,7 +588,8 @@ class SweepBuilder {
         for (const auto& [c, v] : weightOf(*paths[i - 1].first, paths[i - 1].second)) f[c] -= v;
         const int setA = paths[i].first->linkingSet, setB = paths[i - 1].first->linkingSet;
         add(row(f, RowSense::Equal, 0, "sweep-path",
-                setLabel(setA) + ", linking set " + std::to_string(setA) + " vs " + std::to_string(setB)));
+                setLabel(setA) + ", linking set " + std::to_string(setA) + " vs " +
+                    std::to_string(setB)));
       }
     }
   }
@@ -575,14 +603,17 @@ class SweepBuilder {
     for (const Vertex& v : m_.vertices()) roots.push_back(v.id);
     for (long root : roots) {
       if (level.count(root)) continue;
-      if (root > 0 && (groupOf_.count(static_cast<Id>(root)) || adjacency_[static_cast<size_t>(root)].empty())) continue;
+      if (root > 0 &&
+          (groupOf_.count(static_cast<Id>(root)) || adjacency_[static_cast<size_t>(root)].empty()))
+        continue;
       level[root] = {};
       component_[root] = root;
       std::deque<long> queue{root};
       while (!queue.empty()) {
         const long n = queue.front();
         queue.pop_front();
-        std::vector<Id> vertices = n < 0 ? groupVertices(static_cast<int>(-n)) : std::vector<Id>{static_cast<Id>(n)};
+        std::vector<Id> vertices =
+            n < 0 ? groupVertices(static_cast<int>(-n)) : std::vector<Id>{static_cast<Id>(n)};
         for (Id v : vertices)
           for (const Edge& e : adjacency_[static_cast<size_t>(v)]) {
             const long to = node(e.other);
@@ -602,7 +633,8 @@ class SweepBuilder {
       Form f = level[node(curve.start)];
       f[c] += result_.curveWeight[static_cast<size_t>(c)];
       for (const auto& [k, v] : level[node(curve.end)]) f[k] -= v;
-      add(row(f, RowSense::Equal, 0, "sweep-cycle", "cycle through " + displayName(EntityKind::Curve, c)));
+      add(row(f, RowSense::Equal, 0, "sweep-cycle",
+              "cycle through " + displayName(EntityKind::Curve, c)));
     }
     for (const SweepGroup& g : result_.groups) result_.levels.push_back(toTerms(level[-g.id]));
     levels_ = std::move(level);
@@ -614,6 +646,11 @@ class SweepBuilder {
       if (set.kind == LinkingSetKind::BlindHole)
         for (int g : set.groups) blindEnds.insert(g);
     const double scale = m_.boundingBox().diagonal();
+    struct Candidate {
+      Form form;
+      std::string label;
+    };
+    std::vector<Candidate> candidates;
     for (const SweepGroup& s : result_.groups) {
       if (!s.source) continue;
       for (const SweepGroup& t : result_.groups) {
@@ -624,18 +661,40 @@ class SweepBuilder {
           continue;
         }
         if (along(s) >= along(t) - 1e-6 * scale) continue;  // not before it along the sweep
-        if (projectedOverlapArea(m_, s.surfaces, t.surfaces, dir_) <= 1e-6 * scale * scale) continue;
+        if (projectedOverlapArea(m_, s.surfaces, t.surfaces, dir_) <= 1e-6 * scale * scale)
+          continue;
         Form f = levels_[-t.id];
         for (const auto& [c, v] : levels_[-s.id]) f[c] -= v;
         const auto terms = toTerms(f);
-        const bool automatic = !terms.empty() && std::all_of(terms.begin(), terms.end(),
-                                                             [](const Term& x) { return x.coefficient > 0; });
+        const bool automatic =
+            !terms.empty() && std::all_of(terms.begin(), terms.end(),
+                                          [](const Term& x) { return x.coefficient > 0; });
         if (automatic) continue;
         const bool blind = blindEnds.count(s.id) || blindEnds.count(t.id);
-        add(row(f, RowSense::GreaterEqual, 1, "sweep-order",
-                std::string(blind ? "blind hole" : "layer order") + ", source group " + std::to_string(s.id) +
-                    " above target group " + std::to_string(t.id)));
+        candidates.push_back({f, std::string(blind ? "blind hole" : "layer order") +
+                                     ", source group " + std::to_string(s.id) +
+                                     " above target group " + std::to_string(t.id)});
       }
+    }
+    // A row is implied by another whose form is smaller by non-negative terms (every interval is
+    // at least 1): with coaxial holes the joint row implies each hole's own row (Figure 11C).
+    auto implies = [](const Form& b, const Form& a) {  // b >= 1 implies a >= 1
+      Form d = a;
+      for (const auto& [c, v] : b) d[c] -= v;
+      bool equal = true;
+      for (const auto& [c, v] : d) {
+        if (v < 0) return false;
+        equal = equal && v == 0;
+      }
+      return !equal;
+    };
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      bool implied = false;
+      for (size_t j = 0; j < candidates.size() && !implied; ++j)
+        implied = (i != j && implies(candidates[j].form, candidates[i].form)) ||
+                  (j < i && toTerms(candidates[j].form) == toTerms(candidates[i].form));
+      if (!implied)
+        add(row(candidates[i].form, RowSense::GreaterEqual, 1, "sweep-order", candidates[i].label));
     }
   }
 
@@ -648,8 +707,8 @@ class SweepBuilder {
   Vec3 dir_;
   std::vector<int> rotation_;
   std::map<Id, std::string> reason_;
-  std::map<Id, int> groupOf_;                       // vertex -> group
-  std::map<Id, std::pair<int, int>> loopOfCurve_;   // boundary curve -> (group, loop index)
+  std::map<Id, int> groupOf_;                      // vertex -> group
+  std::map<Id, std::pair<int, int>> loopOfCurve_;  // boundary curve -> (group, loop index)
   std::map<Id, int> linkingSetOf_;
   std::set<Id> graphCurves_;
   std::vector<std::vector<Edge>> adjacency_;
@@ -661,7 +720,8 @@ class SweepBuilder {
 
 SweepSpec sweepByDirection(const Model& model, Id volume, Vec3 direction) {
   const Vec3 d = normalized(direction);
-  if (norm(d) == 0) throw InputError(displayName(EntityKind::Volume, volume) + ": sweep direction is zero");
+  if (norm(d) == 0)
+    throw InputError(displayName(EntityKind::Volume, volume) + ": sweep direction is zero");
   SweepSpec spec;
   spec.volume = volume;
   spec.direction = d;
@@ -709,12 +769,14 @@ SweepSpec autoSweep(const Model& model, Id volume, const std::vector<SurfaceAnal
       return spec;
     } catch (const InputError& e) {
       std::ostringstream s;
-      s << "\n  (" << c.direction.x << ", " << c.direction.y << ", " << c.direction.z << "): " << e.what();
+      s << "\n  (" << c.direction.x << ", " << c.direction.y << ", " << c.direction.z
+        << "): " << e.what();
       tried += s.str();
     }
   }
-  throw InputError(displayName(EntityKind::Volume, volume) + ": no sweep direction fits" +
-                   (tried.empty() ? std::string(" (no planar surface to sweep from)") : ":" + tried));
+  throw InputError(
+      displayName(EntityKind::Volume, volume) + ": no sweep direction fits" +
+      (tried.empty() ? std::string(" (no planar surface to sweep from)") : ":" + tried));
 }
 
 }  // namespace iastudio

@@ -35,7 +35,8 @@ bg::model::ring<Point> ring(const Model& model, const Loop& loop, const Plane& p
   for (const CurveUse& use : loop.uses) {
     std::vector<Vec3> line = model.curve(use.curve).polyline;
     if (use.sense < 0) std::reverse(line.begin(), line.end());
-    for (size_t i = 0; i + 1 < line.size(); ++i) r.push_back(Point(dot(line[i], plane.u), dot(line[i], plane.v)));
+    for (size_t i = 0; i + 1 < line.size(); ++i)
+      r.push_back(Point(dot(line[i], plane.u), dot(line[i], plane.v)));
   }
   return r;
 }

@@ -17,6 +17,23 @@ using Polygon = std::vector<std::pair<double, double>>;
 [[nodiscard]] Model extrudedProfile(const Polygon& outer, const std::vector<Polygon>& holes,
                                     double height);
 
+/// A blind hole of a random sweep solid: a cylinder cut from the top or the bottom.
+struct BlindHole {
+  double x = 0, y = 0, radius = 0;
+  bool fromTop = true;
+  int depth = 1;
+};
+
+/// A random extrusion (along z, height `height`) of a star-shaped polygon with polygonal through
+/// holes and cylindrical blind holes from the top and the bottom.
+struct RandomSweepSolid {
+  Model model;
+  int height = 0;
+  std::vector<BlindHole> blind;
+  int throughHoles = 0;
+};
+[[nodiscard]] RandomSweepSolid randomSweepSolid(unsigned seed);
+
 /// The curve whose midpoint is `p` (within 1e-6). Fails the test when there is none.
 [[nodiscard]] Id curveAt(const Model& model, Vec3 p);
 /// The surface whose centroid is `p` (within 1e-6).

@@ -57,8 +57,7 @@ struct ConstraintSystem {
 /// exception: see `reduction.consistent()`.
 /// @throws InputError for invalid settings, an impossible scheme override or a sweep that does
 ///         not fit its volume.
-[[nodiscard]] ConstraintSystem buildConstraintSystem(const Model& model,
-                                                       const Settings& settings);
+[[nodiscard]] ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings);
 
 /// Where a submapped surface self-overlaps in i-j space under an assignment (intervals indexed
 /// by curve id - 1): the violated row, else nullopt. Each loop is laid out twice, once with the

@@ -88,7 +88,7 @@ struct LinkingSet {
 
 struct PathStep {
   Id curve = 0;
-  int weight = 0;  ///< +1 along the sweep, -1 against, 0 across, in the walking direction
+  int weight = 0;       ///< +1 along the sweep, -1 against, 0 across, in the walking direction
   Id from = 0, to = 0;  ///< vertices
 };
 
@@ -118,7 +118,8 @@ struct VolumeSweep {
 /// not adjacent, every other surface mapped or submapped with its j direction from source to
 /// target) and builds the graph, the paths and the volume rows.
 /// @throws InputError naming the volume and the surface or curve at fault.
-[[nodiscard]] VolumeSweep analyzeSweep(const Model& model, const std::vector<SurfaceAnalysis>& surfaces,
+[[nodiscard]] VolumeSweep analyzeSweep(const Model& model,
+                                       const std::vector<SurfaceAnalysis>& surfaces,
                                        const SweepSpec& spec, int firstRowId);
 
 }  // namespace iastudio
