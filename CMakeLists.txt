@@ -20,6 +20,7 @@ include(IastudioWarnings)
 add_subdirectory(engine)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 if(IASTUDIO_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,9 @@
 #include <BRepGProp.hxx>
 #include <BRepLProp_SLProps.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Builder.hxx>
+#include <IMeshTools_Parameters.hxx>
+#include <TopoDS_Compound.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
@@ -104,7 +107,9 @@ std::string formatPoint(Vec3 p) {
 
 /// Outward normal of a face at the point closest to p; the zero vector where undefined.
 Vec3 faceNormalAt(const TopoDS_Face& face, Vec3 p) {
-  BRepAdaptor_Surface adaptor(face);
+  // No restriction: with it the adaptor walks every edge of the face for its UV bounds, which
+  // makes a normal on a plate with 1000 holes cost thousands of edge lookups.
+  BRepAdaptor_Surface adaptor(face, false);
   GeomAPI_ProjectPointOnSurf projection(gp_Pnt(p.x, p.y, p.z), BRep_Tool::Surface(face));
   if (projection.NbPoints() == 0) return {};
   double u = 0, v = 0;
@@ -404,6 +409,27 @@ struct Builder {
 
 }  // namespace
 
+/// Display triangles. Planar faces get no interior nodes (flat shading needs none, and without
+/// them BRepMesh's Delaunay is not quadratic in the number of holes: plate-holes-1000 builds in
+/// 3 s instead of 11 s); curved faces keep them for smooth shading.
+static void meshDisplay(const TopoDS_Shape& shape, double deflection) {
+  BRep_Builder builder;
+  TopoDS_Compound planar, curved;
+  builder.MakeCompound(planar);
+  builder.MakeCompound(curved);
+  for (TopExp_Explorer fx(shape, TopAbs_FACE); fx.More(); fx.Next()) {
+    const bool isPlane = BRepAdaptor_Surface(TopoDS::Face(fx.Current()), false).GetType() == GeomAbs_Plane;
+    builder.Add(isPlane ? planar : curved, fx.Current());
+  }
+  IMeshTools_Parameters parameters;
+  parameters.Deflection = deflection;
+  parameters.Angle = 0.3;
+  BRepMesh_IncrementalMesh curvedMesh(curved, parameters);
+  parameters.InternalVerticesMode = false;
+  parameters.ControlSurfaceDeflection = false;
+  BRepMesh_IncrementalMesh planarMesh(planar, parameters);
+}
+
 void silenceKernelMessages() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -438,7 +464,7 @@ Model ModelBuilder::build(const TopoDS_Shape& shape, const std::string& source) 
     model.box_.add({x1, y1, z1});
     const double diagonal = std::max(model.box_.diagonal(), 1e-9);
     // Display tessellation: fine enough that holes look round at the default view.
-    BRepMesh_IncrementalMesh mesher(shape, 0.002 * diagonal, false, 0.3, false);
+    meshDisplay(shape, 0.002 * diagonal);
     b.collectVolumes();
     b.collectLoops();
     b.collectCurvesAndVertices(0.002 * diagonal);

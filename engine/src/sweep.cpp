@@ -661,15 +661,15 @@ class SweepBuilder {
           continue;
         }
         if (along(s) >= along(t) - 1e-6 * scale) continue;  // not before it along the sweep
-        if (projectedOverlapArea(m_, s.surfaces, t.surfaces, dir_) <= 1e-6 * scale * scale)
-          continue;
         Form f = levels_[-t.id];
         for (const auto& [c, v] : levels_[-s.id]) f[c] -= v;
         const auto terms = toTerms(f);
         const bool automatic =
             !terms.empty() && std::all_of(terms.begin(), terms.end(),
                                           [](const Term& x) { return x.coefficient > 0; });
-        if (automatic) continue;
+        if (automatic) continue;  // before the costlier overlap test
+        if (projectedOverlapArea(m_, s.surfaces, t.surfaces, dir_) <= 1e-6 * scale * scale)
+          continue;
         const bool blind = blindEnds.count(s.id) || blindEnds.count(t.id);
         candidates.push_back({f, std::string(blind ? "blind hole" : "layer order") +
                                      ", source group " + std::to_string(s.id) +
