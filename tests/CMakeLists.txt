@@ -86,6 +86,28 @@ iastudio_cli_test(constraints_missing_settings 1 "error: [^\n]*nope.json: cannot
 iastudio_cli_test(constraints_bad_fix 1 "error: --fix curve:x=3: expected curve:N=K"
                   constraints example:l-block --fix curve:x=3)
 
+# sweeps: linking sets, paths, volume rows and the reduction; bad designations exit 1
+iastudio_cli_test(sweep_direction 0 "volume 1 \\(through hole, linking set 2 vs 1\\): curve 14 = curve 2.*linking set 1 \\(outer shell\\).*linking set 2 \\(through hole\\).*reduction: 16 equalities, 9 independent"
+                  constraints example:through-hole-block --sweep-direction 0,0,-1)
+iastudio_cli_test(sweep_by_ids 0 "volume 1 source group 1: surfaces 7; 2 loops.*volume 1 target group 2: surfaces 6; 2 loops"
+                  constraints example:through-hole-block --sweep volume:1:source=7:target=6)
+iastudio_cli_test(sweep_blind 0 "volume 1 \\(blind hole, source group 2 above target group 3\\): curve 2 \\+ curve 12 >= curve 24 \\+ 1"
+                  constraints example:blind-hole-block --sweep-direction 0,0,-1)
+iastudio_cli_test(sweep_auto 0 "linking set 1 \\(outer shell\\): surfaces 1 2 3 4 5 6"
+                  constraints example:l-block --auto-sweep)
+iastudio_cli_test(sweep_json 0 "\"linking_sets\": \\[.*\"kind\": \"boss/step\".*\"groups\": \\[.*\"paths\": \\[.*\"weight\": 1.*\"reduction\": \\{"
+                  constraints example:cam-shaft --sweep-direction 0,0,-1 --json)
+iastudio_cli_test(sweep_same_surface 1 "error: volume 1: surface 7 is both a source and a target"
+                  constraints example:through-hole-block --sweep volume:1:source=7:target=7)
+iastudio_cli_test(sweep_sideways 1 "error: volume 1: linking surface [0-9]+ must be mapped or submapped"
+                  constraints example:through-hole-block --sweep-direction 0,1,0)
+iastudio_cli_test(sweep_missing_volume 1 "error: volume 2 does not exist"
+                  constraints example:through-hole-block --sweep volume:2:source=7:target=6)
+iastudio_cli_test(sweep_bad_option 1 "error: --sweep volume:1:src=7: expected volume:N:source=A,B:target=C"
+                  constraints example:through-hole-block --sweep volume:1:src=7)
+iastudio_cli_test(sweep_inconsistent 1 "error: the constraints are inconsistent[^\n]*\nvolume 1 \\(through hole[^\n]*\ncurve 2 fixed = 5\ncurve 14 fixed = 6"
+                  constraints example:through-hole-block --sweep-direction 0,0,-1 --fix curve:14=6 --fix curve:2=5)
+
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole
                 fig11-a fig11-b fig11-c l-block)
