@@ -95,6 +95,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   render_->add_option("--highlight", highlight_,
                       "curve:N or surface:N to draw highlighted (a surface with its vertex types "
                       "and i-j labels)");
+  render_->add_option("--row", emphasizeRow_, "constraint row N: draw its curves thick");
   settings_.addTo(*render_, "--interval-size");
 }
 
@@ -159,11 +160,21 @@ int Commands::runRender() {
   options.osMesaContext = ui::createOsMesaContext;
 #endif
   const Model model = loadModel(model_);
-  if (options.highlight && options.highlight->kind == EntityKind::Surface) {
-    (void)model.surface(options.highlight->id);
-    const ConstraintSystem system =
-        buildConstraintSystem(model, settings_.resolve(model.volumes().size()));
-    options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
+  const Settings settings = settings_.resolve(model.volumes().size());
+  const bool surfaceSelected = options.highlight && options.highlight->kind == EntityKind::Surface;
+  if (surfaceSelected) (void)model.surface(options.highlight->id);
+  if (surfaceSelected || !settings.sweeps.empty() || emphasizeRow_ > 0) {
+    const ConstraintSystem system = buildConstraintSystem(model, settings);
+    if (surfaceSelected)
+      options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
+    if (!system.sweeps.empty()) options.sweep = ui::makeSweepOverlay(model, system.sweeps);
+    if (emphasizeRow_ > 0) {
+      if (emphasizeRow_ > static_cast<int>(system.rows.size()))
+        throw InputError("--row " + std::to_string(emphasizeRow_) + ": there are " +
+                         std::to_string(system.rows.size()) + " constraint rows");
+      for (const Term& t : system.rows[static_cast<size_t>(emphasizeRow_ - 1)].terms)
+        options.emphasizedCurves.push_back(t.curve);
+    }
   }
   try {
     ui::renderModelToPng(model, options, output_);

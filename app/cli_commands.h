@@ -44,6 +44,7 @@ class Commands {
   std::string reference_;
   double threshold_ = 0.15;
   std::string highlight_;
+  int emphasizeRow_ = 0;
 };
 
 }  // namespace iastudio::cli

@@ -120,6 +120,12 @@ iastudio_render_test(cam-shaft-highlight example:cam-shaft ARGS --highlight surf
 # A selected surface with its vertex types (C/S/E/R glyphs) and i-j labelled arrows.
 iastudio_render_test(l-block-cap-overlay example:l-block SIZE 480x360 ARGS --highlight surface:8)
 iastudio_render_test(cam-shaft-flank-overlay example:cam-shaft SIZE 480x360 ARGS --highlight surface:3)
+# Sweeps: linking sets coloured, sources/targets labelled, super-/sub-vertices, path tubes.
+iastudio_render_test(cam-shaft-sweep example:cam-shaft SIZE 480x360 ARGS --sweep-direction 0,0,-1)
+iastudio_render_test(plate-holes-9-sweep example:plate-holes-9 SIZE 480x360 ARGS --sweep-direction 0,0,-1)
+# A selected constraint row's curves drawn thick (the blind hole's order row).
+iastudio_render_test(blind-hole-block-row example:blind-hole-block SIZE 480x360
+                     ARGS --sweep-direction 0,0,-1 --row 34)
 # EGL gives the same pixels as OSMesa: the same baseline serves.
 iastudio_render_test(cam-shaft-egl example:cam-shaft BACKEND egl BASELINE cam-shaft)
 # The comparison can fail: a highlighted curve, a different solid, another view.

@@ -8,17 +8,16 @@
 #include <BRepGProp.hxx>
 #include <BRepLProp_SLProps.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
-#include <BRep_Builder.hxx>
-#include <IMeshTools_Parameters.hxx>
-#include <TopoDS_Compound.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GCPnts_TangentialDeflection.hxx>
 #include <GProp_GProps.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <IMeshTools_Parameters.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
@@ -28,6 +27,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Iterator.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Vertex.hxx>
@@ -418,7 +418,8 @@ static void meshDisplay(const TopoDS_Shape& shape, double deflection) {
   builder.MakeCompound(planar);
   builder.MakeCompound(curved);
   for (TopExp_Explorer fx(shape, TopAbs_FACE); fx.More(); fx.Next()) {
-    const bool isPlane = BRepAdaptor_Surface(TopoDS::Face(fx.Current()), false).GetType() == GeomAbs_Plane;
+    const bool isPlane =
+        BRepAdaptor_Surface(TopoDS::Face(fx.Current()), false).GetType() == GeomAbs_Plane;
     builder.Add(isPlane ? planar : curved, fx.Current());
   }
   IMeshTools_Parameters parameters;

@@ -338,17 +338,11 @@ class SweepBuilder {
     size_t outer = 0;
     for (auto& [root, curves] : loops) {
       BoundingBox box;
-      Vec3 sum{};
-      size_t count = 0;
       for (Id c : curves)
-        for (const Vec3& p : m_.curve(c).polyline) {
-          box.add(p - dot(p, dir_) * dir_);
-          sum = sum + p;
-          ++count;
-        }
+        for (const Vec3& p : m_.curve(c).polyline) box.add(p - dot(p, dir_) * dir_);
       if (box.diagonal() > biggest) biggest = box.diagonal(), outer = g.loops.size();
       g.loops.push_back(curves);
-      g.loopPositions.push_back((1.0 / static_cast<double>(std::max<size_t>(count, 1))) * sum);
+      g.loopPositions.push_back(m_.curve(curves.front()).midpoint);
     }
     g.loopIsOuter.assign(g.loops.size(), false);
     if (!g.loops.empty()) g.loopIsOuter[outer] = true;

@@ -17,7 +17,10 @@
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 namespace iastudio::ui {
@@ -278,6 +281,134 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
 }
 
+void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
+  emphasized_ = curves;
+  recolor();
+}
+
+namespace {
+
+vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers, double radius) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto colors = colorArray();
+  for (const SweepMarker& m : markers) {
+    points->InsertNextPoint(m.position.x, m.position.y, m.position.z);
+    colors->InsertNextTypedTuple(std::array<unsigned char, 3>{
+        static_cast<unsigned char>(m.color[0] * 200), static_cast<unsigned char>(m.color[1] * 200),
+        static_cast<unsigned char>(m.color[2] * 200)}
+                                     .data());
+  }
+  auto centers = vtkSmartPointer<vtkPolyData>::New();
+  centers->SetPoints(points);
+  centers->GetPointData()->SetScalars(colors);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(20);
+  sphere->SetPhiResolution(14);
+  vtkNew<vtkGlyph3D> glyphs;
+  glyphs->SetInputData(centers);
+  glyphs->SetSourceConnection(sphere->GetOutputPort());
+  glyphs->SetScaleModeToDataScalingOff();
+  glyphs->SetColorModeToColorByScalar();
+  glyphs->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(glyphs->GetOutput());
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToDirectScalars();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->PickableOff();
+  return actor;
+}
+
+}  // namespace
+
+void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
+  if (renderer_)
+    for (const auto& prop : sweepProps_) renderer_->RemoveViewProp(prop);
+  sweepProps_.clear();
+  surfaceColors_.clear();
+  if (overlay) surfaceColors_ = overlay->surfaceColors;
+  recolor();
+  if (!overlay) return;
+  const double diagonal = std::max(1e-9, surfaces_->GetLength());
+  if (!overlay->superVertices.empty())
+    sweepProps_.push_back(spheres(overlay->superVertices, 0.028 * diagonal));
+  if (!overlay->subVertices.empty())
+    sweepProps_.push_back(spheres(overlay->subVertices, 0.013 * diagonal));
+  for (const SweepMarker& m : overlay->superVertices)
+    sweepProps_.push_back(
+        label(m.label, m.position + Vec3{0, 0, 0.05 * diagonal}, {0.1, 0.1, 0.1}, 15));
+  // Ties from each loop to its super-vertex, then the paths as tubes.
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& [a, b] : overlay->ties) {
+    const vtkIdType ends[2] = {points->InsertNextPoint(a.x, a.y, a.z),
+                               points->InsertNextPoint(b.x, b.y, b.z)};
+    lines->InsertNextCell(2, ends);
+  }
+  auto ties = vtkSmartPointer<vtkPolyData>::New();
+  ties->SetPoints(points);
+  ties->SetLines(lines);
+  auto tieActor = actorFor(ties, false);
+  tieActor->GetProperty()->SetColor(0.2, 0.2, 0.2);
+  tieActor->GetProperty()->SetLineWidth(2);
+  tieActor->GetProperty()->LightingOff();
+  tieActor->PickableOff();
+  sweepProps_.push_back(tieActor);
+  auto pathPoints = vtkSmartPointer<vtkPoints>::New();
+  auto pathLines = vtkSmartPointer<vtkCellArray>::New();
+  auto pathColors = colorArray();
+  for (size_t p = 0; p < overlay->paths.size(); ++p) {
+    pathLines->InsertNextCell(static_cast<int>(overlay->paths[p].size()));
+    for (const Vec3& v : overlay->paths[p]) {
+      pathLines->InsertCellPoint(pathPoints->InsertNextPoint(v.x, v.y, v.z));
+      const Rgb& c = overlay->pathColors[p];
+      pathColors->InsertNextTypedTuple(std::array<unsigned char, 3>{
+          static_cast<unsigned char>(c[0] * 230), static_cast<unsigned char>(c[1] * 230),
+          static_cast<unsigned char>(c[2] * 230)}
+                                           .data());
+    }
+  }
+  auto pathData = vtkSmartPointer<vtkPolyData>::New();
+  pathData->SetPoints(pathPoints);
+  pathData->SetLines(pathLines);
+  pathData->GetPointData()->SetScalars(pathColors);
+  vtkNew<vtkTubeFilter> tubes;
+  tubes->SetInputData(pathData);
+  tubes->SetRadius(0.009 * diagonal);
+  tubes->SetNumberOfSides(12);
+  tubes->CappingOn();
+  tubes->Update();
+  auto tubeData = vtkSmartPointer<vtkPolyData>::New();
+  tubeData->DeepCopy(tubes->GetOutput());
+  auto tubeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  tubeMapper->SetInputData(tubeData);
+  tubeMapper->SetScalarModeToUsePointData();
+  tubeMapper->SetColorModeToDirectScalars();
+  auto tubeActor = vtkSmartPointer<vtkActor>::New();
+  tubeActor->SetMapper(tubeMapper);
+  tubeActor->PickableOff();
+  sweepProps_.push_back(tubeActor);
+  // Legend, top left.
+  for (size_t i = 0; i < overlay->legend.size(); ++i) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->SetInput(overlay->legend[i].first.c_str());
+    text->GetTextProperty()->SetColor(overlay->legend[i].second.data());
+    text->GetTextProperty()->SetFontSize(14);
+    text->GetTextProperty()->BoldOn();
+    text->GetTextProperty()->SetShadow(1);
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    text->GetPositionCoordinate()->SetValue(0.02, 0.95 - 0.05 * static_cast<double>(i));
+    text->GetTextProperty()->SetVerticalJustificationToTop();
+    sweepProps_.push_back(text);
+  }
+  if (renderer_)
+    for (const auto& prop : sweepProps_) renderer_->AddViewProp(prop);
+}
+
 void ModelScene::setHighlight(std::optional<PickedEntity> entity) {
   highlight_ = entity;
   recolor();
@@ -288,20 +419,27 @@ void ModelScene::recolor() {
     auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityId));
     auto* colors = vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars());
     for (vtkIdType i = 0; i < data->GetNumberOfCells(); ++i) {
-      const bool on = highlight_ && highlight_->kind == kind && highlight_->id == ids->GetValue(i);
-      setColor(colors, i, on ? lit : normal);
+      const Id id = ids->GetValue(i);
+      const bool on = highlight_ && highlight_->kind == kind && highlight_->id == id;
+      const Rgb* base = &normal;
+      if (kind == EntityKind::Surface)
+        if (auto it = surfaceColors_.find(id); it != surfaceColors_.end()) base = &it->second;
+      setColor(colors, i, on ? lit : *base);
     }
     colors->Modified();
+    data->Modified();
   };
   paint(surfaces_, EntityKind::Surface, style_.surface, style_.highlightSurface);
   paint(curves_, EntityKind::Curve, style_.curve, style_.highlight);
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  if (highlight_ && highlight_->kind == EntityKind::Curve) {
+  std::vector<Id> thick = emphasized_;
+  if (highlight_ && highlight_->kind == EntityKind::Curve) thick.push_back(highlight_->id);
+  if (!thick.empty()) {
     auto* ids = vtkIntArray::SafeDownCast(curves_->GetCellData()->GetArray(kEntityId));
     for (vtkIdType i = 0; i < curves_->GetNumberOfCells(); ++i) {
-      if (ids->GetValue(i) != highlight_->id) continue;
+      if (std::find(thick.begin(), thick.end(), ids->GetValue(i)) == thick.end()) continue;
       vtkCell* cell = curves_->GetCell(i);
       lines->InsertNextCell(static_cast<int>(cell->GetNumberOfPoints()));
       for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)

@@ -5,12 +5,14 @@
 
 #include <vtkSmartPointer.h>
 
+#include <map>
 #include <optional>
 #include <vector>
 
 #include "iastudio/topology.h"
 #include "scene_style.h"
 #include "surface_overlay.h"
+#include "sweep_overlay.h"
 
 class vtkActor;
 class vtkPolyData;
@@ -43,6 +45,13 @@ class ModelScene {
   void setSurfaceOverlay(const SurfaceOverlay* overlay);
   /// Number of overlay props now in the scene (glyphs, arrows, labels), for tests.
   [[nodiscard]] size_t overlayPropCount() const { return overlayProps_.size(); }
+  /// Draws the swept volumes: surface colours, super- and sub-vertices, path tubes, legend
+  /// (nullptr removes it and restores the plain colours).
+  void setSweepOverlay(const SweepOverlay* overlay);
+  [[nodiscard]] size_t sweepPropCount() const { return sweepProps_.size(); }
+  /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
+  void setEmphasizedCurves(const std::vector<Id>& curves);
+  [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
   /// The curve or surface under display position (x, y) (VTK's pixel convention: origin bottom
   /// left); curves win over the surface behind them.
   [[nodiscard]] std::optional<PickedEntity> pick(vtkRenderer* renderer, double x, double y) const;
@@ -61,6 +70,9 @@ class ModelScene {
   std::optional<PickedEntity> highlight_;
   vtkRenderer* renderer_ = nullptr;  // the renderer given to addTo (not owned)
   std::vector<vtkSmartPointer<vtkProp>> overlayProps_;
+  std::vector<vtkSmartPointer<vtkProp>> sweepProps_;
+  std::map<Id, Rgb> surfaceColors_;  // from the sweep overlay; style colour otherwise
+  std::vector<Id> emphasized_;
 };
 
 }  // namespace iastudio::ui

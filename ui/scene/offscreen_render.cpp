@@ -71,6 +71,8 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   vtkNew<vtkRenderer> renderer;
   scene.addTo(renderer);
   if (options.overlay) scene.setSurfaceOverlay(&*options.overlay);
+  if (options.sweep) scene.setSweepOverlay(&*options.sweep);
+  if (!options.emphasizedCurves.empty()) scene.setEmphasizedCurves(options.emphasizedCurves);
   window->AddRenderer(renderer);
   applyCameraView(renderer, options.view, model.boundingBox());
   window->Render();

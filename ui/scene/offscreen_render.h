@@ -20,6 +20,8 @@ struct RenderOptions {
   RenderBackend backend = RenderBackend::OSMesa;
   std::optional<PickedEntity> highlight;
   std::optional<SurfaceOverlay> overlay;  ///< vertex types and labels of one surface
+  std::optional<SweepOverlay> sweep;      ///< linking sets, super-vertices, paths
+  std::vector<Id> emphasizedCurves;       ///< drawn thick (a constraint row's curves)
   /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
   std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;
 };
