@@ -8,13 +8,16 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenuBar>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
 #include <QTreeWidgetItem>
 #include <filesystem>
 
+#include "constraints_panel.h"
 #include "curve_panel.h"
 #include "iastudio/examples.h"
 #include "image_compare.h"
@@ -57,6 +60,16 @@ class GuiTest : public ::testing::Test {
   QStringList errors_;
 };
 
+}  // namespace
+
+namespace {
+QAction* menuAction(QMainWindow& window, const QString& text) {
+  for (QAction* menu : window.menuBar()->actions())
+    if (menu->menu())
+      for (QAction* action : menu->menu()->actions())
+        if (action->text().startsWith(text)) return action;
+  return nullptr;
+}
 }  // namespace
 
 TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
@@ -188,6 +201,8 @@ void choose(QComboBox* box, const QString& text) {
 }  // namespace
 
 TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
+  // Unswept, so the flank may take any scheme (swept, it must stay mapped: tested below).
+  menuAction(*window_, "Clear sweeps")->trigger();
   const Id flank = camFlank(*window_->model());
   ASSERT_NE(flank, 0);
   window_->select(PickedEntity{EntityKind::Surface, flank});
@@ -227,6 +242,14 @@ TEST_F(GuiTest, AnImpossibleSchemeIsRefusedAndNothingIsLost) {
       << window_->messages()->latest().toStdString();
   EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(before));
   EXPECT_EQ(window_->surfacePanel()->schemeBox()->currentIndex(), 0);  // back to automatic
+  // The example opened with its sweep: a linking flank cannot be paved.
+  const Id flank = camFlank(*window_->model());
+  window_->select(PickedEntity{EntityKind::Surface, flank});
+  choose(window_->surfacePanel()->schemeBox(), "pave");
+  EXPECT_TRUE(window_->messages()->latest().contains(
+      QString("volume 1: linking surface %1 must be mapped or submapped").arg(flank)))
+      << window_->messages()->latest().toStdString();
+  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::Map);
 }
 
 TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
@@ -249,6 +272,65 @@ TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
   emit panel->hiBox()->editingFinished();
   EXPECT_EQ(window_->messages()->latest(), "curve 3: lower bound 5 exceeds upper bound 3");
   EXPECT_EQ(window_->session()->settings().curves.at(3).hi, std::nullopt);
+}
+
+TEST_F(GuiTest, SweepShowsLinkingSetsPathsAndRowsAndARowHighlightsItsCurves) {
+  QAction* sweep = menuAction(*window_, "Sweep along -z");
+  ASSERT_NE(sweep, nullptr);
+  sweep->trigger();
+  const ConstraintSystem& system = window_->session()->system();
+  ASSERT_EQ(system.sweeps.size(), 1u);
+  EXPECT_EQ(system.sweeps[0].linkingSets.size(), 3u);
+  EXPECT_GT(window_->view()->scene()->sweepPropCount(),
+            5u);  // spheres, ties, tubes, labels, legend
+  ConstraintsPanel* panel = window_->constraintsPanel();
+  EXPECT_EQ(panel->table()->rowCount(), static_cast<int>(system.rows.size()));
+  EXPECT_TRUE(panel->summary()->text().contains("independent"));
+  // The Figure 7 row (the one volume row the reduction keeps): its three curves drawn thick.
+  const ConstraintRow* kept = nullptr;
+  for (const ConstraintRow& r : system.rows)
+    if (r.origin.kind == "sweep-path" &&
+        std::count(system.reduction.independent.begin(), system.reduction.independent.end(), r.id))
+      kept = &r;
+  ASSERT_NE(kept, nullptr);
+  panel->selectRow(kept->id);
+  std::vector<Id> curves;
+  for (const Term& t : kept->terms) curves.push_back(t.curve);
+  EXPECT_EQ(window_->view()->scene()->emphasizedCurves(), curves);
+  EXPECT_EQ(curves.size(), 3u);
+}
+
+TEST_F(GuiTest, SourcesAndTargetsAreDesignatedByPicking) {
+  ASSERT_TRUE(window_->openModel("example:through-hole-block"));
+  window_->view()->grabFramebuffer();
+  const Model& m = *window_->model();
+  Id top = 0, bottom = 0, front = 0;
+  for (const Surface& f : m.surfaces()) {
+    if (f.planar && f.planeNormal.z > 0.5) top = f.id;
+    if (f.planar && f.planeNormal.z < -0.5) bottom = f.id;
+    if (f.planar && f.planeNormal.y < -0.5) front = f.id;
+  }
+  ASSERT_EQ(window_->session()->system().sweeps.size(), 1u);  // an example opens with its sweep
+  menuAction(*window_, "Clear sweeps")->trigger();
+  EXPECT_TRUE(window_->session()->system().sweeps.empty());
+  window_->setDesignating(true);
+  // Click the top near a corner, away from the hole: it becomes the draft's source.
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier,
+                    window_->view()->projectToWidget({0.4, 0.4, 2}));
+  ASSERT_EQ(window_->sweepDraft().at(1).sources, std::vector<Id>{top});
+  EXPECT_TRUE(window_->session()->system().sweeps.empty());  // no target yet: nothing applied
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains("pick a target"));
+  // A target that shares a curve with the source is refused; the draft stays for the next pick.
+  window_->toggleSweepRole(front, true);
+  EXPECT_TRUE(window_->messages()->latest().contains("share curve"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_TRUE(window_->session()->system().sweeps.empty());
+  window_->toggleSweepRole(front, true);   // unpick it
+  window_->toggleSweepRole(bottom, true);  // the bottom: accepted
+  ASSERT_EQ(window_->session()->system().sweeps.size(), 1u);
+  EXPECT_EQ(window_->session()->system().sweeps[0].spec.sources, std::vector<Id>{top});
+  EXPECT_EQ(window_->session()->system().sweeps[0].spec.targets, std::vector<Id>{bottom});
+  EXPECT_EQ(window_->session()->settings().sweeps.at(1).targets, std::vector<Id>{bottom});
 }
 
 int main(int argc, char** argv) {

@@ -9,6 +9,7 @@ add_library(iastudio_ui STATIC
   surface_panel.cpp
   curve_panel.cpp
   message_panel.cpp
+  constraints_panel.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
 target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

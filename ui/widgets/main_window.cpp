@@ -4,12 +4,14 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 
+#include "constraints_panel.h"
 #include "curve_panel.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
@@ -19,6 +21,7 @@
 #include "properties_panel.h"
 #include "surface_overlay.h"
 #include "surface_panel.h"
+#include "sweep_overlay.h"
 #include "vtk_view_widget.h"
 
 namespace iastudio::ui {
@@ -36,8 +39,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   buildInspector();
 
-  connect(view_, &VtkViewWidget::entityClicked, this,
-          [this](std::optional<PickedEntity> entity) { select(entity); });
+  connect(
+      view_, &VtkViewWidget::entityClicked, this,
+      [this](std::optional<PickedEntity> entity, Qt::KeyboardModifiers modifiers) {
+        if (designate_ && designate_->isChecked() && entity && entity->kind == EntityKind::Surface)
+          toggleSweepRole(entity->id, modifiers & Qt::ControlModifier);
+        select(entity);
+      });
   connect(tree_, &ModelTree::entitySelected, this,
           [this](std::optional<PickedEntity> entity) { select(entity); });
   buildMenus();
@@ -71,8 +79,17 @@ void MainWindow::buildInspector() {
   messagesDock->setObjectName("messagesDock");
   messagesDock->setWidget(messages_);
   addDockWidget(Qt::BottomDockWidgetArea, messagesDock);
+  constraints_ = new ConstraintsPanel(this);
+  auto* constraintsDock = new QDockWidget(tr("Constraints"), this);
+  constraintsDock->setObjectName("constraintsDock");
+  constraintsDock->setWidget(constraints_);
+  addDockWidget(Qt::BottomDockWidgetArea, constraintsDock);
+  tabifyDockWidget(messagesDock, constraintsDock);
+  constraintsDock->raise();
+  connect(constraints_, &ConstraintsPanel::rowCurvesSelected, this,
+          [this](std::vector<Id> curves) { view_->setEmphasizedCurves(curves); });
   resizeDocks({dock}, {400}, Qt::Horizontal);
-  resizeDocks({messagesDock}, {90}, Qt::Vertical);
+  resizeDocks({messagesDock}, {150}, Qt::Vertical);
 
   connect(surfacePanel_, &SurfacePanel::schemeChosen, this,
           [this](Id surface, std::optional<Scheme> scheme) {
@@ -94,6 +111,62 @@ void MainWindow::buildInspector() {
     s.curves[curve] = edited;
     applySettings(s);
   });
+}
+
+void MainWindow::sweepAll(std::optional<Vec3> direction) {
+  if (!session_) return;
+  Settings s = session_->settings();
+  for (const Volume& v : session_->model().volumes()) {
+    SweepSettings w;
+    w.direction = direction;
+    w.automatic = !direction;
+    s.sweeps[v.id] = w;
+  }
+  draft_.clear();
+  applySettings(s);
+}
+
+void MainWindow::setDesignating(bool on) {
+  if (designate_ && designate_->isChecked() != on) designate_->setChecked(on);
+  if (!on || !session_) return;
+  // Start from what the engine designated (by direction or automatically), as explicit ids.
+  draft_.clear();
+  for (const VolumeSweep& sweep : session_->system().sweeps)
+    draft_[sweep.spec.volume] = {sweep.spec.sources, sweep.spec.targets, std::nullopt, false};
+  statusBar()->showMessage(
+      tr("Designating sweeps: click a surface for a source, Ctrl+click for a target"));
+}
+
+void MainWindow::toggleSweepRole(Id surface, bool target) {
+  if (!session_) return;
+  const Id volume = session_->model().surface(surface).volume;
+  SweepSettings& w = draft_[volume];
+  auto toggle = [surface](std::vector<Id>& list) {
+    auto it = std::find(list.begin(), list.end(), surface);
+    if (it == list.end())
+      list.push_back(surface);
+    else
+      list.erase(it);
+  };
+  auto remove = [surface](std::vector<Id>& list) {
+    list.erase(std::remove(list.begin(), list.end(), surface), list.end());
+  };
+  toggle(target ? w.targets : w.sources);
+  remove(target ? w.sources : w.targets);
+  Settings s = session_->settings();
+  s.sweeps[volume] = w;
+  if (w.sources.empty() || w.targets.empty()) {
+    statusBar()->showMessage(tr("volume %1: pick %2")
+                                 .arg(volume)
+                                 .arg(w.sources.empty() ? tr("a source") : tr("a target")));
+    refreshModelViews();
+    return;
+  }
+  if (auto refusal = session_->apply(s)) {
+    messages_->report(*refusal);
+    statusBar()->showMessage(*refusal);
+    refreshModelViews();
+  }
 }
 
 bool MainWindow::applySettings(const Settings& settings) {
@@ -130,6 +203,32 @@ void MainWindow::buildMenus() {
     action->setStatusTip(QString::fromStdString(info.description));
   }
 
+  QMenu* sweep = menuBar()->addMenu(tr("&Sweep"));
+  sweep->addAction(tr("Sweep along -z"), this, [this] { sweepAll(Vec3{0, 0, -1}); });
+  sweep->addAction(tr("Sweep along direction..."), this, [this] {
+    bool ok = false;
+    const QString text = QInputDialog::getText(this, tr("Sweep direction"), tr("x, y, z"),
+                                               QLineEdit::Normal, "0, 0, -1", &ok);
+    if (!ok) return;
+    const QStringList parts = text.split(',');
+    if (parts.size() != 3) {
+      messages_->report(tr("sweep direction '%1': expected x, y, z").arg(text));
+      return;
+    }
+    sweepAll(Vec3{parts[0].toDouble(), parts[1].toDouble(), parts[2].toDouble()});
+  });
+  sweep->addAction(tr("Automatic sweep"), this, [this] { sweepAll(std::nullopt); });
+  designate_ = sweep->addAction(tr("Designate by picking (click: source, Ctrl+click: target)"));
+  designate_->setCheckable(true);
+  connect(designate_, &QAction::toggled, this, &MainWindow::setDesignating);
+  sweep->addAction(tr("Clear sweeps"), this, [this] {
+    if (!session_) return;
+    Settings s = session_->settings();
+    s.sweeps.clear();
+    draft_.clear();
+    applySettings(s);
+  });
+
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   const std::pair<const char*, CameraView> views[] = {{"&Iso", CameraView::Iso},
                                                       {"&Top", CameraView::Top},
@@ -157,11 +256,24 @@ bool MainWindow::openModel(const QString& spec) {
     QApplication::restoreOverrideCursor();
   }
   session_ = std::move(loaded);
-  connect(session_.get(), &ModelSession::changed, this, &MainWindow::refreshSelection);
+  connect(session_.get(), &ModelSession::changed, this, [this] {
+    refreshModelViews();
+    refreshSelection();
+  });
+  draft_.clear();
   const Model& model = session_->model();
   selection_.reset();
   view_->setModel(model);
   tree_->setModel(&model);
+  // A built-in example comes with its intended sweep; other models start without one.
+  const auto intended = intendedSweep(model);
+  if (!intended.empty()) {
+    Settings s = session_->settings();
+    for (const SweepDesignation& d : intended)
+      s.sweeps[d.volume] = {d.sources, d.targets, std::nullopt, false};
+    if (auto refusal = session_->apply(s)) messages_->report(*refusal);
+  }
+  refreshModelViews();
   refreshSelection();
   setWindowTitle(tr("IA Studio - %1").arg(spec));
   statusBar()->showMessage(tr("%1: %2 volumes, %3 surfaces, %4 curves, %5 vertices")
@@ -178,6 +290,29 @@ void MainWindow::select(std::optional<PickedEntity> entity) {
   selection_ = entity;
   tree_->selectEntity(entity);
   refreshSelection();
+}
+
+void MainWindow::refreshModelViews() {
+  if (!session_) return;
+  const ConstraintSystem& system = session_->system();
+  // The engine's sweeps, or (while designating) the draft's picks in source/target colours.
+  SweepOverlay overlay = makeSweepOverlay(session_->model(), system.sweeps);
+  bool draftPending = false;
+  for (const auto& [volume, w] : draft_) {
+    bool applied = false;
+    for (const VolumeSweep& sweep : system.sweeps)
+      applied = applied || (sweep.spec.volume == volume && sweep.spec.sources == w.sources &&
+                            sweep.spec.targets == w.targets);
+    if (applied) continue;
+    draftPending = true;
+    for (Id s : w.sources) overlay.surfaceColors[s] = sourceColor();
+    for (Id t : w.targets) overlay.surfaceColors[t] = targetColor();
+  }
+  if (system.sweeps.empty() && !draftPending)
+    view_->setSweepOverlay(nullptr);
+  else
+    view_->setSweepOverlay(&overlay);
+  constraints_->show(&system);
 }
 
 void MainWindow::refreshSelection() {

@@ -4,10 +4,12 @@
 
 #include <QMainWindow>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 
 class QStackedWidget;
+class QAction;
 
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
@@ -22,6 +24,7 @@ class ModelSession;
 class SurfacePanel;
 class CurvePanel;
 class MessagePanel;
+class ConstraintsPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -39,6 +42,13 @@ class MainWindow : public QMainWindow {
   /// Applies new settings through the session; a refusal goes to the message panel.
   bool applySettings(const Settings& settings);
 
+  /// Designating sweeps by picking: a click toggles a surface as a source of its volume,
+  /// Ctrl+click as a target. Each change is offered to the engine; until it accepts (a source and
+  /// a target at least), the draft is kept and drawn.
+  void setDesignating(bool on);
+  void toggleSweepRole(Id surface, bool target);
+  [[nodiscard]] const std::map<Id, SweepSettings>& sweepDraft() const { return draft_; }
+
   /// Replaces the error dialog for failed loads (tests capture messages instead of a modal box).
   void setErrorReporter(std::function<void(const QString&)> reporter);
 
@@ -47,6 +57,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] SurfacePanel* surfacePanel() const { return surfacePanel_; }
   [[nodiscard]] CurvePanel* curvePanel() const { return curvePanel_; }
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
+  [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
   [[nodiscard]] std::optional<PickedEntity> selection() const { return selection_; }
   [[nodiscard]] VtkViewWidget* view() const { return view_; }
   [[nodiscard]] ModelTree* tree() const { return tree_; }
@@ -57,6 +68,8 @@ class MainWindow : public QMainWindow {
   void buildInspector();
   void reportError(const QString& message);
   void refreshSelection();
+  void refreshModelViews();
+  void sweepAll(std::optional<Vec3> direction);
 
   std::unique_ptr<ModelSession> session_;
   std::optional<PickedEntity> selection_;
@@ -66,6 +79,9 @@ class MainWindow : public QMainWindow {
   SurfacePanel* surfacePanel_ = nullptr;
   CurvePanel* curvePanel_ = nullptr;
   MessagePanel* messages_ = nullptr;
+  ConstraintsPanel* constraints_ = nullptr;
+  QAction* designate_ = nullptr;
+  std::map<Id, SweepSettings> draft_;
   QStackedWidget* editors_ = nullptr;
   std::function<void(const QString&)> errorReporter_;
 };

@@ -137,6 +137,18 @@ void VtkViewWidget::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   update();
 }
 
+void VtkViewWidget::setSweepOverlay(const SweepOverlay* overlay) {
+  if (!scene_) return;
+  scene_->setSweepOverlay(overlay);
+  update();
+}
+
+void VtkViewWidget::setEmphasizedCurves(const std::vector<Id>& curves) {
+  if (!scene_) return;
+  scene_->setEmphasizedCurves(curves);
+  update();
+}
+
 void VtkViewWidget::setCameraView(CameraView view) {
   if (!box_) return;
   applyCameraView(vtk_->renderer, view, *box_);
@@ -203,7 +215,7 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
   // A click, not a drag: select what is under the cursor.
   if (event->button() == Qt::LeftButton &&
       (event->position().toPoint() - pressPosition_).manhattanLength() <= 3)
-    emit entityClicked(pickAt(event->position().toPoint()));
+    emit entityClicked(pickAt(event->position().toPoint()), event->modifiers());
 }
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {

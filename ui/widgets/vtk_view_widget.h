@@ -33,6 +33,10 @@ class VtkViewWidget : public QOpenGLWidget {
   void setCameraView(CameraView view);
   /// Draws (or with nullptr removes) a surface's vertex types and curve-use labels.
   void setSurfaceOverlay(const SurfaceOverlay* overlay);
+  /// Draws (or with nullptr removes) the swept volumes' linking sets, super-vertices and paths.
+  void setSweepOverlay(const SweepOverlay* overlay);
+  /// Curves drawn thick (a selected constraint row's).
+  void setEmphasizedCurves(const std::vector<Id>& curves);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).
   [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
   /// Widget position (logical pixels) where a model point is drawn; for tests and tooltips.
@@ -41,7 +45,8 @@ class VtkViewWidget : public QOpenGLWidget {
 
  signals:
   /// The user clicked (pressed and released without dragging): on an entity or on nothing.
-  void entityClicked(std::optional<iastudio::ui::PickedEntity> entity);
+  void entityClicked(std::optional<iastudio::ui::PickedEntity> entity,
+                     Qt::KeyboardModifiers modifiers);
 
  protected:
   void initializeGL() override;

@@ -1,0 +1,76 @@
+#include "constraints_panel.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <set>
+
+namespace iastudio::ui {
+
+ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  summary_ = new QLabel(this);
+  layout->addWidget(summary_);
+  table_ = new QTableWidget(0, 4, this);
+  table_->setHorizontalHeaderLabels({tr("#"), tr("kind"), tr("reduction"), tr("row")});
+  table_->verticalHeader()->setVisible(false);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  layout->addWidget(table_);
+  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
+    std::vector<Id> curves;
+    const auto selected = table_->selectedItems();
+    if (system_ && !selected.isEmpty()) {
+      const int id = table_->item(selected.front()->row(), 0)->text().toInt();
+      for (const Term& t : system_->rows.at(static_cast<size_t>(id - 1)).terms)
+        curves.push_back(t.curve);
+    }
+    emit rowCurvesSelected(curves);
+  });
+}
+
+void ConstraintsPanel::show(const ConstraintSystem* system) {
+  system_ = system;
+  const QSignalBlocker block(table_);
+  table_->setRowCount(0);
+  if (!system) {
+    summary_->clear();
+    return;
+  }
+  const Reduction& r = system->reduction;
+  summary_->setText(tr("%1 rows; %2 equalities: %3 independent, %4 redundant%5")
+                        .arg(system->rows.size())
+                        .arg(r.equalityRows)
+                        .arg(r.independent.size())
+                        .arg(r.redundant.size())
+                        .arg(r.consistent() ? QString() : tr("; INCONSISTENT")));
+  const std::set<int> redundant(r.redundant.begin(), r.redundant.end());
+  const std::set<int> conflict(r.conflict.begin(), r.conflict.end());
+  for (const ConstraintRow& row : system->rows) {
+    const int i = table_->rowCount();
+    table_->insertRow(i);
+    QString status = row.sense == RowSense::Equal ? tr("kept") : tr("inequality");
+    if (redundant.count(row.id)) status = tr("redundant");
+    if (conflict.count(row.id)) status = tr("conflict");
+    const QString cells[] = {QString::number(row.id), QString::fromStdString(row.origin.kind),
+                             status, QString::fromStdString(row.text)};
+    for (int c = 0; c < 4; ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      if (redundant.count(row.id)) item->setForeground(QColor(150, 150, 150));
+      if (conflict.count(row.id)) item->setForeground(QColor(180, 20, 20));
+      table_->setItem(i, c, item);
+    }
+  }
+  table_->resizeColumnsToContents();
+}
+
+void ConstraintsPanel::selectRow(int rowId) {
+  for (int i = 0; i < table_->rowCount(); ++i)
+    if (table_->item(i, 0)->text().toInt() == rowId) table_->selectRow(i);
+}
+
+}  // namespace iastudio::ui
