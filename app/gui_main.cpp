@@ -3,21 +3,12 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QRegularExpression>
-#include <QSurfaceFormat>
 
 #include "main_window.h"
+#include "vtk_surface_format.h"
 
 int main(int argc, char** argv) {
-  // Before QApplication: the GL format VTK needs (without DeprecatedFunctions wide lines
-  // silently draw 1 px wide).
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  format.setOption(QSurfaceFormat::DeprecatedFunctions);
-  QSurfaceFormat::setDefaultFormat(format);
+  iastudio::ui::useVtkSurfaceFormat();  // before QApplication
 
   QApplication app(argc, argv);
   QApplication::setApplicationName("IA Studio");

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   }
   if (sizes.empty()) sizes = {10, 100, 1000};
   std::ostringstream table;
-  table << "| N | curves | rows | volume rows kept | model build (s) | constraints + reduction (s) |\n"
+  table << "| N | curves | rows | volume rows kept | model build (s) | constraints + reduction (s) "
+           "|\n"
         << "| --- | --- | --- | --- | --- | --- |\n";
   for (int n : sizes) {
     std::vector<double> build, constrain;
@@ -63,18 +64,20 @@ int main(int argc, char** argv) {
       rows = system.rows.size();
       kept = 0;
       for (int id : system.reduction.independent)
-        if (system.rows[static_cast<size_t>(id - 1)].origin.entityKind == EntityKind::Volume) ++kept;
+        if (system.rows[static_cast<size_t>(id - 1)].origin.entityKind == EntityKind::Volume)
+          ++kept;
     }
-    table << "| " << n << " | " << curves << " | " << rows << " | " << kept << " | " << median(build)
-          << " | " << median(constrain) << " |\n";
-    std::cerr << "N = " << n << ": model " << median(build) << " s, constraints " << median(constrain)
-              << " s (median of " << runs << ")\n";
+    table << "| " << n << " | " << curves << " | " << rows << " | " << kept << " | "
+          << median(build) << " | " << median(constrain) << " |\n";
+    std::cerr << "N = " << n << ": model " << median(build) << " s, constraints "
+              << median(constrain) << " s (median of " << runs << ")\n";
   }
   std::cout << table.str();
   if (!output.empty()) {
     std::ofstream out(output);
     out << "# Sweep constraints benchmark\n\n"
-        << "`build/bench/iastudio-bench-sweep --runs " << runs << " --output bench/results-sweep.md";
+        << "`build/bench/iastudio-bench-sweep --runs " << runs
+        << " --output bench/results-sweep.md";
     for (int n : sizes) out << " " << n;
     out << "` (Release, one core of the 2-core CI machine type). Medians of " << runs
         << " runs. \"constraints + reduction\" is `buildConstraintSystem` with the sweep along -z: "

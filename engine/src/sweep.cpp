@@ -47,6 +47,26 @@ struct UnionFind {
 
 using Form = std::map<Id, long>;  // linear form in curve intervals
 
+/// Surfaces of `members` connected through shared curves, each component sorted, components in
+/// order of their smallest surface.
+std::vector<std::vector<Id>> componentsBySharedCurves(const Model& m, const std::set<Id>& members) {
+  const std::vector<Id> ids(members.begin(), members.end());
+  std::map<Id, size_t> index;
+  for (size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
+  UnionFind uf(ids.size());
+  for (Id s : ids)
+    for (Id loopId : m.surface(s).loops)
+      for (const CurveUse& u : m.loop(loopId).uses)
+        for (Id other : m.curve(u.curve).surfaces)
+          if (other != s && index.count(other)) uf.join(index[s], index[other]);
+  std::map<size_t, std::vector<Id>> components;
+  for (Id s : ids) components[uf.find(index[s])].push_back(s);
+  std::vector<std::vector<Id>> ordered;
+  for (auto& [root, surfaces] : components) ordered.push_back(surfaces);
+  std::sort(ordered.begin(), ordered.end());
+  return ordered;
+}
+
 std::vector<Term> toTerms(const Form& f) {
   std::vector<Term> t;
   for (const auto& [c, v] : f)
@@ -290,24 +310,9 @@ class SweepBuilder {
   // ---- groups (super-vertices) and their loops (sub-vertices) --------------------------------
 
   void buildGroups() {
-    for (bool source : {true, false}) {
-      const std::set<Id>& members = source ? sources_ : targets_;
-      const std::vector<Id> ids(members.begin(), members.end());
-      std::map<Id, size_t> index;
-      for (size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
-      UnionFind uf(ids.size());
-      for (Id s : ids)
-        for (Id loopId : m_.surface(s).loops)
-          for (const CurveUse& u : m_.loop(loopId).uses)
-            for (Id other : m_.curve(u.curve).surfaces)
-              if (other != s && index.count(other)) uf.join(index[s], index[other]);
-      std::map<size_t, std::vector<Id>> components;
-      for (Id s : ids) components[uf.find(index[s])].push_back(s);
-      std::vector<std::vector<Id>> ordered;
-      for (auto& [root, surfaces] : components) ordered.push_back(surfaces);
-      std::sort(ordered.begin(), ordered.end());
-      for (const auto& surfaces : ordered) addGroup(source, surfaces);
-    }
+    for (bool source : {true, false})
+      for (const auto& surfaces : componentsBySharedCurves(m_, source ? sources_ : targets_))
+        addGroup(source, surfaces);
   }
 
   void addGroup(bool source, const std::vector<Id>& surfaces) {
@@ -358,21 +363,7 @@ class SweepBuilder {
   // ---- linking sets ------------------------------------------------------------------------
 
   void buildLinkingSets() {
-    const std::vector<Id> ids(linking_.begin(), linking_.end());
-    std::map<Id, size_t> index;
-    for (size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
-    UnionFind uf(ids.size());
-    for (Id s : ids)
-      for (Id loopId : m_.surface(s).loops)
-        for (const CurveUse& u : m_.loop(loopId).uses)
-          for (Id other : m_.curve(u.curve).surfaces)
-            if (other != s && index.count(other)) uf.join(index[s], index[other]);
-    std::map<size_t, std::vector<Id>> components;
-    for (Id s : ids) components[uf.find(index[s])].push_back(s);
-    std::vector<std::vector<Id>> ordered;
-    for (auto& [root, surfaces] : components) ordered.push_back(surfaces);
-    std::sort(ordered.begin(), ordered.end());
-    for (const auto& surfaces : ordered) {
+    for (const auto& surfaces : componentsBySharedCurves(m_, linking_)) {
       LinkingSet set;
       set.id = static_cast<int>(result_.linkingSets.size()) + 1;
       set.surfaces = surfaces;

@@ -11,7 +11,6 @@
 #include <QMenuBar>
 #include <QSpinBox>
 #include <QStatusBar>
-#include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
 #include <QTreeWidgetItem>
@@ -27,6 +26,7 @@
 #include "model_tree.h"
 #include "properties_panel.h"
 #include "surface_panel.h"
+#include "vtk_surface_format.h"
 #include "vtk_view_widget.h"
 
 using namespace iastudio;
@@ -334,14 +334,7 @@ TEST_F(GuiTest, SourcesAndTargetsAreDesignatedByPicking) {
 }
 
 int main(int argc, char** argv) {
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  format.setOption(QSurfaceFormat::DeprecatedFunctions);
-  QSurfaceFormat::setDefaultFormat(format);
+  iastudio::ui::useVtkSurfaceFormat();  // before QApplication
   QApplication app(argc, argv);
   std::filesystem::create_directories(IASTUDIO_TEST_OUTPUT_DIR);
   ::testing::InitGoogleTest(&argc, argv);

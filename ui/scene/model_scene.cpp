@@ -42,11 +42,13 @@ vtkSmartPointer<vtkUnsignedCharArray> colorArray() {
   return colors;
 }
 
+std::array<unsigned char, 3> bytes(const Rgb& c, double scale = 255) {
+  return {static_cast<unsigned char>(c[0] * scale), static_cast<unsigned char>(c[1] * scale),
+          static_cast<unsigned char>(c[2] * scale)};
+}
+
 void setColor(vtkUnsignedCharArray* colors, vtkIdType i, const Rgb& c) {
-  colors->SetTypedTuple(i, std::array<unsigned char, 3>{static_cast<unsigned char>(c[0] * 255),
-                                                        static_cast<unsigned char>(c[1] * 255),
-                                                        static_cast<unsigned char>(c[2] * 255)}
-                               .data());
+  colors->SetTypedTuple(i, bytes(c).data());
 }
 
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, bool scalars) {
@@ -214,11 +216,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   for (const VertexGlyph& g : overlay->vertices) {
     const vtkIdType id = points->InsertNextPoint(g.position.x, g.position.y, g.position.z);
     verts->InsertNextCell(1, &id);
-    colors->InsertNextTypedTuple(
-        std::array<unsigned char, 3>{static_cast<unsigned char>(vertexTypeColor(g.type)[0] * 255),
-                                     static_cast<unsigned char>(vertexTypeColor(g.type)[1] * 255),
-                                     static_cast<unsigned char>(vertexTypeColor(g.type)[2] * 255)}
-            .data());
+    colors->InsertNextTypedTuple(bytes(vertexTypeColor(g.type)).data());
     overlayProps_.push_back(label(vertexTypeLetter(g.type), g.position + 0.03 * diagonal * g.normal,
                                   vertexTypeColor(g.type), 15));
   }
@@ -243,10 +241,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     at->InsertNextPoint(u.position.x, u.position.y, u.position.z);
     directions->InsertNextTuple3(u.direction.x, u.direction.y, u.direction.z);
     const Rgb c = u.text.empty() ? style_.curve : labelColor(u.label);
-    useColors->InsertNextTypedTuple(std::array<unsigned char, 3>{
-        static_cast<unsigned char>(c[0] * 255), static_cast<unsigned char>(c[1] * 255),
-        static_cast<unsigned char>(c[2] * 255)}
-                                        .data());
+    useColors->InsertNextTypedTuple(bytes(c).data());
     if (!u.text.empty())
       overlayProps_.push_back(label(u.text, u.position + 0.035 * diagonal * u.normal, c, 17));
   }
@@ -293,10 +288,7 @@ vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers, doubl
   auto colors = colorArray();
   for (const SweepMarker& m : markers) {
     points->InsertNextPoint(m.position.x, m.position.y, m.position.z);
-    colors->InsertNextTypedTuple(std::array<unsigned char, 3>{
-        static_cast<unsigned char>(m.color[0] * 200), static_cast<unsigned char>(m.color[1] * 200),
-        static_cast<unsigned char>(m.color[2] * 200)}
-                                     .data());
+    colors->InsertNextTypedTuple(bytes(m.color, 200).data());
   }
   auto centers = vtkSmartPointer<vtkPolyData>::New();
   centers->SetPoints(points);
@@ -366,10 +358,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
     for (const Vec3& v : overlay->paths[p]) {
       pathLines->InsertCellPoint(pathPoints->InsertNextPoint(v.x, v.y, v.z));
       const Rgb& c = overlay->pathColors[p];
-      pathColors->InsertNextTypedTuple(std::array<unsigned char, 3>{
-          static_cast<unsigned char>(c[0] * 230), static_cast<unsigned char>(c[1] * 230),
-          static_cast<unsigned char>(c[2] * 230)}
-                                           .data());
+      pathColors->InsertNextTypedTuple(bytes(c, 230).data());
     }
   }
   auto pathData = vtkSmartPointer<vtkPolyData>::New();

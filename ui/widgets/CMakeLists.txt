@@ -10,6 +10,7 @@ add_library(iastudio_ui STATIC
   curve_panel.cpp
   message_panel.cpp
   constraints_panel.cpp
+  vtk_surface_format.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
 target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -74,8 +74,8 @@ struct SweepGroup {
   std::vector<Id> surfaces;
   /// Sub-vertices: the loops of the group's remaining (boundary) curves, each as its curves.
   std::vector<std::vector<Id>> loops;
-  std::vector<bool> loopIsOuter;  ///< the loop bounds the group's outside (else a hole)
-  Vec3 position;                  ///< area-weighted centroid (may lie off the surfaces)
+  std::vector<bool> loopIsOuter;    ///< the loop bounds the group's outside (else a hole)
+  Vec3 position;                    ///< area-weighted centroid (may lie off the surfaces)
   std::vector<Vec3> loopPositions;  ///< a point on each loop (its first curve's midpoint)
 };
 
