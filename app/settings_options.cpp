@@ -17,6 +17,11 @@ void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
   command.add_option("--goal", goals_, "curve:N=G sets a soft goal of G intervals");
   command.add_option("--vertex-type", vertexTypes_, "surface:N:vertex:M=end|corner|side|reversal");
   command.add_option("--constraint", constraints_, "user row, e.g. \"c2 + c3 >= c4 + 4\"");
+  command.add_option("--bounds", bounds_,
+                     "curve:N=LO:HI bounds curve N (either side may be empty)");
+  command.add_option("--loop-min", loopMins_,
+                     "surface:N=M: every loop of surface N has >= M intervals");
+  command.add_option("--entity-size", sizes_, "volume:N=S, surface:N=S or curve:N=S sets a size");
   command.add_option("--sweep", sweeps_, "volume:N:source=A,B:target=C sweeps volume N");
   command.add_option("--sweep-direction", sweepDirection_,
                      "X,Y,Z sweeps every volume along this direction (planar surfaces facing "
@@ -76,6 +81,27 @@ Settings SettingsOptions::resolve(size_t volumes) const {
     s.surfaces[std::stoi(m[1])].vertexTypes[std::stoi(m[2])] = *parsed;
   }
   s.constraints.insert(s.constraints.end(), constraints_.begin(), constraints_.end());
+  static const std::regex bounds(R"(curve:(\d+)=(\d*):(\d*))");
+  for (const std::string& v : bounds_) {
+    const auto m = expect("--bounds", v, bounds, "curve:N=LO:HI");
+    auto& c = s.curves[std::stoi(m[1])];
+    if (m[2].length()) c.lo = std::stol(m[2]);
+    if (m[3].length()) c.hi = std::stol(m[3]);
+  }
+  static const std::regex loopMin(R"(surface:(\d+)=(-?\d+))");
+  for (const std::string& v : loopMins_) {
+    const auto m = expect("--loop-min", v, loopMin, "surface:N=M");
+    s.surfaces[std::stoi(m[1])].loopMin = std::stol(m[2]);
+  }
+  static const std::regex size(R"((volume|surface|curve):(\d+)=([-+0-9.eE]+|nan))");
+  for (const std::string& v : sizes_) {
+    const auto m = expect("--entity-size", v, size, "volume:N=S, surface:N=S or curve:N=S");
+    const int id = std::stoi(m[2]);
+    const double value = std::stod(m[3]);
+    if (m[1] == "volume") s.volumes[id].size = value;
+    if (m[1] == "surface") s.surfaces[id].size = value;
+    if (m[1] == "curve") s.curves[id].size = value;
+  }
   static const std::regex sweep(R"(volume:(\d+):source=([\d,]+):target=([\d,]+))");
   auto ids = [](const std::string& text) {
     std::vector<Id> result;

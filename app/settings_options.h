@@ -1,7 +1,8 @@
 #pragma once
 // Command-line options that change the settings, declared once for every subcommand that takes
 // them (constraints, render, and later solve/export): --settings, --size, --scheme, --fix, --goal,
-// --vertex-type, --constraint, --sweep, --sweep-direction, --auto-sweep. Command-line values
+// --vertex-type, --constraint, --bounds, --loop-min, --entity-size, --sweep, --sweep-direction,
+// --auto-sweep. Command-line values
 // override the settings file.
 
 #include <string>
@@ -28,7 +29,8 @@ class SettingsOptions {
  private:
   std::string file_;
   std::string size_;
-  std::vector<std::string> schemes_, fixes_, goals_, vertexTypes_, constraints_, sweeps_;
+  std::vector<std::string> schemes_, fixes_, goals_, vertexTypes_, constraints_, sweeps_, bounds_,
+      loopMins_, sizes_;
   std::string sweepDirection_;
   bool autoSweep_ = false;
 };

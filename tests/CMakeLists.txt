@@ -83,6 +83,12 @@ iastudio_cli_test(constraints_missing_curve 1 "error: user constraint 1 'c2 \\+ 
                   constraints example:through-hole-block --constraint "c2 + c99 = 4")
 iastudio_cli_test(constraints_missing_settings 1 "error: [^\n]*nope.json: cannot open the settings file"
                   constraints example:l-block --settings ${DATA}/nope.json)
+iastudio_cli_test(constraints_bounds_loop_min_sizes 0 "surface 7 \\(loop minimum, outer loop 7\\): [^\n]* >= 12.*curve 1: 8 default \\[2, inf\\]"
+                  constraints example:l-block --loop-min surface:7=12 --entity-size surface:7=0.5 --bounds curve:1=2:)
+iastudio_cli_test(constraints_crossed_bounds_option 1 "error: curve 3: lower bound 5 exceeds upper bound 2"
+                  constraints example:l-block --bounds curve:3=5:2)
+iastudio_cli_test(constraints_bad_loop_min 1 "error: surface 7: loop minimum must be at least 1"
+                  constraints example:l-block --loop-min surface:7=0)
 iastudio_cli_test(constraints_bad_fix 1 "error: --fix curve:x=3: expected curve:N=K"
                   constraints example:l-block --fix curve:x=3)
 

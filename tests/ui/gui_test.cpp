@@ -15,6 +15,7 @@
 #include <QTest>
 #include <QTreeWidgetItem>
 #include <filesystem>
+#include <fstream>
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
@@ -331,6 +332,38 @@ TEST_F(GuiTest, SourcesAndTargetsAreDesignatedByPicking) {
   EXPECT_EQ(window_->session()->system().sweeps[0].spec.sources, std::vector<Id>{top});
   EXPECT_EQ(window_->session()->system().sweeps[0].spec.targets, std::vector<Id>{bottom});
   EXPECT_EQ(window_->session()->settings().sweeps.at(1).targets, std::vector<Id>{bottom});
+}
+
+TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
+  // The CLI's settings file: a hard count, a loop minimum and a user row on the cam shaft.
+  const std::string path = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-settings.json";
+  {
+    std::ofstream out(path);
+    out << R"({"format": "iastudio-settings/1", "curves": {"1": {"intervals": 6, "firmness": "hard"}},
+               "surfaces": {"5": {"loop_min": 30}}, "constraints": ["c2 >= c3 + 1"]})";
+  }
+  ASSERT_TRUE(window_->loadSettings(QString::fromStdString(path)));
+  const ConstraintSystem& system = window_->session()->system();
+  EXPECT_EQ(system.curves[0].firmness, Firmness::Hard);
+  EXPECT_EQ(system.rows.back().text, "user constraint 1: curve 2 >= curve 3 + 1");
+  // The file replaces the settings as a whole (as --settings does): it names no sweep.
+  EXPECT_TRUE(window_->session()->settings().sweeps.empty());
+  // Saved and read back: the same settings.
+  const std::string saved = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-settings-saved.json";
+  ASSERT_TRUE(window_->saveSettings(QString::fromStdString(saved)));
+  EXPECT_EQ(settingsToJson(readSettingsFile(saved)),
+            settingsToJson(window_->session()->settings()));
+  // A bad file is reported and changes nothing.
+  {
+    std::ofstream out(path);
+    out << R"({"curves": {"1": {"lo": 9, "hi": 2}}})";
+  }
+  EXPECT_FALSE(window_->loadSettings(QString::fromStdString(path)));
+  EXPECT_EQ(window_->messages()->latest(), "curve 1: lower bound 9 exceeds upper bound 2");
+  EXPECT_EQ(window_->session()->system().curves[0].firmness, Firmness::Hard);
+  EXPECT_FALSE(window_->saveSettings("/nonexistent-dir/s.json"));
+  EXPECT_TRUE(window_->messages()->latest().startsWith(
+      "/nonexistent-dir/s.json: cannot write the settings"));
 }
 
 int main(int argc, char** argv) {

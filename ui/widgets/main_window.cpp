@@ -7,6 +7,7 @@
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSaveFile>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -113,6 +114,29 @@ void MainWindow::buildInspector() {
   });
 }
 
+bool MainWindow::loadSettings(const QString& path) {
+  if (!session_) return false;
+  try {
+    return applySettings(readSettingsFile(path.toStdString()));
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveSettings(const QString& path) {
+  if (!session_) return false;
+  // QSaveFile writes a temporary file and renames it: an old file is never left half written.
+  QSaveFile out(path);
+  const QByteArray json = QByteArray::fromStdString(settingsToJson(session_->settings()) + "\n");
+  if (!out.open(QIODevice::WriteOnly) || out.write(json) != json.size() || !out.commit()) {
+    messages_->report(tr("%1: cannot write the settings (%2)").arg(path, out.errorString()));
+    return false;
+  }
+  statusBar()->showMessage(tr("settings saved to %1").arg(path));
+  return true;
+}
+
 void MainWindow::sweepAll(std::optional<Vec3> direction) {
   if (!session_) return;
   Settings s = session_->settings();
@@ -189,6 +213,18 @@ void MainWindow::buildMenus() {
     if (!path.isEmpty()) openModel(path);
   });
   open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("Load settings..."), this, [this] {
+    if (!session_) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load settings"), QString(),
+                                                      tr("Settings (*.json);;All files (*)"));
+    if (!path.isEmpty()) loadSettings(path);
+  });
+  file->addAction(tr("Save settings..."), this, [this] {
+    if (!session_) return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save settings"), QString(), tr("Settings (*.json)"));
+    if (!path.isEmpty()) saveSettings(path);
+  });
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);

@@ -41,6 +41,10 @@ class MainWindow : public QMainWindow {
 
   /// Applies new settings through the session; a refusal goes to the message panel.
   bool applySettings(const Settings& settings);
+  /// Reads a settings file (the CLI's --settings format) and applies it; errors go to the panel.
+  bool loadSettings(const QString& path);
+  /// Writes the current settings atomically; errors go to the panel.
+  bool saveSettings(const QString& path);
 
   /// Designating sweeps by picking: a click toggles a surface as a source of its volume,
   /// Ctrl+click as a target. Each change is offered to the engine; until it accepts (a source and
