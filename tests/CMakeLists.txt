@@ -13,10 +13,12 @@ add_executable(iastudio_engine_tests
   engine/surface_constraints_test.cpp
   engine/sweep_test.cpp
   engine/sweep_property_test.cpp
+  engine/problem_test.cpp
   engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
-  IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+  IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  IASTUDIO_BENCHMARKS_DIR="${CMAKE_SOURCE_DIR}/../shared/benchmarks")
 # Tests may build odd fixtures (a lone face) with the kernel directly.
 target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine GTest::gtest_main
