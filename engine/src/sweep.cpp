@@ -754,8 +754,8 @@ SweepSpec autoSweep(const Model& model, Id volume, const std::vector<SurfaceAnal
       return spec;
     } catch (const InputError& e) {
       std::ostringstream s;
-      s << "\n  (" << c.direction.x << ", " << c.direction.y << ", " << c.direction.z
-        << "): " << e.what();
+      s << "\n  (" << c.direction.x + 0.0 << ", " << c.direction.y + 0.0 << ", "
+        << c.direction.z + 0.0 << "): " << e.what();  // + 0.0: no "-0" in messages
       tried += s.str();
     }
   }
