@@ -20,6 +20,8 @@ add_library(iastudio_engine STATIC
   src/constraint_json.cpp
   src/reduction.cpp
   src/sweep.cpp
+  src/sweep_orientation.cpp
+  src/sweep_designation.cpp
   src/sweep_projection.cpp
   src/problem.cpp
 )
