@@ -383,17 +383,6 @@ TEST(SurfaceConstraints, GoalsFollowSizePrecedenceAndFirmness) {
   EXPECT_DOUBLE_EQ(curveGoals(m, settings)[c - 1].goal, 1);
 }
 
-namespace {
-std::string failure(const Model& m, const Settings& s) {
-  try {
-    (void)buildConstraintSystem(m, s);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-}  // namespace
-
 TEST(SurfaceConstraints, BadSettingsAreRefusedNamingTheEntity) {
   const Model m = buildExample("through-hole-block");
   Id top = 0, wall = 0;
@@ -403,46 +392,47 @@ TEST(SurfaceConstraints, BadSettingsAreRefusedNamingTheEntity) {
   }
   Settings s;
   s.surfaces[top].scheme = Scheme::Map;
-  EXPECT_EQ(failure(m, s),
+  EXPECT_EQ(test::buildFailure(m, s),
             "surface " + std::to_string(top) + ": 2 loops, cannot map (map needs one loop)");
   s = {};
   s.surfaces[top].scheme = Scheme::Submap;
-  EXPECT_NE(failure(m, s).find("inner loop"), std::string::npos);
-  EXPECT_NE(failure(m, s).find("turns sum to 0 degrees, not -360: cannot submap"),
+  EXPECT_NE(test::buildFailure(m, s).find("inner loop"), std::string::npos);
+  EXPECT_NE(test::buildFailure(m, s).find("turns sum to 0 degrees, not -360: cannot submap"),
             std::string::npos);
   s = {};
   s.surfaces[wall].scheme = Scheme::TriPrimitive;
-  EXPECT_EQ(failure(m, s), "surface " + std::to_string(wall) +
-                               ": 4 corners, triprimitive needs three corners and sides only");
+  EXPECT_EQ(test::buildFailure(m, s),
+            "surface " + std::to_string(wall) +
+                ": 4 corners, triprimitive needs three corners and sides only");
   s = {};
   s.size = std::nan("");
-  EXPECT_EQ(failure(m, s), "default size: size must be a positive number (got nan)");
+  EXPECT_EQ(test::buildFailure(m, s), "default size: size must be a positive number (got nan)");
   s = {};
   s.surfaces[3].size = 0;
-  EXPECT_EQ(failure(m, s), "surface 3: size must be a positive number (got 0)");
+  EXPECT_EQ(test::buildFailure(m, s), "surface 3: size must be a positive number (got 0)");
   s = {};
   s.curves[5].size = -2;
-  EXPECT_EQ(failure(m, s), "curve 5: size must be a positive number (got -2)");
+  EXPECT_EQ(test::buildFailure(m, s), "curve 5: size must be a positive number (got -2)");
   s = {};
   s.curves[7].lo = 5;
   s.curves[7].hi = 3;
-  EXPECT_EQ(failure(m, s), "curve 7: lower bound 5 exceeds upper bound 3");
+  EXPECT_EQ(test::buildFailure(m, s), "curve 7: lower bound 5 exceeds upper bound 3");
   s = {};
   s.curves[7].intervals = 2;
   s.curves[7].firmness = Firmness::Hard;
   s.curves[7].lo = 3;
-  EXPECT_EQ(failure(m, s), "curve 7: fixed at 2, outside its bounds [3, inf]");
+  EXPECT_EQ(test::buildFailure(m, s), "curve 7: fixed at 2, outside its bounds [3, inf]");
   s = {};
   s.constraints = {"c2 + c99 = 4"};
-  EXPECT_EQ(failure(m, s),
+  EXPECT_EQ(test::buildFailure(m, s),
             "user constraint 1 'c2 + c99 = 4': curve 99 does not exist (the model "
             "has 15 curves) at position 6");
   s = {};
   s.constraints = {"c2 + c3 >> 4"};
-  EXPECT_NE(failure(m, s).find("expected =, <= or >="), std::string::npos);
+  EXPECT_NE(test::buildFailure(m, s).find("expected =, <= or >="), std::string::npos);
   s = {};
   s.curves[40].intervals = 3;
-  EXPECT_EQ(failure(m, s), "curve 40 does not exist (the model has 15 curves)");
+  EXPECT_EQ(test::buildFailure(m, s), "curve 40 does not exist (the model has 15 curves)");
 }
 
 TEST(Settings, JsonRoundTripAndFieldErrors) {

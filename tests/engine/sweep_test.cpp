@@ -254,17 +254,6 @@ TEST(Sweep, AutoSweepFindsTheExtrusionDirection) {
   }
 }
 
-namespace {
-std::string sweepFailure(const Model& m, const Settings& s) {
-  try {
-    (void)buildConstraintSystem(m, s);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-}  // namespace
-
 TEST(Sweep, BadDesignationsAreRefusedNamingTheEntity) {
   const Model m = buildExample("through-hole-block");
   Id top = 0, bottom = 0, front = 0;
@@ -275,33 +264,33 @@ TEST(Sweep, BadDesignationsAreRefusedNamingTheEntity) {
   }
   Settings s;
   s.sweeps[1] = {{top}, {front}, std::nullopt, false};
-  EXPECT_NE(
-      sweepFailure(m, s).find("volume 1: source surface " + std::to_string(top) +
-                              " and target surface " + std::to_string(front) + " share curve"),
-      std::string::npos)
-      << sweepFailure(m, s);
+  EXPECT_NE(test::buildFailure(m, s).find("volume 1: source surface " + std::to_string(top) +
+                                          " and target surface " + std::to_string(front) +
+                                          " share curve"),
+            std::string::npos)
+      << test::buildFailure(m, s);
   s.sweeps[1] = {{top}, {top}, std::nullopt, false};
-  EXPECT_EQ(sweepFailure(m, s),
+  EXPECT_EQ(test::buildFailure(m, s),
             "volume 1: surface " + std::to_string(top) + " is both a source and a target");
   s.sweeps[1] = {{top}, {}, std::nullopt, false};
-  EXPECT_EQ(sweepFailure(m, s), "volume 1: no target surface");
+  EXPECT_EQ(test::buildFailure(m, s), "volume 1: no target surface");
   s.sweeps[1] = {{top}, {99}, std::nullopt, false};
-  EXPECT_EQ(sweepFailure(m, s), "surface 99 does not exist (the model has 7 surfaces)");
+  EXPECT_EQ(test::buildFailure(m, s), "surface 99 does not exist (the model has 7 surfaces)");
   // A linking surface the user paved cannot carry the sweep's layers.
   s.sweeps[1] = {{top}, {bottom}, std::nullopt, false};
   s.surfaces[front].scheme = Scheme::Pave;
-  EXPECT_EQ(sweepFailure(m, s).rfind("volume 1: linking surface " + std::to_string(front) +
-                                         " must be mapped or submapped, but is pave",
-                                     0),
+  EXPECT_EQ(test::buildFailure(m, s).rfind("volume 1: linking surface " + std::to_string(front) +
+                                               " must be mapped or submapped, but is pave",
+                                           0),
             0u)
-      << sweepFailure(m, s);
+      << test::buildFailure(m, s);
   // Sweeping sideways: the caps become linking surfaces and they are paved (a round hole).
   Settings sideways;
   sideways.sweeps[1].direction = Vec3{0, 1, 0};
-  EXPECT_NE(sweepFailure(m, sideways).find("must be mapped or submapped"), std::string::npos);
+  EXPECT_NE(test::buildFailure(m, sideways).find("must be mapped or submapped"), std::string::npos);
   Settings both;
   both.sweeps[1] = {{top}, {bottom}, Vec3{0, 0, -1}, false};
-  EXPECT_NE(sweepFailure(m, both).find("one of them"), std::string::npos);
+  EXPECT_NE(test::buildFailure(m, both).find("one of them"), std::string::npos);
 }
 
 TEST(Reduction, RedundantRowsAreDroppedAndAConflictIsNamed) {

@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <random>
 
+#include "iastudio/constraint_system.h"
+#include "iastudio/error.h"
 #include "iastudio/model_io.h"
 
 namespace iastudio::test {
@@ -115,6 +117,15 @@ RandomSweepSolid randomSweepSolid(unsigned seed) {
   }
   result.model = importShape(solid);
   return result;
+}
+
+std::string buildFailure(const Model& model, const Settings& settings) {
+  try {
+    (void)buildConstraintSystem(model, settings);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 Id curveAt(const Model& model, Vec3 p) {

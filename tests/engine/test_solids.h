@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "iastudio/settings.h"
 #include "iastudio/topology.h"
 
 namespace iastudio::test {
@@ -33,6 +34,9 @@ struct RandomSweepSolid {
   int throughHoles = 0;
 };
 [[nodiscard]] RandomSweepSolid randomSweepSolid(unsigned seed);
+
+/// The message of the InputError that buildConstraintSystem throws, or "no error".
+[[nodiscard]] std::string buildFailure(const Model& model, const Settings& settings);
 
 /// The curve whose midpoint is `p` (within 1e-6). Fails the test when there is none.
 [[nodiscard]] Id curveAt(const Model& model, Vec3 p);

@@ -1,6 +1,7 @@
 #include "model_scene.h"
 
 #include <vtkActor.h>
+#include <vtkAlgorithm.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -183,6 +184,21 @@ void ModelScene::addTo(vtkRenderer* renderer) {
 
 namespace {
 
+/// An unpickable actor drawing a copy of `source`'s output, coloured by its point scalars.
+vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
+  source->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToDirectScalars();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->PickableOff();
+  return actor;
+}
+
 vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, Vec3 at, const Rgb& color,
                                                int size) {
   auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
@@ -260,17 +276,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   arrows->OrientOn();
   arrows->SetScaleModeToDataScalingOff();
   arrows->SetColorModeToColorByScalar();
-  arrows->Update();
-  auto arrowData = vtkSmartPointer<vtkPolyData>::New();
-  arrowData->DeepCopy(arrows->GetOutput());
-  auto arrowMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  arrowMapper->SetInputData(arrowData);
-  arrowMapper->SetScalarModeToUsePointData();
-  arrowMapper->SetColorModeToDirectScalars();
-  auto arrowActor = vtkSmartPointer<vtkActor>::New();
-  arrowActor->SetMapper(arrowMapper);
-  arrowActor->PickableOff();
-  overlayProps_.push_back(arrowActor);
+  overlayProps_.push_back(pointColoredActor(arrows));
 
   if (renderer_)
     for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
@@ -302,17 +308,7 @@ vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers, doubl
   glyphs->SetSourceConnection(sphere->GetOutputPort());
   glyphs->SetScaleModeToDataScalingOff();
   glyphs->SetColorModeToColorByScalar();
-  glyphs->Update();
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->DeepCopy(glyphs->GetOutput());
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(data);
-  mapper->SetScalarModeToUsePointData();
-  mapper->SetColorModeToDirectScalars();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->PickableOff();
-  return actor;
+  return pointColoredActor(glyphs);
 }
 
 }  // namespace
@@ -370,17 +366,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tubes->SetRadius(0.009 * diagonal);
   tubes->SetNumberOfSides(12);
   tubes->CappingOn();
-  tubes->Update();
-  auto tubeData = vtkSmartPointer<vtkPolyData>::New();
-  tubeData->DeepCopy(tubes->GetOutput());
-  auto tubeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  tubeMapper->SetInputData(tubeData);
-  tubeMapper->SetScalarModeToUsePointData();
-  tubeMapper->SetColorModeToDirectScalars();
-  auto tubeActor = vtkSmartPointer<vtkActor>::New();
-  tubeActor->SetMapper(tubeMapper);
-  tubeActor->PickableOff();
-  sweepProps_.push_back(tubeActor);
+  sweepProps_.push_back(pointColoredActor(tubes));
   // Legend, top left.
   for (size_t i = 0; i < overlay->legend.size(); ++i) {
     auto text = vtkSmartPointer<vtkTextActor>::New();
