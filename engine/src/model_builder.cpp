@@ -17,6 +17,7 @@
 #include <GCPnts_TangentialDeflection.hxx>
 #include <GProp_GProps.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <GeomLib_IsPlanarSurface.hxx>
 #include <IMeshTools_Parameters.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
@@ -371,6 +372,7 @@ struct Builder {
   }
 
   void computeSurfaceFacts() {
+    const double planarTolerance = 1e-7 * std::max(1.0, model->boundingBox().diagonal());
     for (size_t f = 0; f < kernel->faces.size(); ++f) {
       const TopoDS_Face& face = kernel->faces[f];
       Surface& surface = surfaces[f];
@@ -385,6 +387,16 @@ struct Builder {
         gp_Dir n = adaptor.Plane().Axis().Direction();
         if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
         surface.planeNormal = {n.X(), n.Y(), n.Z()};
+      } else if (adaptor.GetType() == GeomAbs_BSplineSurface ||
+                 adaptor.GetType() == GeomAbs_BezierSurface) {
+        // Other CAD systems often write flat faces as splines: treat them as the planes they are.
+        GeomLib_IsPlanarSurface flat(BRep_Tool::Surface(face), planarTolerance);
+        if (flat.IsPlanar()) {
+          surface.planar = true;
+          gp_Dir n = flat.Plan().Axis().Direction();
+          if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+          surface.planeNormal = {n.X(), n.Y(), n.Z()};
+        }
       }
       TopLoc_Location location;
       const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, location);

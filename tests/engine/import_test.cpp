@@ -10,6 +10,7 @@
 #include <gp_Pln.hxx>
 
 #include <unistd.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -167,4 +168,26 @@ TEST(Import, DegenerateEdgesAreExcludedWithANote) {
       << model.notes()[0];
   for (const Curve& c : model.curves()) EXPECT_GT(c.length, 0);
   fs::remove_all(dir);
+}
+
+TEST(Import, FlatSplineFacesAreRecognisedAsPlanes) {
+  // Debian's gmsh-doc ships a nut exported with every face as a B-spline surface.
+  const fs::path nut = "/usr/share/doc/gmsh-doc/doc/gmsh/demos/boolean/component8.step.gz";
+  ASSERT_TRUE(fs::exists(nut)) << "install gmsh-doc (cmake/setup.sh does)";
+  const Model model = importModel(nut.string());
+  int planar = 0, flats = 0;
+  for (const Surface& s : model.surfaces()) {
+    EXPECT_EQ(s.geometry, "bspline");
+    if (!s.planar) continue;
+    ++planar;
+    EXPECT_NEAR(norm(s.planeNormal), 1, 1e-9);
+    // The six hexagon flats: normals across the bore axis (y), 60 degrees apart.
+    if (std::abs(s.planeNormal.y) < 1e-6) {
+      ++flats;
+      const double angle = std::atan2(s.planeNormal.z, s.planeNormal.x) * 180 / M_PI;
+      EXPECT_NEAR(std::remainder(angle - 30, 60), 0, 1e-3) << angle;
+    }
+  }
+  EXPECT_EQ(flats, 6);
+  EXPECT_EQ(planar, 7);  // and one end face
 }
