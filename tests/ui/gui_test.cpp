@@ -246,6 +246,8 @@ TEST_F(GuiTest, AnImpossibleSchemeIsRefusedAndNothingIsLost) {
   // The example opened with its sweep: a linking flank cannot be paved.
   const Id flank = camFlank(*window_->model());
   window_->select(PickedEntity{EntityKind::Surface, flank});
+  EXPECT_EQ(window_->surfacePanel()->sweepRole()->text(),
+            "linking surface of volume 1: linking set 1 (outer shell)");
   choose(window_->surfacePanel()->schemeBox(), "pave");
   EXPECT_TRUE(window_->messages()->latest().contains(
       QString("volume 1: linking surface %1 must be mapped or submapped").arg(flank)))

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace iastudio::ui {
@@ -42,6 +43,9 @@ SurfacePanel::SurfacePanel(QWidget* parent) : QWidget(parent) {
   reason_ = new QLabel(this);
   reason_->setWordWrap(true);
   layout->addWidget(reason_);
+  role_ = new QLabel(this);
+  role_->setWordWrap(true);
+  layout->addWidget(role_);
   layout->addWidget(new QLabel(tr("Vertex types"), this));
   vertices_ = table({tr("vertex"), tr("loop"), tr("angle"), tr("type")}, this);
   layout->addWidget(vertices_, 1);
@@ -75,6 +79,25 @@ void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
                                                                        : schemeName(a.scheme))));
   scheme_->setCurrentIndex(index);
   reason_->setText(QString::fromStdString(a.reason));
+  // Its part in a sweep, as the engine found it.
+  QString role = tr("not in a sweep");
+  for (const VolumeSweep& sweep : system.sweeps) {
+    const QString volume =
+        QString::fromStdString(displayName(EntityKind::Volume, sweep.spec.volume));
+    for (const SweepGroup& g : sweep.groups)
+      if (std::count(g.surfaces.begin(), g.surfaces.end(), surface))
+        role = tr("%1 of %2 (group %3, %4 loops)")
+                   .arg(g.source ? tr("source") : tr("target"), volume)
+                   .arg(g.id)
+                   .arg(g.loops.size());
+    for (const LinkingSet& l : sweep.linkingSets)
+      if (std::count(l.surfaces.begin(), l.surfaces.end(), surface))
+        role = tr("linking surface of %1: linking set %2 (%3)")
+                   .arg(volume)
+                   .arg(l.id)
+                   .arg(QString::fromStdString(linkingSetKindName(l.kind)));
+  }
+  role_->setText(role);
 
   vertices_->setRowCount(0);
   for (const LoopLabels& l : a.loops) {

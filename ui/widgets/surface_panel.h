@@ -25,6 +25,7 @@ class SurfacePanel : public QWidget {
   [[nodiscard]] QComboBox* schemeBox() const { return scheme_; }
   [[nodiscard]] QTableWidget* vertexTable() const { return vertices_; }
   [[nodiscard]] QTableWidget* constraintTable() const { return rows_; }
+  [[nodiscard]] QLabel* sweepRole() const { return role_; }
 
  signals:
   /// nullopt: back to the automatic choice.
@@ -38,6 +39,7 @@ class SurfacePanel : public QWidget {
   QLabel* title_;
   QComboBox* scheme_;
   QLabel* reason_;
+  QLabel* role_;
   QTableWidget* vertices_;
   QTableWidget* rows_;
 };
