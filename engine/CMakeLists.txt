@@ -24,6 +24,7 @@ add_library(iastudio_engine STATIC
   src/sweep_designation.cpp
   src/sweep_projection.cpp
   src/problem.cpp
+  src/project.cpp
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})

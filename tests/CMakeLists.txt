@@ -14,6 +14,7 @@ add_executable(iastudio_engine_tests
   engine/sweep_test.cpp
   engine/sweep_property_test.cpp
   engine/problem_test.cpp
+  engine/project_test.cpp
   engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE

@@ -1,0 +1,42 @@
+#pragma once
+// Project files (.iaproj): which model, its content hash, and every user setting. JSON,
+// versioned ("iastudio-project/1"), saved atomically so a crash never leaves half a file.
+//
+// {"format": "iastudio-project/1", "model": {"spec": "/abs/part.step", "hash": "crc32:1a2b3c4d:20480"},
+//  "settings": {...the settings document...}}
+// An example model's spec is "example:NAME" and its hash "example" (built in, nothing to compare).
+
+#include <string>
+
+#include "iastudio/settings.h"
+#include "iastudio/topology.h"
+
+namespace iastudio {
+
+struct Project {
+  std::string modelSpec;  ///< a file path (absolute) or "example:NAME"
+  std::string modelHash;  ///< contentHash(modelSpec) when saved
+  Settings settings;
+};
+
+/// "crc32:<hex>:<bytes>" of a model file (zlib's CRC-32 of its bytes), "example" for a built-in
+/// example. @throws InputError when the file cannot be read.
+[[nodiscard]] std::string contentHash(const std::string& modelSpec);
+
+/// @throws InputError naming the file: missing, not JSON, not a project, written by a newer
+///         version, or with an invalid settings document.
+[[nodiscard]] Project readProject(const std::string& path);
+[[nodiscard]] std::string projectToJson(const Project& project);
+
+/// Writes to a temporary file beside `path`, flushes it to disk, then renames it over `path`.
+/// @throws InputError naming the path when it cannot be written; the old file is then untouched.
+void writeFileAtomically(const std::string& path, const std::string& content);
+inline void writeProject(const Project& project, const std::string& path) {
+  writeFileAtomically(path, projectToJson(project));
+}
+
+/// Loads the project's model. @throws InputError when the model file is missing or changed
+/// since the project was saved ("part.step changed since the project was saved ...").
+[[nodiscard]] Model loadProjectModel(const Project& project);
+
+}  // namespace iastudio

@@ -1,0 +1,126 @@
+#include "iastudio/project.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "iastudio/error.h"
+#include "iastudio/model_io.h"
+
+namespace iastudio {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace {
+constexpr const char* kFormat = "iastudio-project/1";
+constexpr const char* kFormatPrefix = "iastudio-project/";
+}  // namespace
+
+std::string contentHash(const std::string& spec) {
+  if (spec.rfind("example:", 0) == 0) return "example";
+  std::ifstream in(spec, std::ios::binary);
+  if (!in) throw InputError(spec + ": cannot read the model file");
+  uLong crc = crc32(0L, Z_NULL, 0);
+  size_t bytes = 0;
+  char buffer[1 << 16];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    const std::streamsize n = in.gcount();
+    if (n <= 0) break;
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(buffer), static_cast<uInt>(n));
+    bytes += static_cast<size_t>(n);
+  }
+  char text[64];
+  std::snprintf(text, sizeof text, "crc32:%08lx:%zu", crc, bytes);
+  return text;
+}
+
+std::string projectToJson(const Project& p) {
+  json doc;
+  doc["format"] = kFormat;
+  doc["model"] = {{"spec", p.modelSpec}, {"hash", p.modelHash}};
+  doc["settings"] = json::parse(settingsToJson(p.settings));
+  return doc.dump(2) + "\n";
+}
+
+Project readProject(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the project file");
+  std::ostringstream content;
+  content << in.rdbuf();
+  json doc;
+  try {
+    doc = json::parse(content.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": not a project file (not valid JSON: " + e.what() + ")");
+  }
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
+    throw InputError(path + ": not a project file (no \"format\")");
+  const std::string format = doc["format"].get<std::string>();
+  if (format != kFormat) {
+    if (format.rfind(kFormatPrefix, 0) == 0)
+      throw InputError(path + ": written by a newer IA Studio (" + format + "; this one reads " + kFormat + ")");
+    throw InputError(path + ": not a project file (format \"" + format + "\")");
+  }
+  if (!doc.contains("model") || !doc["model"].is_object() || !doc["model"].contains("spec") ||
+      !doc["model"]["spec"].is_string() || !doc["model"].contains("hash") || !doc["model"]["hash"].is_string())
+    throw InputError(path + ": model: expected {\"spec\": ..., \"hash\": ...}");
+  Project p;
+  p.modelSpec = doc["model"]["spec"].get<std::string>();
+  p.modelHash = doc["model"]["hash"].get<std::string>();
+  if (doc.contains("settings")) p.settings = parseSettingsJson(doc["settings"].dump(), path + " (settings)");
+  return p;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string pattern = (directory / ("." + target.filename().string() + ".XXXXXX")).string();
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const int fd = mkstemp(name.data());
+  if (fd < 0) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
+  const std::string temporary = name.data();
+  size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      std::remove(temporary.c_str());
+      throw InputError(path + ": cannot write (" + why + ")");
+    }
+    written += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot write (" + why + ")");
+  }
+}
+
+Model loadProjectModel(const Project& p) {
+  if (p.modelSpec.rfind("example:", 0) != 0) {
+    if (!fs::exists(p.modelSpec)) throw InputError(p.modelSpec + ": the project's model file is missing");
+    const std::string now = contentHash(p.modelSpec);
+    if (now != p.modelHash)
+      throw InputError(p.modelSpec + ": changed since the project was saved (" + p.modelHash + " then, " + now +
+                       " now); open the model itself to start again from it");
+  }
+  return loadModel(p.modelSpec);
+}
+
+}  // namespace iastudio
