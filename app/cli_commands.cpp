@@ -13,6 +13,7 @@
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
+#include "iastudio/project.h"
 #include "image_compare.h"
 #include "offscreen_render.h"
 
@@ -76,12 +77,15 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
 
   constraints_ = app.add_subcommand(
       "constraints", "Print schemes, vertex types, i-j labels, constraint rows and curve goals");
-  constraints_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  constraints_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  constraints_->add_option("--project", project_,
+                           "a project file (.iaproj): its model and settings");
   constraints_->add_flag("--json", json_, "Print JSON");
   settings_.addTo(*constraints_);
 
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
-  render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  render_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   render_->add_option("--output,-o", output_, "PNG file to write")->required();
   render_->add_option("--size", size_, "WIDTHxHEIGHT")->capture_default_str();
   render_->add_option("--view", view_, "iso, top, front or right")
@@ -120,10 +124,20 @@ int Commands::runInfo() {
   return 0;
 }
 
+std::pair<Model, Settings> Commands::modelAndBase() const {
+  if (!project_.empty() && !model_.empty()) throw InputError("give MODEL or --project, not both");
+  if (project_.empty() && model_.empty()) throw InputError("MODEL or --project is required");
+  if (model_.empty()) {
+    Project project = readProject(project_);
+    return {loadProjectModel(project), project.settings};
+  }
+  return {loadModel(model_), Settings{}};
+}
+
 int Commands::runConstraints() {
-  const Model model = loadModel(model_);
+  const auto [model, base] = modelAndBase();
   const ConstraintSystem system =
-      buildConstraintSystem(model, settings_.resolve(model.volumes().size()));
+      buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
   std::cout << (json_ ? constraintSystemToJson(model, system) + "\n"
                       : constraintSystemSummary(model, system));
   if (!system.reduction.consistent()) {
@@ -159,8 +173,8 @@ int Commands::runRender() {
 #ifndef IASTUDIO_GLVND_RENDERER
   options.osMesaContext = ui::createOsMesaContext;
 #endif
-  const Model model = loadModel(model_);
-  const Settings settings = settings_.resolve(model.volumes().size());
+  const auto [model, base] = modelAndBase();
+  const Settings settings = settings_.resolve(model.volumes().size(), base);
   const bool surfaceSelected = options.highlight && options.highlight->kind == EntityKind::Surface;
   if (surfaceSelected) (void)model.surface(options.highlight->id);
   if (surfaceSelected || !settings.sweeps.empty() || emphasizeRow_ > 0) {

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "iastudio/settings.h"
+#include "iastudio/topology.h"
 #include "settings_options.h"
 
 namespace CLI {
@@ -36,6 +38,9 @@ class Commands {
   SettingsOptions settings_;
 
   std::string model_;
+  std::string project_;
+  /// The model and the settings base: from --project when given, else MODEL and none.
+  std::pair<Model, Settings> modelAndBase() const;
   bool json_ = false;
   std::string output_;
   std::string size_ = "480x360";

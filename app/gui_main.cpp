@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription("IA Studio: interval assignment for swept hex meshing");
   parser.addHelpOption();
-  parser.addPositionalArgument("MODEL", "STEP/BREP file or example:NAME");
+  parser.addPositionalArgument("MODEL", "STEP/BREP file, example:NAME or a project (.iaproj)");
   const QCommandLineOption select("select", "Select an entity after opening: surface:N or curve:N",
                                   "entity");
   parser.addOption(select);
@@ -23,8 +23,10 @@ int main(int argc, char** argv) {
 
   iastudio::ui::MainWindow window;
   window.show();
-  if (!parser.positionalArguments().isEmpty() &&
-      window.openModel(parser.positionalArguments().first()) && parser.isSet(select)) {
+  const QString first = parser.positionalArguments().value(0);
+  const bool opened = !first.isEmpty() && (first.endsWith(".iaproj") ? window.openProject(first)
+                                                                     : window.openModel(first));
+  if (opened && parser.isSet(select)) {
     const auto match = QRegularExpression("^(surface|curve):(\\d+)$").match(parser.value(select));
     if (match.hasMatch()) {
       const auto kind = match.captured(1) == "surface" ? iastudio::EntityKind::Surface

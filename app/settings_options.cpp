@@ -39,9 +39,9 @@ std::smatch expect(const std::string& option, const std::string& value, const st
 }
 }  // namespace
 
-Settings SettingsOptions::resolve(size_t volumes) const {
+Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
   const size_t volumes_ = volumes;
-  Settings s = file_.empty() ? Settings{} : readSettingsFile(file_);
+  Settings s = file_.empty() ? base : readSettingsFile(file_);
   if (!size_.empty()) {
     size_t used = 0;
     try {

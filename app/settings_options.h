@@ -24,7 +24,7 @@ class SettingsOptions {
   /// The settings file (if any) with the options applied; `volumes` is the model's volume count
   /// (--sweep-direction and --auto-sweep apply to every volume without a --sweep of its own).
   /// @throws InputError for a malformed option ("--fix curve:x=3: expected curve:N=K").
-  [[nodiscard]] Settings resolve(size_t volumes) const;
+  [[nodiscard]] Settings resolve(size_t volumes, const Settings& base = {}) const;
 
  private:
   std::string file_;

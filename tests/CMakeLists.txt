@@ -117,6 +117,21 @@ iastudio_cli_test(sweep_bad_option 1 "error: --sweep volume:1:src=7: expected vo
 iastudio_cli_test(sweep_inconsistent 1 "error: the constraints are inconsistent[^\n]*\nvolume 1 \\(through hole[^\n]*\ncurve 2 fixed = 5\ncurve 14 fixed = 6"
                   constraints example:through-hole-block --sweep-direction 0,0,-1 --fix curve:14=6 --fix curve:2=5)
 
+# projects: the CLI reads what the GUI saves; bad projects exit 1 and name the file
+configure_file(data/stale.iaproj.in ${CMAKE_CURRENT_BINARY_DIR}/stale.iaproj @ONLY)
+iastudio_cli_test(project_constraints 0 "volume 1 linking set 1 \\(outer shell\\).*curve 1: 8 hard \\[8, 8\\]"
+                  constraints --project ${DATA}/l-block.iaproj)
+iastudio_cli_test(project_and_model 1 "error: give MODEL or --project, not both"
+                  constraints example:l-block --project ${DATA}/l-block.iaproj)
+iastudio_cli_test(project_corrupt 1 "error: [^\n]*corrupt.iaproj: not a project file"
+                  constraints --project ${DATA}/corrupt.iaproj)
+iastudio_cli_test(project_newer 1 "error: [^\n]*newer.iaproj: written by a newer IA Studio"
+                  constraints --project ${DATA}/newer.iaproj)
+iastudio_cli_test(project_stale_model 1 "error: [^\n]*l-block.step: changed since the project was saved"
+                  constraints --project ${CMAKE_CURRENT_BINARY_DIR}/stale.iaproj)
+iastudio_cli_test(project_render 0 "wrote" render --project ${DATA}/l-block.iaproj
+                  --output ${IASTUDIO_RENDER_OUTPUT_DIR}/project.png --size 160x120)
+
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole
                 fig11-a fig11-b fig11-c l-block)
@@ -154,6 +169,12 @@ if(IASTUDIO_BUILD_GUI)
     IASTUDIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     IASTUDIO_TEST_OUTPUT_DIR="${IASTUDIO_RENDER_OUTPUT_DIR}")
   target_link_libraries(iastudio_ui_tests PRIVATE iastudio_ui Qt6::Test GTest::gtest)
+  add_executable(iastudio_crash_helper ui/crash_helper.cpp)
+  target_link_libraries(iastudio_crash_helper PRIVATE iastudio_ui)
+  iastudio_warnings(iastudio_crash_helper)
+  add_dependencies(iastudio_ui_tests iastudio_crash_helper)
+  target_compile_definitions(iastudio_ui_tests PRIVATE
+    IASTUDIO_CRASH_HELPER="$<TARGET_FILE:iastudio_crash_helper>")
   iastudio_warnings(iastudio_ui_tests)
   add_test(NAME ui.gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
                                $<TARGET_FILE:iastudio_ui_tests>)

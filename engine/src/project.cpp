@@ -68,16 +68,19 @@ Project readProject(const std::string& path) {
   const std::string format = doc["format"].get<std::string>();
   if (format != kFormat) {
     if (format.rfind(kFormatPrefix, 0) == 0)
-      throw InputError(path + ": written by a newer IA Studio (" + format + "; this one reads " + kFormat + ")");
+      throw InputError(path + ": written by a newer IA Studio (" + format + "; this one reads " +
+                       kFormat + ")");
     throw InputError(path + ": not a project file (format \"" + format + "\")");
   }
   if (!doc.contains("model") || !doc["model"].is_object() || !doc["model"].contains("spec") ||
-      !doc["model"]["spec"].is_string() || !doc["model"].contains("hash") || !doc["model"]["hash"].is_string())
+      !doc["model"]["spec"].is_string() || !doc["model"].contains("hash") ||
+      !doc["model"]["hash"].is_string())
     throw InputError(path + ": model: expected {\"spec\": ..., \"hash\": ...}");
   Project p;
   p.modelSpec = doc["model"]["spec"].get<std::string>();
   p.modelHash = doc["model"]["hash"].get<std::string>();
-  if (doc.contains("settings")) p.settings = parseSettingsJson(doc["settings"].dump(), path + " (settings)");
+  if (doc.contains("settings"))
+    p.settings = parseSettingsJson(doc["settings"].dump(), path + " (settings)");
   return p;
 }
 
@@ -114,11 +117,12 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 
 Model loadProjectModel(const Project& p) {
   if (p.modelSpec.rfind("example:", 0) != 0) {
-    if (!fs::exists(p.modelSpec)) throw InputError(p.modelSpec + ": the project's model file is missing");
+    if (!fs::exists(p.modelSpec))
+      throw InputError(p.modelSpec + ": the project's model file is missing");
     const std::string now = contentHash(p.modelSpec);
     if (now != p.modelHash)
-      throw InputError(p.modelSpec + ": changed since the project was saved (" + p.modelHash + " then, " + now +
-                       " now); open the model itself to start again from it");
+      throw InputError(p.modelSpec + ": changed since the project was saved (" + p.modelHash +
+                       " then, " + now + " now); open the model itself to start again from it");
   }
   return loadModel(p.modelSpec);
 }

@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("iastudio-project-test-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("iastudio-project-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -59,7 +60,8 @@ TEST(Project, RoundTripKeepsModelHashAndSettings) {
   EXPECT_EQ(loadProjectModel(back).curves().size(), 15u);
   // No temporary file is left beside it.
   int files = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().filename().string()[0] == '.';
+  for (const auto& entry : fs::directory_iterator(dir))
+    files += entry.path().filename().string()[0] == '.';
   EXPECT_EQ(files, 0);
   fs::remove_all(dir);
 }
@@ -68,17 +70,25 @@ TEST(Project, BadProjectsAreRefusedNamingTheFile) {
   const fs::path dir = scratch();
   const fs::path file = dir / "p.iaproj";
   std::ofstream(file) << "{ half a file";
-  EXPECT_NE(failure([&] { (void)readProject(file.string()); }).find("p.iaproj: not a project file (not valid JSON"),
+  EXPECT_NE(failure([&] {
+              (void)readProject(file.string());
+            }).find("p.iaproj: not a project file (not valid JSON"),
             std::string::npos);
-  std::ofstream(file) << R"({"format": "iastudio-project/2", "model": {"spec": "example:l-block", "hash": "example"}})";
-  EXPECT_EQ(failure([&] { (void)readProject(file.string()); }),
-            file.string() + ": written by a newer IA Studio (iastudio-project/2; this one reads iastudio-project/1)");
-  std::ofstream(file) << R"({"format": "iastudio-project/1", "model": {"spec": "example:l-block", "hash": "example"},
+  std::ofstream(file)
+      << R"({"format": "iastudio-project/2", "model": {"spec": "example:l-block", "hash": "example"}})";
+  EXPECT_EQ(
+      failure([&] { (void)readProject(file.string()); }),
+      file.string() +
+          ": written by a newer IA Studio (iastudio-project/2; this one reads iastudio-project/1)");
+  std::ofstream(file)
+      << R"({"format": "iastudio-project/1", "model": {"spec": "example:l-block", "hash": "example"},
                            "settings": {"curves": {"2": {"lo": 4, "hi": 1}}}})";
   EXPECT_EQ(readProject(file.string()).settings.curves.at(2).lo, 4);  // parsed; validated when used
-  std::ofstream(file) << R"({"format": "iastudio-project/1", "model": {"spec": "example:l-block", "hash": "example"},
+  std::ofstream(file)
+      << R"({"format": "iastudio-project/1", "model": {"spec": "example:l-block", "hash": "example"},
                            "settings": {"curves": {"2": {"firmness": "rigid"}}}})";
-  EXPECT_NE(failure([&] { (void)readProject(file.string()); }).find("unknown firmness 'rigid'"), std::string::npos);
+  EXPECT_NE(failure([&] { (void)readProject(file.string()); }).find("unknown firmness 'rigid'"),
+            std::string::npos);
   EXPECT_EQ(failure([&] { (void)readProject((dir / "missing.iaproj").string()); }),
             (dir / "missing.iaproj").string() + ": cannot open the project file");
   fs::remove_all(dir);
@@ -91,9 +101,11 @@ TEST(Project, AChangedOrMissingModelIsReportedNotApplied) {
   Project p{step.string(), contentHash(step.string()), {}};
   writeStep(buildExample("through-hole-block"), step.string());  // someone edits the part
   const std::string changed = failure([&] { (void)loadProjectModel(p); });
-  EXPECT_NE(changed.find("part.step: changed since the project was saved"), std::string::npos) << changed;
+  EXPECT_NE(changed.find("part.step: changed since the project was saved"), std::string::npos)
+      << changed;
   fs::remove(step);
-  EXPECT_EQ(failure([&] { (void)loadProjectModel(p); }), step.string() + ": the project's model file is missing");
+  EXPECT_EQ(failure([&] { (void)loadProjectModel(p); }),
+            step.string() + ": the project's model file is missing");
   fs::remove_all(dir);
 }
 
@@ -102,16 +114,21 @@ TEST(Project, AFailedWriteLeavesTheOldFileAndNoLitter) {
   // The target is a non-empty directory: the rename fails, nothing is replaced or left behind.
   const fs::path target = dir / "taken";
   fs::create_directories(target / "inside");
-  EXPECT_NE(failure([&] { writeFileAtomically(target.string(), "new"); }).find(target.string() + ": cannot write"),
+  EXPECT_NE(failure([&] {
+              writeFileAtomically(target.string(), "new");
+            }).find(target.string() + ": cannot write"),
             std::string::npos);
   EXPECT_TRUE(fs::is_directory(target / "inside"));
   int litter = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) litter += entry.path().filename().string()[0] == '.';
+  for (const auto& entry : fs::directory_iterator(dir))
+    litter += entry.path().filename().string()[0] == '.';
   EXPECT_EQ(litter, 0);
   // A path under a file cannot be written at all.
   const fs::path file = dir / "plain";
   std::ofstream(file) << "old";
-  EXPECT_NE(failure([&] { writeFileAtomically((file / "x.iaproj").string(), "new"); }).find("cannot write"),
+  EXPECT_NE(failure([&] {
+              writeFileAtomically((file / "x.iaproj").string(), "new");
+            }).find("cannot write"),
             std::string::npos);
   EXPECT_EQ(content(file), "old");
   writeFileAtomically(file.string(), "new");

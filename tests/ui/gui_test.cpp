@@ -9,17 +9,22 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QProcess>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidgetItem>
+#include <QUndoStack>
 #include <filesystem>
 #include <fstream>
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
 #include "iastudio/examples.h"
+#include "iastudio/model_io.h"
 #include "image_compare.h"
 #include "main_window.h"
 #include "message_panel.h"
@@ -366,6 +371,140 @@ TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
   EXPECT_FALSE(window_->saveSettings("/nonexistent-dir/s.json"));
   EXPECT_TRUE(window_->messages()->latest().startsWith(
       "/nonexistent-dir/s.json: cannot write the settings"));
+}
+
+namespace {
+/// Everything the engine derived, as text: equal texts mean the same problem for the solver.
+std::string systemText(const ConstraintSystem& s) {
+  std::string text;
+  for (const ConstraintRow& r : s.rows) text += r.text + "\n";
+  for (const CurveGoal& g : s.curves)
+    text += std::to_string(g.curve) + " " + std::to_string(g.goal) + " " +
+            firmnessName(g.firmness) + " " + std::to_string(g.lo) + " " +
+            (g.hi ? std::to_string(*g.hi) : "inf") + "\n";
+  return text;
+}
+}  // namespace
+
+TEST_F(GuiTest, FiveEditsUndoThreeRedoOneSaveAndReopen) {
+  auto edit = [&](const QString& text, auto change) {
+    Settings s = window_->session()->settings();
+    change(s);
+    ASSERT_TRUE(window_->applySettings(text, s)) << window_->messages()->latest().toStdString();
+  };
+  edit("Edit curve 3", [](Settings& s) { s.curves[3].intervals = 8; });
+  edit("Edit curve 5", [](Settings& s) {
+    s.curves[5] = {std::nullopt, 6.0, Firmness::Hard, std::nullopt, std::nullopt};
+  });
+  const Settings afterTwo = window_->session()->settings();
+  edit("Set the scheme of surface 4 to pave",
+       [](Settings& s) { s.surfaces[4].scheme = Scheme::Pave; });
+  const Settings afterThree = window_->session()->settings();
+  edit("Sweep along (0, 0, -1)", [](Settings& s) {
+    s.sweeps.clear(), s.sweeps[1].direction = Vec3{0, 0, -1};
+  });
+  edit("Edit curve 7", [](Settings& s) { s.curves[7].lo = 3; });
+  QUndoStack* stack = window_->session()->undoStack();
+  EXPECT_EQ(stack->count(), 5);
+  EXPECT_EQ(menuAction(*window_, "&Undo")->text(), "&Undo Edit curve 7");
+  for (int i = 0; i < 3; ++i) menuAction(*window_, "&Undo")->trigger();
+  EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(afterTwo));
+  menuAction(*window_, "&Redo")->trigger();
+  EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(afterThree));
+  EXPECT_EQ(window_->session()->system().surfaces[3].scheme, Scheme::Pave);
+
+  QTemporaryDir dir;
+  const QString project = dir.filePath("cam.iaproj");
+  ASSERT_TRUE(window_->saveProject(project));
+  EXPECT_TRUE(stack->isClean());
+  const std::string before = systemText(window_->session()->system());
+  MainWindow reopened;
+  reopened.setErrorReporter([](const QString& m) { ADD_FAILURE() << m.toStdString(); });
+  ASSERT_TRUE(reopened.openProject(project));
+  EXPECT_EQ(settingsToJson(reopened.session()->settings()), settingsToJson(afterThree));
+  EXPECT_EQ(systemText(reopened.session()->system()), before);
+  EXPECT_TRUE(reopened.session()->undoStack()->isClean());
+}
+
+TEST_F(GuiTest, BadProjectsAndUnwritablePathsAreReportedAndNothingIsLost) {
+  QTemporaryDir dir;
+  const QString corrupt = dir.filePath("corrupt.iaproj");
+  {
+    QFile f(corrupt);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("{\"format\": \"iastudio-project/1\", \"model\": ");
+  }
+  EXPECT_FALSE(window_->openProject(corrupt));
+  EXPECT_TRUE(errors_.back().contains("not a project file")) << errors_.back().toStdString();
+  const QString newer = dir.filePath("newer.iaproj");
+  {
+    QFile f(newer);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(
+        R"({"format": "iastudio-project/9", "model": {"spec": "example:l-block", "hash": "example"}})");
+  }
+  EXPECT_FALSE(window_->openProject(newer));
+  EXPECT_TRUE(errors_.back().contains("written by a newer IA Studio"))
+      << errors_.back().toStdString();
+  // The model file changed since the project was saved: reported, not applied.
+  const QString step = dir.filePath("part.step");
+  writeStep(buildExample("l-block"), step.toStdString());
+  ASSERT_TRUE(window_->openModel(step));
+  const QString project = dir.filePath("part.iaproj");
+  ASSERT_TRUE(window_->saveProject(project));
+  writeStep(buildExample("through-hole-block"), step.toStdString());
+  MainWindow other;
+  QStringList otherErrors;
+  other.setErrorReporter([&](const QString& m) { otherErrors << m; });
+  EXPECT_FALSE(other.openProject(project));
+  ASSERT_EQ(otherErrors.size(), 1);
+  EXPECT_TRUE(otherErrors.front().contains("changed since the project was saved"))
+      << otherErrors.front().toStdString();
+  // An unwritable path: reported, the open project and its file stay as they were.
+  const QByteArray saved = [&] {
+    QFile f(project);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+    return f.readAll();
+  }();
+  EXPECT_FALSE(window_->saveProject("/nonexistent-dir/x.iaproj"));
+  EXPECT_TRUE(window_->messages()->latest().startsWith("/nonexistent-dir/x.iaproj: cannot write"));
+  EXPECT_EQ(window_->projectPath(), project);
+  QFile f(project);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(f.readAll(), saved);
+}
+
+TEST(GuiRecovery, EditsOfAKilledProcessAreOfferedBackAndRestored) {
+  QTemporaryDir dir;
+  qputenv("IASTUDIO_AUTOSAVE_DIR", dir.path().toUtf8());
+  qputenv("IASTUDIO_AUTOSAVE_MS", "100");
+  QProcess helper;
+  helper.start(IASTUDIO_CRASH_HELPER, {});
+  ASSERT_TRUE(helper.waitForFinished(60000));
+  EXPECT_EQ(helper.exitStatus(), QProcess::CrashExit);  // killed, not closed
+  const QString autosave = QString::fromUtf8(helper.readAllStandardOutput()).trimmed();
+  ASSERT_TRUE(QFile::exists(autosave)) << autosave.toStdString();
+
+  MainWindow window;
+  QString asked;
+  window.setRecoveryChooser([&](const QString& question) {
+    asked = question;
+    return true;
+  });
+  ASSERT_TRUE(window.openModel("example:l-block"));
+  EXPECT_TRUE(asked.contains("Unsaved edits of example:l-block")) << asked.toStdString();
+  EXPECT_EQ(window.session()->settings().curves.at(1).intervals, 9.0);
+  EXPECT_EQ(window.session()->settings().surfaces.at(8).loopMin, 14);
+  // The restore is itself an edit: undo goes back to the model as opened.
+  EXPECT_EQ(window.session()->undoStack()->undoText(), "Restore autosaved edits");
+  window.session()->undoStack()->undo();
+  EXPECT_FALSE(window.session()->settings().curves.count(1));
+  // Closing without saving (discard) removes the autosave: nothing is offered next time.
+  window.setCloseChooser([](const QString&) { return static_cast<int>(QMessageBox::Discard); });
+  EXPECT_TRUE(window.close());
+  EXPECT_FALSE(QFile::exists(autosave));
+  qunsetenv("IASTUDIO_AUTOSAVE_DIR");
+  qunsetenv("IASTUDIO_AUTOSAVE_MS");
 }
 
 int main(int argc, char** argv) {

@@ -2,20 +2,28 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSaveFile>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
+#include <QUndoView>
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
+#include "iastudio/project.h"
 #include "message_panel.h"
 #include "model_session.h"
 #include "model_tree.h"
@@ -89,6 +97,20 @@ void MainWindow::buildInspector() {
   constraintsDock->raise();
   connect(constraints_, &ConstraintsPanel::rowCurvesSelected, this,
           [this](std::vector<Id> curves) { view_->setEmphasizedCurves(curves); });
+  history_ = new QUndoView(this);
+  history_->setEmptyLabel(tr("<opened>"));
+  auto* historyDock = new QDockWidget(tr("History"), this);
+  historyDock->setObjectName("historyDock");
+  historyDock->setWidget(history_);
+  addDockWidget(Qt::BottomDockWidgetArea, historyDock);
+  tabifyDockWidget(constraintsDock, historyDock);
+  constraintsDock->raise();
+
+  // Autosave: unsaved edits survive a crash; the next start offers them back.
+  const int every = qEnvironmentVariableIntValue("IASTUDIO_AUTOSAVE_MS");
+  autosaveTimer_ = new QTimer(this);
+  connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosaveNow);
+  autosaveTimer_->start(every > 0 ? every : 30000);
   resizeDocks({dock}, {400}, Qt::Horizontal);
   resizeDocks({messagesDock}, {150}, Qt::Vertical);
 
@@ -96,7 +118,11 @@ void MainWindow::buildInspector() {
           [this](Id surface, std::optional<Scheme> scheme) {
             Settings s = session_->settings();
             s.surfaces[surface].scheme = scheme;
-            applySettings(s);
+            applySettings(
+                tr("Set the scheme of surface %1 to %2")
+                    .arg(surface)
+                    .arg(scheme ? QString::fromStdString(schemeName(*scheme)) : tr("automatic")),
+                s);
           });
   connect(surfacePanel_, &SurfacePanel::vertexTypeChosen, this,
           [this](Id surface, Id vertex, std::optional<VertexType> type) {
@@ -105,19 +131,25 @@ void MainWindow::buildInspector() {
               s.surfaces[surface].vertexTypes[vertex] = *type;
             else
               s.surfaces[surface].vertexTypes.erase(vertex);
-            applySettings(s);
+            applySettings(
+                tr("Type vertex %1 of surface %2 as %3")
+                    .arg(vertex)
+                    .arg(surface)
+                    .arg(type ? QString::fromStdString(vertexTypeName(*type)) : tr("automatic")),
+                s);
           });
   connect(curvePanel_, &CurvePanel::edited, this, [this](Id curve, CurveSettings edited) {
     Settings s = session_->settings();
     s.curves[curve] = edited;
-    applySettings(s);
+    applySettings(tr("Edit curve %1").arg(curve), s);
   });
 }
 
 bool MainWindow::loadSettings(const QString& path) {
   if (!session_) return false;
   try {
-    return applySettings(readSettingsFile(path.toStdString()));
+    return applySettings(tr("Load settings from %1").arg(path),
+                         readSettingsFile(path.toStdString()));
   } catch (const std::exception& e) {
     messages_->report(QString::fromStdString(e.what()));
     return false;
@@ -147,7 +179,11 @@ void MainWindow::sweepAll(std::optional<Vec3> direction) {
     s.sweeps[v.id] = w;
   }
   draft_.clear();
-  applySettings(s);
+  applySettings(
+      direction
+          ? tr("Sweep along (%1, %2, %3)").arg(direction->x).arg(direction->y).arg(direction->z)
+          : tr("Sweep automatically"),
+      s);
 }
 
 void MainWindow::setDesignating(bool on) {
@@ -186,16 +222,16 @@ void MainWindow::toggleSweepRole(Id surface, bool target) {
     refreshModelViews();
     return;
   }
-  if (auto refusal = session_->apply(s)) {
+  if (auto refusal = session_->edit(tr("Designate the sweep of volume %1").arg(volume), s)) {
     messages_->report(*refusal);
     statusBar()->showMessage(*refusal);
     refreshModelViews();
   }
 }
 
-bool MainWindow::applySettings(const Settings& settings) {
+bool MainWindow::applySettings(const QString& text, const Settings& settings) {
   if (!session_) return false;
-  if (auto refusal = session_->apply(settings)) {
+  if (auto refusal = session_->edit(text, settings)) {
     messages_->report(*refusal);
     statusBar()->showMessage(*refusal);
     refreshSelection();  // the panels show the settings that stayed
@@ -206,13 +242,32 @@ bool MainWindow::applySettings(const Settings& settings) {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open..."), this, [this] {
+  auto askSavePath = [this] {
+    return QFileDialog::getSaveFileName(this, tr("Save project"), QString(),
+                                        tr("IA Studio projects (*.iaproj)"));
+  };
+  QAction* open = file->addAction(tr("&Open model..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open model"), QString(),
         tr("CAD models (*.step *.stp *.step.gz *.stp.gz *.brep *.brp);;All files (*)"));
     if (!path.isEmpty()) openModel(path);
   });
   open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("Open &project..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
+                                                      tr("IA Studio projects (*.iaproj)"));
+    if (!path.isEmpty()) openProject(path);
+  });
+  QAction* save = file->addAction(tr("&Save project"), this, [this, askSavePath] {
+    const QString path = projectPath_.isEmpty() ? askSavePath() : projectPath_;
+    if (!path.isEmpty()) saveProject(path);
+  });
+  save->setShortcut(QKeySequence::Save);
+  file->addAction(tr("Save project &as..."), this, [this, askSavePath] {
+    const QString path = askSavePath();
+    if (!path.isEmpty()) saveProject(path);
+  });
+  file->addSeparator();
   file->addAction(tr("Load settings..."), this, [this] {
     if (!session_) return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Load settings"), QString(),
@@ -228,6 +283,18 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  undo_ = edit->addAction(tr("&Undo"), this, [this] {
+    if (session_) session_->undoStack()->undo();
+  });
+  undo_->setShortcut(QKeySequence::Undo);
+  undo_->setEnabled(false);
+  redo_ = edit->addAction(tr("&Redo"), this, [this] {
+    if (session_) session_->undoStack()->redo();
+  });
+  redo_->setShortcut(QKeySequence::Redo);
+  redo_->setEnabled(false);
 
   QMenu* examples = menuBar()->addMenu(tr("&Examples"));
   for (const ExampleInfo& info : listExamples()) {
@@ -262,7 +329,7 @@ void MainWindow::buildMenus() {
     Settings s = session_->settings();
     s.sweeps.clear();
     draft_.clear();
-    applySettings(s);
+    applySettings(tr("Clear sweeps"), s);
   });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
@@ -280,45 +347,155 @@ void MainWindow::buildMenus() {
 
 bool MainWindow::openModel(const QString& spec) {
   std::unique_ptr<ModelSession> loaded;
-  {
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    try {
-      loaded = std::make_unique<ModelSession>(loadModel(spec.toStdString()));
-    } catch (const std::exception& e) {
-      QApplication::restoreOverrideCursor();
-      reportError(QString::fromStdString(e.what()));
-      return false;
-    }
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    Model model = loadModel(spec.toStdString());
+    // A built-in example comes with its intended sweep; other models start without one.
+    Settings settings;
+    for (const SweepDesignation& d : intendedSweep(model))
+      settings.sweeps[d.volume] = {d.sources, d.targets, std::nullopt, false};
+    loaded = std::make_unique<ModelSession>(std::move(model), spec, settings);
+  } catch (const std::exception& e) {
     QApplication::restoreOverrideCursor();
+    reportError(QString::fromStdString(e.what()));
+    return false;
   }
-  session_ = std::move(loaded);
+  QApplication::restoreOverrideCursor();
+  adopt(std::move(loaded), QString());
+  return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+  std::unique_ptr<ModelSession> loaded;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    const Project project = readProject(path.toStdString());
+    loaded = std::make_unique<ModelSession>(
+        loadProjectModel(project), QString::fromStdString(project.modelSpec), project.settings);
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  adopt(std::move(loaded), path);
+  return true;
+}
+
+void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& projectPath) {
+  session_ = std::move(session);
+  projectPath_ = projectPath;
   connect(session_.get(), &ModelSession::changed, this, [this] {
     refreshModelViews();
     refreshSelection();
   });
+  history_->setStack(session_->undoStack());
+  undo_->setEnabled(false);
+  connect(session_->undoStack(), &QUndoStack::canUndoChanged, undo_, &QAction::setEnabled);
+  connect(session_->undoStack(), &QUndoStack::canRedoChanged, redo_, &QAction::setEnabled);
+  connect(session_->undoStack(), &QUndoStack::undoTextChanged, this,
+          [this](const QString& text) { undo_->setText(tr("&Undo %1").arg(text)); });
+  connect(session_->undoStack(), &QUndoStack::redoTextChanged, this,
+          [this](const QString& text) { redo_->setText(tr("&Redo %1").arg(text)); });
+  connect(session_->undoStack(), &QUndoStack::indexChanged, this, [this] { autosaveDue_ = true; });
+  redo_->setEnabled(false);
   draft_.clear();
   const Model& model = session_->model();
   selection_.reset();
   view_->setModel(model);
   tree_->setModel(&model);
-  // A built-in example comes with its intended sweep; other models start without one.
-  const auto intended = intendedSweep(model);
-  if (!intended.empty()) {
-    Settings s = session_->settings();
-    for (const SweepDesignation& d : intended)
-      s.sweeps[d.volume] = {d.sources, d.targets, std::nullopt, false};
-    if (auto refusal = session_->apply(s)) messages_->report(*refusal);
-  }
   refreshModelViews();
   refreshSelection();
-  setWindowTitle(tr("IA Studio - %1").arg(spec));
+  const QString name = projectPath.isEmpty() ? session_->modelSpec() : projectPath;
+  setWindowTitle(tr("IA Studio - %1").arg(name));
   statusBar()->showMessage(tr("%1: %2 volumes, %3 surfaces, %4 curves, %5 vertices")
-                               .arg(spec)
+                               .arg(session_->modelSpec())
                                .arg(model.volumes().size())
                                .arg(model.surfaces().size())
                                .arg(model.curves().size())
                                .arg(model.vertices().size()));
+  offerRecovery();
+}
+
+QString MainWindow::autosavePath() const {
+  if (!session_) return {};
+  if (!projectPath_.isEmpty()) return projectPath_ + ".autosave";
+  QString dir = qEnvironmentVariable("IASTUDIO_AUTOSAVE_DIR");
+  if (dir.isEmpty())
+    dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
+  QDir().mkpath(dir);
+  const QByteArray key =
+      QCryptographicHash::hash(session_->modelSpec().toUtf8(), QCryptographicHash::Sha1).toHex();
+  return dir + "/" + QString::fromLatin1(key.left(16)) + ".iaproj";
+}
+
+Project MainWindow::currentProject() const {
+  Project p;
+  std::string spec = session_->modelSpec().toStdString();
+  if (spec.rfind("example:", 0) != 0)
+    spec = QFileInfo(QString::fromStdString(spec)).absoluteFilePath().toStdString();
+  p.modelSpec = spec;
+  p.modelHash = contentHash(spec);
+  p.settings = session_->settings();
+  return p;
+}
+
+bool MainWindow::saveProject(const QString& path) {
+  if (!session_) return false;
+  try {
+    writeProject(currentProject(), path.toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+    return false;
+  }
+  const QString oldAutosave = autosavePath();
+  projectPath_ = path;
+  QFile::remove(oldAutosave);
+  QFile::remove(autosavePath());
+  session_->undoStack()->setClean();
+  setWindowTitle(tr("IA Studio - %1").arg(path));
+  statusBar()->showMessage(tr("saved %1").arg(path));
   return true;
+}
+
+bool MainWindow::autosaveNow() {
+  if (!session_ || session_->undoStack()->isClean() || !autosaveDue_) return false;
+  try {
+    writeProject(currentProject(), autosavePath().toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(tr("autosave failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  autosaveDue_ = false;
+  return true;
+}
+
+void MainWindow::offerRecovery() {
+  const QString path = autosavePath();
+  if (path.isEmpty() || !QFile::exists(path)) return;
+  if (!projectPath_.isEmpty() &&
+      QFileInfo(path).lastModified() < QFileInfo(projectPath_).lastModified()) {
+    QFile::remove(path);  // older than the saved project: nothing to recover
+    return;
+  }
+  const QString question =
+      tr("Unsaved edits of %1 were kept when IA Studio stopped (autosaved %2). Restore them?")
+          .arg(session_->modelSpec(),
+               QFileInfo(path).lastModified().toString("yyyy-MM-dd HH:mm:ss"));
+  const bool restore = recoveryChooser_ ? recoveryChooser_(question)
+                                        : QMessageBox::question(this, tr("Recover edits"),
+                                                                question) == QMessageBox::Yes;
+  if (!restore) {
+    QFile::remove(path);
+    return;
+  }
+  try {
+    const Project saved = readProject(path.toStdString());
+    if (auto refusal = session_->edit(tr("Restore autosaved edits"), saved.settings))
+      messages_->report(*refusal);
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+  }
 }
 
 void MainWindow::select(std::optional<PickedEntity> entity) {
@@ -377,6 +554,36 @@ void MainWindow::refreshSelection() {
     view_->setSurfaceOverlay(nullptr);
     editors_->setCurrentIndex(0);
   }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (session_ && !session_->undoStack()->isClean()) {
+    const QString question =
+        tr("Save the edits to %1 before closing?")
+            .arg(projectPath_.isEmpty() ? session_->modelSpec() : projectPath_);
+    const int answer =
+        closeChooser_
+            ? closeChooser_(question)
+            : QMessageBox::question(this, tr("Unsaved edits"), question,
+                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      QString path = projectPath_;
+      if (path.isEmpty())
+        path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(),
+                                            tr("IA Studio projects (*.iaproj)"));
+      if (path.isEmpty() || !saveProject(path)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
+  // Saved, discarded on purpose, or nothing to save: an autosave would only offer stale edits.
+  if (session_) QFile::remove(autosavePath());
+  event->accept();
 }
 
 void MainWindow::setErrorReporter(std::function<void(const QString&)> reporter) {

@@ -10,7 +10,10 @@
 
 class QStackedWidget;
 class QAction;
+class QTimer;
+class QUndoView;
 
+#include "iastudio/project.h"
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
 #include "model_scene.h"
@@ -39,8 +42,25 @@ class MainWindow : public QMainWindow {
   /// Selects an entity in the view, the tree and the properties panel.
   void select(std::optional<PickedEntity> entity);
 
-  /// Applies new settings through the session; a refusal goes to the message panel.
-  bool applySettings(const Settings& settings);
+  /// Applies new settings through the session as an undoable edit named `text`; a refusal goes
+  /// to the message panel and changes nothing.
+  bool applySettings(const QString& text, const Settings& settings);
+  /// Opens a project (.iaproj): its model (refused when the file changed) and settings.
+  bool openProject(const QString& path);
+  /// Saves the project atomically; the history becomes clean and the autosave is removed.
+  bool saveProject(const QString& path);
+  /// Writes the autosave now if there are edits since the last one (the timer calls it).
+  bool autosaveNow();
+  /// Where unsaved edits of the open model are autosaved.
+  [[nodiscard]] QString autosavePath() const;
+  [[nodiscard]] const QString& projectPath() const { return projectPath_; }
+  /// Replace the recovery question and the close question (tests answer them).
+  void setRecoveryChooser(std::function<bool(const QString&)> chooser) {
+    recoveryChooser_ = std::move(chooser);
+  }
+  void setCloseChooser(std::function<int(const QString&)> chooser) {
+    closeChooser_ = std::move(chooser);
+  }
   /// Reads a settings file (the CLI's --settings format) and applies it; errors go to the panel.
   bool loadSettings(const QString& path);
   /// Writes the current settings atomically; errors go to the panel.
@@ -68,7 +88,11 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] PropertiesPanel* properties() const { return properties_; }
 
  private:
+  void closeEvent(QCloseEvent* event) override;
   void buildMenus();
+  void adopt(std::unique_ptr<ModelSession> session, const QString& projectPath);
+  void offerRecovery();
+  [[nodiscard]] Project currentProject() const;
   void buildInspector();
   void reportError(const QString& message);
   void refreshSelection();
@@ -86,6 +110,14 @@ class MainWindow : public QMainWindow {
   ConstraintsPanel* constraints_ = nullptr;
   QAction* designate_ = nullptr;
   std::map<Id, SweepSettings> draft_;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  QUndoView* history_ = nullptr;
+  QTimer* autosaveTimer_ = nullptr;
+  bool autosaveDue_ = false;
+  QString projectPath_;
+  std::function<bool(const QString&)> recoveryChooser_;
+  std::function<int(const QString&)> closeChooser_;
   QStackedWidget* editors_ = nullptr;
   std::function<void(const QString&)> errorReporter_;
 };

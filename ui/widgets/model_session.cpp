@@ -1,24 +1,53 @@
 #include "model_session.h"
 
+#include <QUndoCommand>
+
 #include "iastudio/error.h"
 
 namespace iastudio::ui {
 
-ModelSession::ModelSession(Model model, QObject* parent)
+namespace {
+
+/// Replaces the whole settings; undo puts the old ones back. Settings are small, so whole copies
+/// keep every command exact and independent of what kind of edit it was.
+class SettingsEdit : public QUndoCommand {
+ public:
+  SettingsEdit(ModelSession* session, Settings before, Settings after, const QString& text)
+      : QUndoCommand(text),
+        session_(session),
+        before_(std::move(before)),
+        after_(std::move(after)) {}
+  void redo() override { session_->restore(after_); }
+  void undo() override { session_->restore(before_); }
+
+ private:
+  ModelSession* session_;
+  Settings before_, after_;
+};
+
+}  // namespace
+
+ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, QObject* parent)
     : QObject(parent),
       model_(std::move(model)),
+      spec_(std::move(modelSpec)),
+      settings_(std::move(settings)),
       system_(buildConstraintSystem(model_, settings_)) {}
 
-std::optional<QString> ModelSession::apply(const Settings& settings) {
+std::optional<QString> ModelSession::edit(const QString& text, const Settings& settings) {
   try {
-    ConstraintSystem system = buildConstraintSystem(model_, settings);
-    settings_ = settings;
-    system_ = std::move(system);
+    (void)buildConstraintSystem(model_, settings);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
-  emit changed();
+  undo_.push(new SettingsEdit(this, settings_, settings, text));
   return std::nullopt;
+}
+
+void ModelSession::restore(const Settings& settings) {
+  system_ = buildConstraintSystem(model_, settings);  // validated when the edit was made
+  settings_ = settings;
+  emit changed();
 }
 
 }  // namespace iastudio::ui

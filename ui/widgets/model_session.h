@@ -1,10 +1,11 @@
 #pragma once
-// One open model with the user's settings and the engine's constraint system for them. Every
-// edit goes through apply(): the engine validates and recomputes; a refused edit leaves the
-// previous settings and system in place, so no work is lost.
+// One open model with the user's settings and the engine's constraint system for them, and the
+// undo history of every edit. Edits go through edit(): the engine validates and recomputes; a
+// refused edit changes nothing and is not put on the history, so no work is lost.
 
 #include <QObject>
 #include <QString>
+#include <QUndoStack>
 #include <optional>
 
 #include "iastudio/constraint_system.h"
@@ -17,15 +18,21 @@ class ModelSession : public QObject {
   Q_OBJECT
 
  public:
-  /// @throws InputError when the default settings already fail (an unusable model).
-  explicit ModelSession(Model model, QObject* parent = nullptr);
+  /// @throws InputError when `settings` already fail on this model.
+  ModelSession(Model model, QString modelSpec, Settings settings = {}, QObject* parent = nullptr);
 
   [[nodiscard]] const Model& model() const { return model_; }
+  [[nodiscard]] const QString& modelSpec() const { return spec_; }
   [[nodiscard]] const Settings& settings() const { return settings_; }
   [[nodiscard]] const ConstraintSystem& system() const { return system_; }
+  [[nodiscard]] QUndoStack* undoStack() { return &undo_; }
 
-  /// Validates and applies new settings. Returns the engine's message when they are refused.
-  std::optional<QString> apply(const Settings& settings);
+  /// An undoable edit named `text` ("Set scheme of surface 4 to pave"). Returns the engine's
+  /// message when it refuses the new settings; then nothing changes.
+  std::optional<QString> edit(const QString& text, const Settings& settings);
+
+  /// Sets validated settings without history (used by the undo commands).
+  void restore(const Settings& settings);
 
  signals:
   /// The settings and the constraint system changed.
@@ -33,8 +40,10 @@ class ModelSession : public QObject {
 
  private:
   Model model_;
+  QString spec_;
   Settings settings_;
   ConstraintSystem system_;
+  QUndoStack undo_;
 };
 
 }  // namespace iastudio::ui

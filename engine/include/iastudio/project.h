@@ -2,7 +2,8 @@
 // Project files (.iaproj): which model, its content hash, and every user setting. JSON,
 // versioned ("iastudio-project/1"), saved atomically so a crash never leaves half a file.
 //
-// {"format": "iastudio-project/1", "model": {"spec": "/abs/part.step", "hash": "crc32:1a2b3c4d:20480"},
+// {"format": "iastudio-project/1", "model": {"spec": "/abs/part.step", "hash":
+// "crc32:1a2b3c4d:20480"},
 //  "settings": {...the settings document...}}
 // An example model's spec is "example:NAME" and its hash "example" (built in, nothing to compare).
 
