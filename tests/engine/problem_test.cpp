@@ -67,6 +67,7 @@ TEST(Problem, TheCheckAndTheRatiosAgreeWithTheAnchor) {
     size_t rows, bounds;
     double maxF, sumF;
   };
+  REQUIRE_BENCHMARKS();
   // ANCHOR-IIA.md: IIA violations, max f and sum f of IIA's own solutions.
   for (const Expected& e :
        {Expected{"1583197819390", 4, 0, 0, 0}, Expected{"1583198028742", 6, 0, 1.02246, 26.4122},
