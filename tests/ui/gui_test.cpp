@@ -474,6 +474,35 @@ TEST_F(GuiTest, BadProjectsAndUnwritablePathsAreReportedAndNothingIsLost) {
   EXPECT_EQ(f.readAll(), saved);
 }
 
+TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
+  // The opened example with its sweep, iso camera: the same picture as the CLI's render test
+  // (a view wider than tall frames the model independently of its exact size, as the CLI does).
+  window_->resize(1700, 800);
+  QApplication::processEvents();
+  ASSERT_GT(window_->view()->width(), window_->view()->height());
+  window_->view()->grabFramebuffer();
+  const std::string out = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-export-cam-shaft-sweep.png";
+  ASSERT_TRUE(window_->exportImage(QString::fromStdString(out), 480, 360))
+      << window_->messages()->latest().toStdString();
+  QImage image(QString::fromStdString(out));
+  EXPECT_EQ(image.size(), QSize(480, 360));
+  const ImageComparison same =
+      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-sweep.png", 0.15,
+                          IASTUDIO_TEST_OUTPUT_DIR);
+  EXPECT_TRUE(same.passed) << same.message;
+  // A selected surface (glyphs, labels) and a constraint row (thick curves) show in the export too.
+  window_->select(PickedEntity{EntityKind::Surface, camFlank(*window_->model())});
+  const std::string selected = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-export-selected.png";
+  ASSERT_TRUE(window_->exportImage(QString::fromStdString(selected), 480, 360));
+  const ImageComparison differs =
+      compareWithBaseline(selected, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-sweep.png",
+                          0.15, IASTUDIO_TEST_OUTPUT_DIR);
+  EXPECT_FALSE(differs.passed) << differs.message;
+  EXPECT_FALSE(window_->exportImage("/nonexistent-dir/x.png", 100, 100));
+  EXPECT_TRUE(window_->messages()->latest().contains("cannot export the image"))
+      << window_->messages()->latest().toStdString();
+}
+
 TEST(GuiRecovery, EditsOfAKilledProcessAreOfferedBackAndRestored) {
   QTemporaryDir dir;
   qputenv("IASTUDIO_AUTOSAVE_DIR", dir.path().toUtf8());

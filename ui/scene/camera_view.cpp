@@ -37,7 +37,33 @@ void applyCameraView(vtkRenderer* renderer, CameraView view, const BoundingBox& 
   camera->SetFocalPoint(c.x, c.y, c.z);
   camera->SetPosition(eye.x, eye.y, eye.z);
   camera->SetViewUp(up.x, up.y, up.z);
-  renderer->ResetCamera();
+  // Fit the model's own box, not the visible props: overlays (labels, spheres) must not change the
+  // framing, so the GUI, its image export and the CLI frame a model alike.
+  if (box.empty()) {
+    renderer->ResetCamera();
+  } else {
+    double bounds[6] = {box.min.x, box.max.x, box.min.y, box.max.y, box.min.z, box.max.z};
+    renderer->ResetCamera(bounds);
+  }
+  renderer->ResetCameraClippingRange();
+}
+
+CameraState cameraStateOf(vtkRenderer* renderer) {
+  CameraState s;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->GetPosition(s.position);
+  camera->GetFocalPoint(s.focalPoint);
+  camera->GetViewUp(s.viewUp);
+  s.viewAngle = camera->GetViewAngle();
+  return s;
+}
+
+void applyCameraState(vtkRenderer* renderer, const CameraState& s) {
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(s.position);
+  camera->SetFocalPoint(s.focalPoint);
+  camera->SetViewUp(s.viewUp);
+  camera->SetViewAngle(s.viewAngle);
   renderer->ResetCameraClippingRange();
 }
 

@@ -74,7 +74,10 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   if (options.sweep) scene.setSweepOverlay(&*options.sweep);
   if (!options.emphasizedCurves.empty()) scene.setEmphasizedCurves(options.emphasizedCurves);
   window->AddRenderer(renderer);
-  applyCameraView(renderer, options.view, model.boundingBox());
+  if (options.camera)
+    applyCameraState(renderer, *options.camera);
+  else
+    applyCameraView(renderer, options.view, model.boundingBox());
   window->Render();
   writePng(window, output);
   window->RemoveRenderer(renderer);

@@ -17,6 +17,7 @@ struct RenderOptions {
   int width = 480;
   int height = 360;
   CameraView view = CameraView::Iso;
+  std::optional<CameraState> camera;  ///< when set, used instead of `view` (the GUI's camera)
   RenderBackend backend = RenderBackend::OSMesa;
   std::optional<PickedEntity> highlight;
   std::optional<SurfaceOverlay> overlay;  ///< vertex types and labels of one surface

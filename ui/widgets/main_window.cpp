@@ -27,6 +27,7 @@
 #include "message_panel.h"
 #include "model_session.h"
 #include "model_tree.h"
+#include "offscreen_render.h"
 #include "properties_panel.h"
 #include "surface_overlay.h"
 #include "surface_panel.h"
@@ -95,8 +96,10 @@ void MainWindow::buildInspector() {
   addDockWidget(Qt::BottomDockWidgetArea, constraintsDock);
   tabifyDockWidget(messagesDock, constraintsDock);
   constraintsDock->raise();
-  connect(constraints_, &ConstraintsPanel::rowCurvesSelected, this,
-          [this](std::vector<Id> curves) { view_->setEmphasizedCurves(curves); });
+  connect(constraints_, &ConstraintsPanel::rowCurvesSelected, this, [this](std::vector<Id> curves) {
+    emphasized_ = curves;
+    view_->setEmphasizedCurves(curves);
+  });
   history_ = new QUndoView(this);
   history_->setEmptyLabel(tr("<opened>"));
   auto* historyDock = new QDockWidget(tr("History"), this);
@@ -166,6 +169,34 @@ bool MainWindow::saveSettings(const QString& path) {
     return false;
   }
   statusBar()->showMessage(tr("settings saved to %1").arg(path));
+  return true;
+}
+
+bool MainWindow::exportImage(const QString& path, int width, int height) {
+  if (!session_) return false;
+  const Model& model = session_->model();
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.camera = view_->cameraState();
+  // This process already talks to an X server for its windows; without one, Mesa's EGL.
+  options.backend = qEnvironmentVariableIsSet("DISPLAY") ? RenderBackend::Glx : RenderBackend::Egl;
+  const bool drawable = selection_ && (selection_->kind == EntityKind::Surface ||
+                                       selection_->kind == EntityKind::Curve);
+  if (drawable) options.highlight = selection_;
+  if (selection_ && selection_->kind == EntityKind::Surface)
+    options.overlay = makeSurfaceOverlay(
+        model, session_->system().surfaces.at(static_cast<size_t>(selection_->id - 1)));
+  if (!session_->system().sweeps.empty())
+    options.sweep = makeSweepOverlay(model, session_->system().sweeps);
+  options.emphasizedCurves = emphasized_;
+  try {
+    renderModelToPng(model, options, path.toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(tr("cannot export the image: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  statusBar()->showMessage(tr("wrote %1 (%2x%3)").arg(path).arg(width).arg(height));
   return true;
 }
 
@@ -279,6 +310,17 @@ void MainWindow::buildMenus() {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save settings"), QString(), tr("Settings (*.json)"));
     if (!path.isEmpty()) saveSettings(path);
+  });
+  file->addAction(tr("Export &image..."), this, [this] {
+    if (!session_) return;
+    bool ok = false;
+    const QString size = QInputDialog::getText(
+        this, tr("Export image"), tr("Size (width x height)"), QLineEdit::Normal, "1600x1200", &ok);
+    const QStringList parts = size.split('x');
+    if (!ok || parts.size() != 2) return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG images (*.png)"));
+    if (!path.isEmpty()) exportImage(path, parts[0].trimmed().toInt(), parts[1].trimmed().toInt());
   });
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
@@ -400,6 +442,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   connect(session_->undoStack(), &QUndoStack::indexChanged, this, [this] { autosaveDue_ = true; });
   redo_->setEnabled(false);
   draft_.clear();
+  emphasized_.clear();
   const Model& model = session_->model();
   selection_.reset();
   view_->setModel(model);

@@ -65,6 +65,9 @@ class MainWindow : public QMainWindow {
   bool loadSettings(const QString& path);
   /// Writes the current settings atomically; errors go to the panel.
   bool saveSettings(const QString& path);
+  /// Renders what the view shows (camera, selection, sweep overlay, highlighted row) offscreen at
+  /// width x height into a PNG; errors go to the panel.
+  bool exportImage(const QString& path, int width, int height);
 
   /// Designating sweeps by picking: a click toggles a surface as a source of its volume,
   /// Ctrl+click as a target. Each change is offered to the engine; until it accepts (a source and
@@ -110,6 +113,7 @@ class MainWindow : public QMainWindow {
   ConstraintsPanel* constraints_ = nullptr;
   QAction* designate_ = nullptr;
   std::map<Id, SweepSettings> draft_;
+  std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;
   QUndoView* history_ = nullptr;

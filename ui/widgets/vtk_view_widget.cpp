@@ -104,6 +104,7 @@ void VtkViewWidget::resizeGL(int w, int h) {
   const int pw = static_cast<int>(w * ratio(this)), ph = static_cast<int>(h * ratio(this));
   vtk_->window->SetSize(pw, ph);
   vtk_->interactor->UpdateSize(pw, ph);
+  if (fitted_ && box_) applyCameraView(vtk_->renderer, *fitted_, *box_);
 }
 
 void VtkViewWidget::paintGL() { renderIntoFramebuffer(vtk_->window, defaultFramebufferObject()); }
@@ -114,6 +115,7 @@ void VtkViewWidget::setModel(const Model& model) {
   scene_ = std::make_unique<ModelScene>(model);
   scene_->addTo(v.renderer);
   box_ = model.boundingBox();
+  fitted_ = CameraView::Iso;
   applyCameraView(v.renderer, CameraView::Iso, *box_);
   update();
 }
@@ -149,8 +151,11 @@ void VtkViewWidget::setEmphasizedCurves(const std::vector<Id>& curves) {
   update();
 }
 
+CameraState VtkViewWidget::cameraState() const { return cameraStateOf(vtk_->renderer); }
+
 void VtkViewWidget::setCameraView(CameraView view) {
   if (!box_) return;
+  fitted_ = view;
   applyCameraView(vtk_->renderer, view, *box_);
   update();
 }
@@ -183,6 +188,7 @@ void VtkViewWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
 
 void VtkViewWidget::mousePressEvent(QMouseEvent* event) {
   pressPosition_ = event->position().toPoint();
+  fitted_.reset();  // the user takes the camera
   switch (event->button()) {
     case Qt::LeftButton:
       forwardMouse(event, vtkCommand::LeftButtonPressEvent);
@@ -223,6 +229,7 @@ void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::wheelEvent(QWheelEvent* event) {
+  fitted_.reset();
   const double r = ratio(this);
   const QPointF p = event->position();
   vtk_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * r),

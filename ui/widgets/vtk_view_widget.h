@@ -31,6 +31,7 @@ class VtkViewWidget : public QOpenGLWidget {
   /// Highlights a surface or curve; nullopt clears.
   void setHighlight(std::optional<PickedEntity> entity);
   void setCameraView(CameraView view);
+  [[nodiscard]] CameraState cameraState() const;
   /// Draws (or with nullptr removes) a surface's vertex types and curve-use labels.
   void setSurfaceOverlay(const SurfaceOverlay* overlay);
   /// Draws (or with nullptr removes) the swept volumes' linking sets, super-vertices and paths.
@@ -65,6 +66,9 @@ class VtkViewWidget : public QOpenGLWidget {
   std::unique_ptr<Vtk> vtk_;
   std::unique_ptr<ModelScene> scene_;
   std::optional<BoundingBox> box_;
+  /// The named view last applied, until the user moves the camera: a resize fits it again, so the
+  /// framing does not depend on the widget's size when the model was opened.
+  std::optional<CameraView> fitted_;
   QPoint pressPosition_;
   bool initialized_ = false;
   QMetaObject::Connection contextHook_;
