@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "iastudio/constraint_json.h"
@@ -13,7 +14,9 @@
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
+#include "iastudio/problem.h"
 #include "iastudio/project.h"
+#include "iastudio/solver.h"
 #include "image_compare.h"
 #include "offscreen_render.h"
 
@@ -83,6 +86,18 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   constraints_->add_flag("--json", json_, "Print JSON");
   settings_.addTo(*constraints_);
 
+  solveProblem_ = app.add_subcommand("solve-problem", "Solve an ia-problem/1 file");
+  solveProblem_->add_option("FILE", model_, "problem file (.json, optionally .gz)")->required();
+  solveProblem_->add_flag("--json", json_, "Print JSON");
+  solveProblem_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
+
+  solve_ = app.add_subcommand("solve", "Assign intervals to every curve of a model");
+  solve_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  solve_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
+  solve_->add_flag("--json", json_, "Print JSON");
+  solve_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
+  settings_.addTo(*solve_);
+
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
   render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
   render_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
@@ -109,6 +124,8 @@ int Commands::run() {
   if (*exportStep_) return runExportStep();
   if (*render_) return runRender();
   if (*constraints_) return runConstraints();
+  if (*solveProblem_) return runSolveProblem();
+  if (*solve_) return runSolve();
   return 2;
 }
 
@@ -147,6 +164,138 @@ int Commands::runConstraints() {
     return 1;
   }
   return 0;
+}
+
+namespace {
+nlohmann::ordered_json problemSummary(const Problem& problem, const SolveResult& r) {
+  nlohmann::ordered_json out;
+  out["status"] = solveStatusName(r.status);
+  out["seconds"] = r.seconds;
+  out["components"] = r.components;
+  out["x"] = r.x;
+  out["max_f"] =
+      r.ratios.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.ratios.front());
+  out["lex_top"] = std::vector<double>(
+      r.ratios.begin(), r.ratios.begin() + std::min<long>(10, static_cast<long>(r.ratios.size())));
+  double sum = 0;
+  for (double f : r.ratios) sum += f;
+  out["sum_f"] = sum;
+  if (!r.x.empty()) {
+    const Violations v = checkSolution(problem, r.x);
+    out["violations"] = {{"rows", v.rows.size()}, {"bounds", v.variables.size()}};
+  } else {
+    out["violations"] = nullptr;
+  }
+  if (r.status == SolveStatus::Infeasible) {
+    out["conflict_rows"] = r.conflictRows;
+    out["conflict_variables"] = r.conflictVariables;
+  }
+  return out;
+}
+}  // namespace
+
+int Commands::runSolveProblem() {
+  const Problem problem = readProblemFile(model_);
+  SolveOptions options;
+  options.timeLimitSeconds = timeLimit_;
+  const SolveResult r = solveProblem(problem, options);
+  const auto summary = problemSummary(problem, r);
+  if (json_) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::cout << problem.name << ": " << solveStatusName(r.status) << " in " << r.seconds << " s, "
+              << r.components << " components";
+    if (!r.ratios.empty())
+      std::cout << ", max f " << r.ratios.front() << ", sum f " << summary["sum_f"].get<double>();
+    if (!r.x.empty())
+      std::cout << ", violations " << summary["violations"]["rows"] << " rows "
+                << summary["violations"]["bounds"] << " bounds";
+    std::cout << "\n";
+  }
+  if (r.status == SolveStatus::Infeasible) {
+    std::cerr << "error: infeasible; these rows and bounds have no integer solution together:\n"
+              << r.explanation;
+    return 1;
+  }
+  return r.x.empty() ? 1 : 0;
+}
+
+int Commands::runSolve() {
+  const auto [model, base] = modelAndBase();
+  const ConstraintSystem system =
+      buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
+  if (!system.reduction.consistent()) {
+    std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
+              << system.reduction.conflictValue << ":\n"
+              << system.reduction.conflictText;
+    return 1;
+  }
+  Problem problem = problemFromSystem(model, system);
+  SolveOptions options;
+  options.timeLimitSeconds = timeLimit_;
+  SolveResult r = solveProblem(problem, options);
+  // The paper adds submap non-overlap rows as they are violated: re-solve until none is.
+  int added = 0;
+  for (int round = 0; round < 20 && !r.x.empty(); ++round) {
+    bool any = false;
+    for (const SurfaceAnalysis& a : system.surfaces) {
+      if (auto row = findSubmapOverlap(model, a, r.x)) {
+        ProblemRow pr;
+        for (const Term& t : row->terms) pr.terms.push_back({t.curve - 1, t.coefficient});
+        pr.sense = ProblemSense::GreaterEqual;
+        pr.rhs = row->rhs;
+        pr.name = row->text;
+        problem.rows.push_back(pr);
+        any = true;
+        ++added;
+      }
+    }
+    if (!any) break;
+    r = solveProblem(problem, options);
+  }
+  if (json_) {
+    nlohmann::ordered_json out;
+    out["status"] = solveStatusName(r.status);
+    out["seconds"] = r.seconds;
+    nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+    for (const Curve& c : model.curves()) {
+      const CurveGoal& g = system.curves[static_cast<size_t>(c.id - 1)];
+      curves.push_back({{"id", c.id},
+                        {"midpoint", {c.midpoint.x, c.midpoint.y, c.midpoint.z}},
+                        {"length", c.length},
+                        {"goal", g.goal},
+                        {"firmness", firmnessName(g.firmness)},
+                        {"intervals", r.x.empty() ? nlohmann::ordered_json(nullptr)
+                                                  : nlohmann::ordered_json(
+                                                        r.x[static_cast<size_t>(c.id - 1)])}});
+    }
+    out["curves"] = curves;
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const ConstraintRow& row : system.rows)
+      rows.push_back({{"id", row.id},
+                      {"kind", row.origin.kind},
+                      {"text", row.text},
+                      {"satisfied", r.x.empty() ? nlohmann::ordered_json(nullptr)
+                                                : nlohmann::ordered_json(row.satisfiedBy(r.x))}});
+    out["constraints"] = rows;
+    out["overlap_rows_added"] = added;
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << model.source() << ": " << solveStatusName(r.status) << " in " << r.seconds << " s";
+    if (!r.ratios.empty()) std::cout << ", max f " << r.ratios.front();
+    std::cout << "\n";
+    for (const Curve& c : model.curves())
+      if (!r.x.empty())
+        std::cout << "  " << displayName(EntityKind::Curve, c.id) << ": "
+                  << r.x[static_cast<size_t>(c.id - 1)] << " (goal "
+                  << system.curves[static_cast<size_t>(c.id - 1)].goal << ")\n";
+  }
+  if (r.status == SolveStatus::Infeasible) {
+    std::cerr << "error: infeasible; these rows and bounds have no integer solution together:\n"
+              << r.explanation;
+    return 1;
+  }
+  return r.x.empty() ? 1 : 0;
 }
 
 int Commands::runExportStep() {

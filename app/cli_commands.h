@@ -26,6 +26,8 @@ class Commands {
   int runExportStep();
   int runRender();
   int runConstraints();
+  int runSolveProblem();
+  int runSolve();
 
   CLI::App& app_;
   int argc_;
@@ -35,6 +37,9 @@ class Commands {
   CLI::App* exportStep_ = nullptr;
   CLI::App* render_ = nullptr;
   CLI::App* constraints_ = nullptr;
+  CLI::App* solveProblem_ = nullptr;
+  CLI::App* solve_ = nullptr;
+  double timeLimit_ = 60;
   SettingsOptions settings_;
 
   std::string model_;

@@ -2,3 +2,9 @@
 add_executable(iastudio-bench-sweep bench_sweep.cpp)
 target_link_libraries(iastudio-bench-sweep PRIVATE iastudio_engine)
 iastudio_warnings(iastudio-bench-sweep)
+
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_executable(iastudio-bench-cubit bench_cubit.cpp)
+target_link_libraries(iastudio-bench-cubit PRIVATE iastudio_engine ZLIB::ZLIB nlohmann_json::nlohmann_json)
+iastudio_warnings(iastudio-bench-cubit)

@@ -15,6 +15,7 @@ add_executable(iastudio_engine_tests
   engine/sweep_property_test.cpp
   engine/problem_test.cpp
   engine/project_test.cpp
+  engine/solver_test.cpp
   engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
@@ -131,6 +132,23 @@ iastudio_cli_test(project_stale_model 1 "error: [^\n]*l-block.step: changed sinc
                   constraints --project ${CMAKE_CURRENT_BINARY_DIR}/stale.iaproj)
 iastudio_cli_test(project_render 0 "wrote" render --project ${DATA}/l-block.iaproj
                   --output ${IASTUDIO_RENDER_OUTPUT_DIR}/project.png --size 160x120)
+
+# solving: models and problem files; infeasible problems exit 1 with their conflicting rows
+iastudio_cli_test(solve_cam_shaft 0 "example:cam-shaft: optimal in [^\n]*max f 1\\.0[0-9]*\n  curve 1: [0-9]+ \\(goal"
+                  solve example:cam-shaft --sweep-direction 0,0,-1)
+iastudio_cli_test(solve_json 0 "\"status\": \"optimal\".*\"intervals\": [0-9]+.*\"satisfied\": true"
+                  solve example:blind-hole-block --sweep-direction 0,0,-1 --json)
+iastudio_cli_test(solve_contradictory_fixes 1 "error: the constraints are inconsistent"
+                  solve example:through-hole-block --sweep-direction 0,0,-1 --fix curve:14=6 --fix curve:2=5)
+iastudio_cli_test(solve_infeasible_bounds 1 "error: infeasible; these rows and bounds have no integer solution together:\nsurface 1 \\(map, i\\): curve 1 = curve 3\ncurve 1 bounds \\[1, 2\\]\ncurve 3 bounds \\[5, 5\\]"
+                  solve example:l-block --bounds curve:1=:2 --fix curve:3=5)
+set(BENCHMARKS "${CMAKE_SOURCE_DIR}/../shared/benchmarks")
+if(EXISTS "${BENCHMARKS}/cubit")
+  iastudio_cli_test(solve_problem_infeasible 1 "infeasible in .*error: infeasible; these rows and bounds have no integer solution together:\nrow 1\nx2 bounds \\[0, inf\\]"
+                    solve-problem ${BENCHMARKS}/cubit/1583197819390.json)
+  iastudio_cli_test(solve_problem_pave1 0 "scale_fin_pave1_AA: optimal in [^\n]*max f 1, sum f 1266, violations 0 rows 0 bounds"
+                    solve-problem ${BENCHMARKS}/cubit/scale_fin_pave1_AA.json)
+endif()
 
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole

@@ -1,0 +1,43 @@
+#pragma once
+// Private: a small mixed-integer linear program and its solution by lp_solve. The only file that
+// includes lp_solve's header is ilp.cpp (it defines TRUE, FALSE, EQ, ... as macros).
+
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace iastudio {
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+struct IlpRow {
+  std::vector<std::pair<int, double>> terms;  ///< (0-based column, coefficient)
+  double lo = -kUnbounded, hi = kUnbounded;   ///< lo <= sum <= hi
+};
+
+struct IlpModel {
+  std::vector<double> lo, hi;  ///< per column
+  std::vector<bool> integer;   ///< per column
+  std::vector<IlpRow> rows;
+  std::vector<std::pair<int, double>> objective;  ///< minimised; empty: any feasible point
+  int addColumn(double lo, double hi, bool isInteger) {
+    this->lo.push_back(lo);
+    this->hi.push_back(hi);
+    integer.push_back(isInteger);
+    return static_cast<int>(this->lo.size()) - 1;
+  }
+};
+
+enum class IlpStatus { Optimal, Infeasible, TimeLimit, Error };
+
+struct IlpResult {
+  IlpStatus status = IlpStatus::Error;
+  std::vector<double> x;
+  double objective = 0;
+};
+
+/// Solves on a fresh lp_solve model each time (re-solving one model misreports, see platform
+/// notes).
+[[nodiscard]] IlpResult solveIlp(const IlpModel& model, double timeLimitSeconds);
+
+}  // namespace iastudio

@@ -1,0 +1,454 @@
+// The lexicographic interval-assignment solver (see solver.h for the method).
+
+#include "iastudio/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+
+#include "ilp.h"
+
+namespace iastudio {
+
+std::string solveStatusName(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Optimal:
+      return "optimal";
+    case SolveStatus::Feasible:
+      return "feasible-not-proved-optimal";
+    case SolveStatus::Infeasible:
+      return "infeasible";
+    case SolveStatus::TimeLimit:
+      return "time-limit";
+    case SolveStatus::Error:
+      return "error";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kTolerance = 1e-12;
+
+double ratio(double g, long x) {
+  if (x <= 0) return kUnbounded;
+  const double v = static_cast<double>(x);
+  return v >= g ? v / g : g / v;
+}
+
+struct Box {
+  double lo, hi;  // integers or infinities
+  [[nodiscard]] bool empty() const { return lo > hi; }
+};
+
+/// {x : f(x) <= t}.
+Box atMost(double g, double t) {
+  return {std::ceil(g / t * (1 - kTolerance)), std::floor(g * t * (1 + kTolerance))};
+}
+/// {x : f(x) < t}.
+Box below(double g, double t) {
+  return {std::floor(g / t * (1 + kTolerance)) + 1, std::ceil(g * t * (1 - kTolerance)) - 1};
+}
+Box intersect(Box a, Box b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+
+struct Count {
+  double t;
+  bool atLeast;  // counts f >= t (else f > t)
+  int most;
+};
+
+/// One independent part of the problem.
+class ComponentSolver {
+ public:
+  ComponentSolver(const Problem& p, std::vector<int> vars, std::vector<int> rows,
+                  Clock::time_point deadline)
+      : p_(p), vars_(std::move(vars)), rows_(std::move(rows)), deadline_(deadline) {
+    for (size_t k = 0; k < vars_.size(); ++k) local_[vars_[k]] = static_cast<int>(k);
+    for (size_t k = 0; k < vars_.size(); ++k)
+      if (p_.variables[static_cast<size_t>(vars_[k])].goal) goals_.push_back(static_cast<int>(k));
+  }
+
+  SolveStatus status = SolveStatus::Error;
+  std::vector<long> x;  // local
+  std::vector<int> conflictRows, conflictVariables;
+
+  void run() {
+    if (tryIdealPoint()) return;
+    auto first = feasiblePoint(std::nullopt, {}, rows_);
+    if (!first) {
+      if (timedOut_) {
+        status = SolveStatus::TimeLimit;
+        return;
+      }
+      status = SolveStatus::Infeasible;
+      explain();
+      return;
+    }
+    x = *first;
+    status = SolveStatus::Feasible;
+    if (goals_.empty()) {
+      status = SolveStatus::Optimal;
+      return;
+    }
+    levels();
+  }
+
+ private:
+  double goal(int k) const {
+    return *p_.variables[static_cast<size_t>(vars_[static_cast<size_t>(k)])].goal;
+  }
+  Box bounds(int k) const {
+    const ProblemVariable& v = p_.variables[static_cast<size_t>(vars_[static_cast<size_t>(k)])];
+    return {v.lo ? static_cast<double>(*v.lo) : -kUnbounded,
+            v.hi ? static_cast<double>(*v.hi) : kUnbounded};
+  }
+  bool late() const { return Clock::now() > deadline_; }
+  double secondsLeft() const {
+    return std::max(0.5, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+  }
+
+  /// The base program: x (integer, bounds), the rows (even rows with their k >= 2), the cap.
+  IlpModel base(std::optional<double> cap, const std::vector<int>& rows, bool relaxBounds = false,
+                const std::set<int>& relaxed = {}) const {
+    IlpModel m;
+    for (size_t k = 0; k < vars_.size(); ++k) {
+      Box b = bounds(static_cast<int>(k));
+      if (relaxBounds && relaxed.count(static_cast<int>(k))) b = {-kUnbounded, kUnbounded};
+      const ProblemVariable& v = p_.variables[static_cast<size_t>(vars_[k])];
+      if (cap && v.goal) b = intersect(b, atMost(*v.goal, *cap));
+      m.addColumn(b.lo, b.hi, true);
+    }
+    for (int r : rows) {
+      const ProblemRow& row = p_.rows[static_cast<size_t>(r)];
+      IlpRow out;
+      for (const auto& [c, a] : row.terms)
+        out.terms.push_back({local_.at(c), static_cast<double>(a)});
+      const double rhs = static_cast<double>(row.rhs);
+      switch (row.sense) {
+        case ProblemSense::Equal:
+          out.lo = out.hi = rhs;
+          break;
+        case ProblemSense::LessEqual:
+          out.hi = rhs;
+          break;
+        case ProblemSense::GreaterEqual:
+          out.lo = rhs;
+          break;
+        case ProblemSense::Even: {
+          const int k = m.addColumn(2, kUnbounded, true);  // sum - rhs = 2k, k >= 2
+          out.terms.push_back({k, -2});
+          out.lo = out.hi = rhs;
+          break;
+        }
+      }
+      m.rows.push_back(out);
+    }
+    return m;
+  }
+
+  /// Adds "#{goal j : f_j (>= | >) t} <= most" with binaries; returns the binaries' columns.
+  std::vector<int> addCount(IlpModel& m, const Count& c, double cap) const {
+    std::vector<int> binaries;
+    IlpRow sum;
+    int forced = 0;
+    for (int k : goals_) {
+      const double g = goal(k);
+      const Box capBox = intersect(bounds(k), atMost(g, cap));
+      const Box keep =
+          intersect(capBox, c.atLeast ? below(g, c.t) : atMost(g, c.t));  // not counted
+      if (keep.empty()) {
+        ++forced;
+        continue;
+      }
+      if (keep.lo <= capBox.lo && keep.hi >= capBox.hi) continue;  // never counted
+      const int y = m.addColumn(0, 1, true);
+      binaries.push_back(y);
+      sum.terms.push_back({y, 1});
+      // y = 0 keeps x in `keep`; y = 1 lets it use the whole cap box.
+      if (keep.lo > capBox.lo)
+        m.rows.push_back({{{k, 1}, {y, keep.lo - capBox.lo}}, keep.lo, kUnbounded});
+      if (keep.hi < capBox.hi)
+        m.rows.push_back({{{k, 1}, {y, -(capBox.hi - keep.hi)}}, -kUnbounded, keep.hi});
+    }
+    sum.hi = c.most - forced;
+    if (sum.terms.empty()) {
+      if (forced > c.most) m.rows.push_back({{}, 1, 1});  // 0 = 1: infeasible
+    } else {
+      m.rows.push_back(sum);
+    }
+    return binaries;
+  }
+
+  std::optional<std::vector<long>> read(const IlpResult& r) const {
+    if (r.status != IlpStatus::Optimal) return std::nullopt;
+    std::vector<long> out(vars_.size());
+    for (size_t k = 0; k < vars_.size(); ++k) out[k] = std::lround(r.x[k]);
+    return out;
+  }
+
+  std::optional<std::vector<long>> feasiblePoint(std::optional<double> cap,
+                                                 const std::vector<Count>& counts,
+                                                 const std::vector<int>& rows) {
+    IlpModel m = base(cap, rows);
+    for (const Count& c : counts) addCount(m, c, *cap);
+    const IlpResult r = solveIlp(m, secondsLeft());
+    if (r.status == IlpStatus::TimeLimit) timedOut_ = true;
+    return read(r);
+  }
+
+  bool tryIdealPoint() {
+    std::vector<long> ideal(vars_.size(), 0);
+    IlpModel m = base(std::nullopt, rows_);
+    for (int k : goals_) {
+      const double g = goal(k);
+      const Box b = bounds(k);
+      long best = 0;
+      double bestF = kUnbounded;
+      for (double candidate : {std::floor(g), std::ceil(g), b.lo, b.hi}) {
+        if (std::isinf(candidate)) continue;
+        const long v =
+            static_cast<long>(std::clamp(candidate, std::max(b.lo, -1e15), std::min(b.hi, 1e15)));
+        const double f = ratio(g, v);
+        if (f < bestF - kTolerance || (std::abs(f - bestF) <= kTolerance && v < best))
+          best = v, bestF = f;
+      }
+      ideal[static_cast<size_t>(k)] = best;
+      m.lo[static_cast<size_t>(k)] = m.hi[static_cast<size_t>(k)] = static_cast<double>(best);
+    }
+    const auto point = read(solveIlp(m, secondsLeft()));
+    if (!point) return false;
+    x = *point;
+    status = SolveStatus::Optimal;
+    return true;
+  }
+
+  /// The goal variables' ratios at a point, decreasing.
+  std::vector<double> sortedRatios(const std::vector<long>& point) const {
+    std::vector<double> f;
+    for (int k : goals_) f.push_back(ratio(goal(k), point[static_cast<size_t>(k)]));
+    std::sort(f.begin(), f.end(), std::greater<>());
+    return f;
+  }
+
+  /// Each goal variable's best ratio on its own, decreasing: entry i bounds entry i of any point's
+  /// sorted ratios from below.
+  std::vector<double> individualMinima() const {
+    std::vector<double> m;
+    for (int k : goals_) {
+      const double g = goal(k);
+      const Box b = bounds(k);
+      double best = kUnbounded;
+      for (double c : {std::floor(g), std::ceil(g), b.lo, b.hi})
+        if (!std::isinf(c) && c >= b.lo && c <= b.hi)
+          best = std::min(best, ratio(g, static_cast<long>(c)));
+      m.push_back(best);
+    }
+    std::sort(m.begin(), m.end(), std::greater<>());
+    return m;
+  }
+
+  void levels() {
+    const std::vector<double> minima = individualMinima();
+    double cap = sortedRatios(x).front();
+    std::vector<Count> counts;
+    size_t determined = 0;
+    while (determined < goals_.size()) {
+      if (late()) return;  // x stays the best point found: feasible
+      // Feasible with the level at t: every f <= t (first level), or at most `determined` above t.
+      auto test = [&](double t) {
+        if (counts.empty()) return feasiblePoint(t, {}, rows_);
+        std::vector<Count> with = counts;
+        with.push_back({t, false, static_cast<int>(determined)});
+        return feasiblePoint(cap, with, rows_);
+      };
+      // Start from the current point (feasible at its own level) and close in from both sides:
+      // a feasible test lowers the level to the value its point actually has, an infeasible one
+      // raises the lower bound; the level is proved when nothing just below it is feasible.
+      std::vector<long> best = x;
+      double level = sortedRatios(best)[determined];
+      double lower = minima[determined];
+      for (;;) {
+        const double justBelow = level * (1 - 1e-9);
+        if (justBelow < lower * (1 - 1e-9)) break;  // the level meets its lower bound
+        double t = lower > 0 ? std::sqrt(lower * level) : level / 2;
+        if (t >= justBelow || level / std::max(lower, 1e-300) < 1 + 1e-6) t = justBelow;
+        auto point = test(t);
+        if (timedOut_) return;
+        if (point) {
+          best = *point;
+          level = sortedRatios(best)[determined];
+        } else {
+          if (t == justBelow) break;
+          lower = t;
+        }
+      }
+      const double v = level;
+      if (counts.empty())
+        cap = v;
+      else
+        counts.push_back({v, false, static_cast<int>(determined)});
+      // The fewest variables at this value.
+      IlpModel m = base(cap, rows_);
+      for (const Count& c : counts) addCount(m, c, cap);
+      const std::vector<int> ys = addCount(m, {v, true, static_cast<int>(goals_.size())}, cap);
+      for (int y : ys) m.objective.push_back({y, 1});
+      const auto point = read(solveIlp(m, secondsLeft()));
+      if (!point) {
+        x = best;
+        return;  // time limit: keep the best so far
+      }
+      x = *point;
+      size_t atLevel = 0;
+      for (double f : sortedRatios(x)) atLevel += f >= v * (1 - 1e-9);
+      counts.push_back({v, true, static_cast<int>(atLevel)});
+      determined = std::max(atLevel, determined + 1);
+    }
+    status = SolveStatus::Optimal;
+  }
+
+  /// Deletion filter: drop each row whose removal keeps the rest infeasible; then each bound.
+  void explain() {
+    // Last rows first: the earliest (surface) rows, usually the plainest, are the ones kept.
+    std::vector<int> rows = rows_;
+    for (size_t i = rows.size(); i-- > 0 && !late();) {
+      std::vector<int> without = rows;
+      without.erase(without.begin() + static_cast<long>(i));
+      if (!read(solveIlp(base(std::nullopt, without), secondsLeft()))) rows = without;
+    }
+    conflictRows = rows;
+    std::set<int> relaxed;
+    for (size_t k = 0; k < vars_.size() && !late(); ++k) {
+      std::set<int> trial = relaxed;
+      trial.insert(static_cast<int>(k));
+      if (!read(solveIlp(base(std::nullopt, rows, true, trial), secondsLeft())))
+        relaxed = trial;  // its bounds are not needed for the conflict
+      else
+        conflictVariables.push_back(vars_[k]);
+    }
+  }
+
+  const Problem& p_;
+  std::vector<int> vars_, rows_;
+  Clock::time_point deadline_;
+  std::map<int, int> local_;
+  std::vector<int> goals_;
+  bool timedOut_ = false;
+};
+
+}  // namespace
+
+SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(options.timeLimitSeconds));
+  SolveResult result;
+  const size_t n = p.variables.size();
+  // Components through shared rows.
+  std::vector<size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<size_t(size_t)> find = [&](size_t v) {
+    return parent[v] == v ? v : parent[v] = find(parent[v]);
+  };
+  for (const ProblemRow& r : p.rows)
+    for (size_t t = 1; t < r.terms.size(); ++t)
+      parent[find(static_cast<size_t>(r.terms[t].first))] =
+          find(static_cast<size_t>(r.terms[0].first));
+  std::map<size_t, std::pair<std::vector<int>, std::vector<int>>> parts;
+  for (size_t j = 0; j < n; ++j) parts[find(j)].first.push_back(static_cast<int>(j));
+  std::vector<int> emptyRows;
+  for (size_t r = 0; r < p.rows.size(); ++r) {
+    if (p.rows[r].terms.empty()) {
+      emptyRows.push_back(static_cast<int>(r));
+      continue;
+    }
+    parts[find(static_cast<size_t>(p.rows[r].terms[0].first))].second.push_back(
+        static_cast<int>(r));
+  }
+  // A row without terms reads 0 (sense) rhs.
+  for (int r : emptyRows) {
+    const ProblemRow& row = p.rows[static_cast<size_t>(r)];
+    const bool holds = row.sense == ProblemSense::Equal       ? row.rhs == 0
+                       : row.sense == ProblemSense::LessEqual ? 0 <= row.rhs
+                       : row.sense == ProblemSense::GreaterEqual
+                           ? 0 >= row.rhs
+                           : (-row.rhs) % 2 == 0 && -row.rhs >= 4;
+    if (!holds) result.conflictRows.push_back(r);
+  }
+  std::vector<std::unique_ptr<ComponentSolver>> solvers;
+  for (auto& [root, part] : parts)
+    solvers.push_back(std::make_unique<ComponentSolver>(p, part.first, part.second, deadline));
+  result.components = static_cast<int>(solvers.size());
+  // Solve the components on a few threads.
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i; (i = next++) < solvers.size();) solvers[i]->run();
+  };
+  std::vector<std::future<void>> threads;
+  for (int t = 1; t < std::max(1, options.threads); ++t)
+    threads.push_back(std::async(std::launch::async, worker));
+  worker();
+  for (auto& t : threads) t.get();
+
+  result.x.assign(n, 0);
+  SolveStatus status = result.conflictRows.empty() ? SolveStatus::Optimal : SolveStatus::Infeasible;
+  auto worse = [](SolveStatus a, SolveStatus b) {
+    auto rank = [](SolveStatus s) {
+      switch (s) {
+        case SolveStatus::Optimal:
+          return 0;
+        case SolveStatus::Feasible:
+          return 1;
+        case SolveStatus::TimeLimit:
+          return 2;
+        case SolveStatus::Infeasible:
+          return 3;
+        case SolveStatus::Error:
+          return 4;
+      }
+      return 4;
+    };
+    return rank(a) >= rank(b) ? a : b;
+  };
+  size_t index = 0;
+  for (auto& [root, part] : parts) {
+    ComponentSolver& s = *solvers[index++];
+    status = worse(status, s.status);
+    if (s.status == SolveStatus::Infeasible) {
+      result.conflictRows.insert(result.conflictRows.end(), s.conflictRows.begin(),
+                                 s.conflictRows.end());
+      result.conflictVariables.insert(result.conflictVariables.end(), s.conflictVariables.begin(),
+                                      s.conflictVariables.end());
+    }
+    for (size_t k = 0; k < part.first.size() && k < s.x.size(); ++k)
+      result.x[static_cast<size_t>(part.first[k])] = s.x[k];
+  }
+  if (status == SolveStatus::TimeLimit &&
+      std::any_of(solvers.begin(), solvers.end(),
+                  [](const auto& s) { return s->status == SolveStatus::Feasible; }))
+    status = SolveStatus::Feasible;
+  result.status = status;
+  if (status == SolveStatus::Infeasible) {
+    result.x.clear();
+    std::sort(result.conflictRows.begin(), result.conflictRows.end());
+    std::sort(result.conflictVariables.begin(), result.conflictVariables.end());
+    for (int r : result.conflictRows)
+      result.explanation += p.rows[static_cast<size_t>(r)].name + "\n";
+    for (int j : result.conflictVariables) {
+      const ProblemVariable& v = p.variables[static_cast<size_t>(j)];
+      result.explanation += v.name + " bounds [" + (v.lo ? std::to_string(*v.lo) : "-inf") + ", " +
+                            (v.hi ? std::to_string(*v.hi) : "inf") + "]\n";
+    }
+  } else if (!result.x.empty()) {
+    result.ratios = ratioVector(p, result.x);
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace iastudio
