@@ -14,6 +14,7 @@
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
+#include "iastudio/model_solve.h"
 #include "iastudio/problem.h"
 #include "iastudio/project.h"
 #include "iastudio/solver.h"
@@ -115,6 +116,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
                       "curve:N or surface:N to draw highlighted (a surface with its vertex types "
                       "and i-j labels)");
   render_->add_option("--row", emphasizeRow_, "constraint row N: draw its curves thick");
+  render_->add_flag("--solve", solve_flag_, "solve and draw each curve's intervals");
   settings_.addTo(*render_, "--interval-size");
 }
 
@@ -230,29 +232,9 @@ int Commands::runSolve() {
               << system.reduction.conflictText;
     return 1;
   }
-  Problem problem = problemFromSystem(model, system);
-  SolveOptions options;
-  options.timeLimitSeconds = timeLimit_;
-  SolveResult r = solveProblem(problem, options);
-  // The paper adds submap non-overlap rows as they are violated: re-solve until none is.
-  int added = 0;
-  for (int round = 0; round < 20 && !r.x.empty(); ++round) {
-    bool any = false;
-    for (const SurfaceAnalysis& a : system.surfaces) {
-      if (auto row = findSubmapOverlap(model, a, r.x)) {
-        ProblemRow pr;
-        for (const Term& t : row->terms) pr.terms.push_back({t.curve - 1, t.coefficient});
-        pr.sense = ProblemSense::GreaterEqual;
-        pr.rhs = row->rhs;
-        pr.name = row->text;
-        problem.rows.push_back(pr);
-        any = true;
-        ++added;
-      }
-    }
-    if (!any) break;
-    r = solveProblem(problem, options);
-  }
+  const ModelSolution solution = solveModel(model, system, timeLimit_);
+  const SolveResult& r = solution.result;
+  const int added = solution.overlapRowsAdded;
   if (json_) {
     nlohmann::ordered_json out;
     out["status"] = solveStatusName(r.status);
@@ -326,11 +308,18 @@ int Commands::runRender() {
   const Settings settings = settings_.resolve(model.volumes().size(), base);
   const bool surfaceSelected = options.highlight && options.highlight->kind == EntityKind::Surface;
   if (surfaceSelected) (void)model.surface(options.highlight->id);
-  if (surfaceSelected || !settings.sweeps.empty() || emphasizeRow_ > 0) {
+  if (surfaceSelected || !settings.sweeps.empty() || emphasizeRow_ > 0 || solve_flag_) {
     const ConstraintSystem system = buildConstraintSystem(model, settings);
     if (surfaceSelected)
       options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
     if (!system.sweeps.empty()) options.sweep = ui::makeSweepOverlay(model, system.sweeps);
+    if (solve_flag_) {
+      const ModelSolution solution = solveModel(model, system, timeLimit_);
+      if (solution.result.x.empty())
+        throw InputError("--solve: " + solveStatusName(solution.result.status) + "\n" +
+                         solution.result.explanation);
+      options.intervals = solution.result.x;
+    }
     if (emphasizeRow_ > 0) {
       if (emphasizeRow_ > static_cast<int>(system.rows.size()))
         throw InputError("--row " + std::to_string(emphasizeRow_) + ": there are " +

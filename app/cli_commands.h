@@ -55,6 +55,7 @@ class Commands {
   double threshold_ = 0.15;
   std::string highlight_;
   int emphasizeRow_ = 0;
+  bool solve_flag_ = false;
 };
 
 }  // namespace iastudio::cli

@@ -30,6 +30,7 @@ add_library(iastudio_engine STATIC
   src/project.cpp
   src/ilp.cpp
   src/solver.cpp
+  src/model_solve.cpp
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})

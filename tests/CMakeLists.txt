@@ -165,6 +165,8 @@ iastudio_render_test(cam-shaft-flank-overlay example:cam-shaft SIZE 480x360 ARGS
 # Sweeps: linking sets coloured, sources/targets labelled, super-/sub-vertices, path tubes.
 iastudio_render_test(cam-shaft-sweep example:cam-shaft SIZE 480x360 ARGS --sweep-direction 0,0,-1)
 iastudio_render_test(plate-holes-9-sweep example:plate-holes-9 SIZE 480x360 ARGS --sweep-direction 0,0,-1)
+# Solved: each curve's intervals as node marks and counts.
+iastudio_render_test(cam-shaft-solved example:cam-shaft SIZE 480x360 ARGS --sweep-direction 0,0,-1 --solve)
 # A selected constraint row's curves drawn thick (the blind hole's order row).
 iastudio_render_test(blind-hole-block-row example:blind-hole-block SIZE 480x360
                      ARGS --sweep-direction 0,0,-1 --row 34)

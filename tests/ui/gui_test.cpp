@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -31,6 +32,7 @@
 #include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "solve_runner.h"
 #include "surface_panel.h"
 #include "vtk_surface_format.h"
 #include "vtk_view_widget.h"
@@ -374,6 +376,18 @@ TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
 }
 
 namespace {
+/// Waits until the newest requested solve has been delivered.
+const ModelSolution& waitForSolution(MainWindow& window) {
+  QElapsedTimer clock;
+  clock.start();
+  while ((window.solveRunner()->busy() || !window.solution() ||
+          window.solution()->generation != window.solveRunner()->generation()) &&
+         clock.elapsed() < 30000)
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  EXPECT_NE(window.solution(), nullptr);
+  return *window.solution();
+}
+
 /// Everything the engine derived, as text: equal texts mean the same problem for the solver.
 std::string systemText(const ConstraintSystem& s) {
   std::string text;
@@ -424,6 +438,10 @@ TEST_F(GuiTest, FiveEditsUndoThreeRedoOneSaveAndReopen) {
   EXPECT_EQ(settingsToJson(reopened.session()->settings()), settingsToJson(afterThree));
   EXPECT_EQ(systemText(reopened.session()->system()), before);
   EXPECT_TRUE(reopened.session()->undoStack()->isClean());
+  // ... and the same intervals.
+  const std::vector<long> intervals = waitForSolution(*window_).result.x;
+  ASSERT_FALSE(intervals.empty());
+  EXPECT_EQ(waitForSolution(reopened).result.x, intervals);
 }
 
 TEST_F(GuiTest, BadProjectsAndUnwritablePathsAreReportedAndNothingIsLost) {
@@ -474,7 +492,47 @@ TEST_F(GuiTest, BadProjectsAndUnwritablePathsAreReportedAndNothingIsLost) {
   EXPECT_EQ(f.readAll(), saved);
 }
 
+TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
+  const ModelSolution& first = waitForSolution(*window_);
+  ASSERT_EQ(first.result.status, SolveStatus::Optimal);
+  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);  // node marks and counts
+  for (const ConstraintRow& r : window_->session()->system().rows)
+    EXPECT_TRUE(r.satisfiedBy(first.result.x)) << r.text;
+  const long before = first.result.x[2];
+  // Three quick edits: only the newest is answered.
+  int answers = 0;
+  QObject::connect(window_->solveRunner(), &SolveRunner::solved, [&] { ++answers; });
+  for (double goal : {2.0 * before, 3.0 * before, 4.0 * before}) {
+    Settings s = window_->session()->settings();
+    s.curves[3].intervals = goal;
+    ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  }
+  const ModelSolution& edited = waitForSolution(*window_);
+  EXPECT_EQ(answers, 1);
+  EXPECT_GT(edited.result.x[2], before);  // pulled towards its new goal (its rows hold others back)
+  window_->select(PickedEntity{EntityKind::Curve, 3});
+  EXPECT_EQ(window_->curvePanel()->intervalsLabel()->text(),
+            QString("%1 intervals").arg(edited.result.x[2]));
+  EXPECT_TRUE(window_->statusBar()->currentMessage().startsWith("solved in"))
+      << window_->statusBar()->currentMessage().toStdString();
+  // Bounds that the rows cannot meet: no intervals, the reason, the curves drawn thick.
+  Settings s = window_->session()->settings();
+  s.curves[3] = {};
+  s.curves[3].hi = 1;
+  s.curves[1].lo = 50;
+  ASSERT_TRUE(window_->applySettings("Bound curves 1 and 3", s));
+  const ModelSolution& none = waitForSolution(*window_);
+  EXPECT_EQ(none.result.status, SolveStatus::Infeasible);
+  EXPECT_TRUE(window_->messages()->latest().contains("no intervals: infeasible"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_TRUE(window_->messages()->latest().contains("curve 3 bounds [1, 1]"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_FALSE(window_->view()->scene()->emphasizedCurves().empty());
+  EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 0u);
+}
+
 TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
+  waitForSolution(*window_);
   // The opened example with its sweep, iso camera: the same picture as the CLI's render test
   // (a view wider than tall frames the model independently of its exact size, as the CLI does).
   window_->resize(1700, 800);
@@ -487,7 +545,7 @@ TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
   QImage image(QString::fromStdString(out));
   EXPECT_EQ(image.size(), QSize(480, 360));
   const ImageComparison same =
-      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-sweep.png", 0.15,
+      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png", 0.15,
                           IASTUDIO_TEST_OUTPUT_DIR);
   EXPECT_TRUE(same.passed) << same.message;
   // A selected surface (glyphs, labels) and a constraint row (thick curves) show in the export too.
@@ -495,7 +553,7 @@ TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
   const std::string selected = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-export-selected.png";
   ASSERT_TRUE(window_->exportImage(QString::fromStdString(selected), 480, 360));
   const ImageComparison differs =
-      compareWithBaseline(selected, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-sweep.png",
+      compareWithBaseline(selected, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png",
                           0.15, IASTUDIO_TEST_OUTPUT_DIR);
   EXPECT_FALSE(differs.passed) << differs.message;
   EXPECT_FALSE(window_->exportImage("/nonexistent-dir/x.png", 100, 100));

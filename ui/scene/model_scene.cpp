@@ -131,7 +131,7 @@ vtkSmartPointer<vtkPolyData> buildVertices(const Model& model) {
 
 }  // namespace
 
-ModelScene::ModelScene(const Model& model, SceneStyle style) : style_(style) {
+ModelScene::ModelScene(const Model& model, SceneStyle style) : style_(style), model_(&model) {
   // Lines lie exactly on the surfaces' boundaries: push the polygons back, never the lines.
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
   surfaces_ = buildSurfaces(model);
@@ -280,6 +280,47 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
 
   if (renderer_)
     for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
+}
+
+void ModelScene::setIntervals(const std::vector<long>* intervals) {
+  if (renderer_)
+    for (const auto& prop : intervalProps_) renderer_->RemoveViewProp(prop);
+  intervalProps_.clear();
+  if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  const bool labels = model_->curves().size() <= 400;
+  for (const Curve& c : model_->curves()) {
+    const long k = (*intervals)[static_cast<size_t>(c.id - 1)];
+    if (k < 1 || c.polyline.size() < 2) continue;
+    // The k + 1 nodes at equal arc length along the display polyline.
+    std::vector<double> along{0};
+    for (size_t i = 1; i < c.polyline.size(); ++i)
+      along.push_back(along.back() + norm(c.polyline[i] - c.polyline[i - 1]));
+    size_t segment = 1;
+    for (long n = 0; n <= k && n <= 2000; ++n) {
+      const double s = along.back() * static_cast<double>(n) / static_cast<double>(k);
+      while (segment + 1 < along.size() && along[segment] < s) ++segment;
+      const double span = along[segment] - along[segment - 1];
+      const double u = span > 0 ? (s - along[segment - 1]) / span : 0;
+      const Vec3 p = c.polyline[segment - 1] + u * (c.polyline[segment] - c.polyline[segment - 1]);
+      const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
+      verts->InsertNextCell(1, &id);
+    }
+    if (labels)
+      intervalProps_.push_back(label(std::to_string(k), c.midpoint, {0.05, 0.25, 0.55}, 13));
+  }
+  auto nodes = vtkSmartPointer<vtkPolyData>::New();
+  nodes->SetPoints(points);
+  nodes->SetVerts(verts);
+  auto actor = actorFor(nodes, false);
+  actor->GetProperty()->SetColor(0.05, 0.25, 0.55);
+  actor->GetProperty()->SetPointSize(4);
+  actor->GetProperty()->LightingOff();
+  actor->PickableOff();
+  intervalProps_.push_back(actor);
+  if (renderer_)
+    for (const auto& prop : intervalProps_) renderer_->AddViewProp(prop);
 }
 
 void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {

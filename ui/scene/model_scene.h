@@ -49,6 +49,10 @@ class ModelScene {
   /// (nullptr removes it and restores the plain colours).
   void setSweepOverlay(const SweepOverlay* overlay);
   [[nodiscard]] size_t sweepPropCount() const { return sweepProps_.size(); }
+  /// Draws each curve's assigned intervals: node marks along it and (for models of up to 400
+  /// curves) the count at its middle. nullptr removes them. intervals[c - 1] is curve c's.
+  void setIntervals(const std::vector<long>* intervals);
+  [[nodiscard]] size_t intervalPropCount() const { return intervalProps_.size(); }
   /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
@@ -71,6 +75,8 @@ class ModelScene {
   vtkRenderer* renderer_ = nullptr;  // the renderer given to addTo (not owned)
   std::vector<vtkSmartPointer<vtkProp>> overlayProps_;
   std::vector<vtkSmartPointer<vtkProp>> sweepProps_;
+  std::vector<vtkSmartPointer<vtkProp>> intervalProps_;
+  const Model* model_ = nullptr;     // the model the scene was built from (outlives the scene)
   std::map<Id, Rgb> surfaceColors_;  // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
 };

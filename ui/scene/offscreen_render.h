@@ -23,6 +23,7 @@ struct RenderOptions {
   std::optional<SurfaceOverlay> overlay;  ///< vertex types and labels of one surface
   std::optional<SweepOverlay> sweep;      ///< linking sets, super-vertices, paths
   std::vector<Id> emphasizedCurves;       ///< drawn thick (a constraint row's curves)
+  std::vector<long> intervals;            ///< solved intervals per curve (node marks, counts)
   /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
   std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;
 };

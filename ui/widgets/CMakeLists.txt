@@ -1,4 +1,4 @@
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent)
 
 add_library(iastudio_ui STATIC
   vtk_view_widget.cpp
@@ -11,8 +11,9 @@ add_library(iastudio_ui STATIC
   message_panel.cpp
   constraints_panel.cpp
   vtk_surface_format.cpp
+  solve_runner.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
 target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(iastudio_ui PUBLIC iastudio_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+target_link_libraries(iastudio_ui PUBLIC iastudio_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 iastudio_warnings(iastudio_ui)

@@ -14,6 +14,8 @@ CurvePanel::CurvePanel(QWidget* parent) : QWidget(parent) {
   form->addRow(title_);
   goal_ = new QLabel(this);
   form->addRow(tr("goal"), goal_);
+  solved_ = new QLabel(this);
+  form->addRow(tr("assigned"), solved_);
   intervals_ = new QDoubleSpinBox(this);
   intervals_->setRange(0, 1e6);
   intervals_->setDecimals(2);
@@ -63,6 +65,10 @@ void CurvePanel::show(const Model& model, const ConstraintSystem& system, const 
   lo_->setValue(static_cast<int>(user.lo.value_or(1)));
   hi_->setValue(static_cast<int>(user.hi.value_or(0)));
   filling_ = false;
+}
+
+void CurvePanel::showIntervals(std::optional<long> intervals) {
+  solved_->setText(intervals ? tr("%1 intervals").arg(*intervals) : tr("(solving...)"));
 }
 
 void CurvePanel::emitEdited() {

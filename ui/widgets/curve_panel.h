@@ -19,6 +19,9 @@ class CurvePanel : public QWidget {
  public:
   explicit CurvePanel(QWidget* parent = nullptr);
   void show(const Model& model, const ConstraintSystem& system, const Settings& settings, Id curve);
+  /// The solver's intervals for the shown curve (nullopt: not solved yet or no solution).
+  void showIntervals(std::optional<long> intervals);
+  [[nodiscard]] QLabel* intervalsLabel() const { return solved_; }
 
   [[nodiscard]] QDoubleSpinBox* intervalsBox() const { return intervals_; }
   [[nodiscard]] QDoubleSpinBox* sizeBox() const { return size_; }
@@ -38,6 +41,7 @@ class CurvePanel : public QWidget {
   bool filling_ = false;
   QLabel* title_;
   QLabel* goal_;
+  QLabel* solved_;
   QDoubleSpinBox* intervals_;
   QDoubleSpinBox* size_;
   QComboBox* firmness_;

@@ -29,6 +29,7 @@
 #include "model_tree.h"
 #include "offscreen_render.h"
 #include "properties_panel.h"
+#include "solve_runner.h"
 #include "surface_overlay.h"
 #include "surface_panel.h"
 #include "sweep_overlay.h"
@@ -48,6 +49,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::LeftDockWidgetArea, treeDock);
 
   buildInspector();
+  solver_ = new SolveRunner(this);
+  connect(solver_, &SolveRunner::solved, this, &MainWindow::showSolution);
 
   connect(
       view_, &VtkViewWidget::entityClicked, this,
@@ -172,6 +175,30 @@ bool MainWindow::saveSettings(const QString& path) {
   return true;
 }
 
+void MainWindow::showSolution(const ModelSolution& solution) {
+  if (!session_) return;
+  solution_ = std::make_unique<ModelSolution>(solution);
+  const SolveResult& r = solution.result;
+  const QString time = QString::number(r.seconds * 1000, 'f', 1);
+  if (r.x.empty()) {
+    view_->setIntervals(nullptr);
+    view_->setEmphasizedCurves(solution.conflictCurves);
+    const QString message =
+        tr("no intervals: %1 (%2 ms)").arg(QString::fromStdString(solveStatusName(r.status)), time);
+    statusBar()->showMessage(message);
+    messages_->report(message + (r.explanation.empty()
+                                     ? QString()
+                                     : ":\n" + QString::fromStdString(r.explanation).trimmed()));
+  } else {
+    view_->setIntervals(&r.x);
+    view_->setEmphasizedCurves(emphasized_);
+    statusBar()->showMessage(tr("solved in %1 ms: %2, max f %3")
+                                 .arg(time, QString::fromStdString(solveStatusName(r.status)))
+                                 .arg(r.ratios.empty() ? 1.0 : r.ratios.front(), 0, 'g', 4));
+  }
+  refreshSelection();
+}
+
 bool MainWindow::exportImage(const QString& path, int width, int height) {
   if (!session_) return false;
   const Model& model = session_->model();
@@ -190,6 +217,7 @@ bool MainWindow::exportImage(const QString& path, int width, int height) {
   if (!session_->system().sweeps.empty())
     options.sweep = makeSweepOverlay(model, session_->system().sweeps);
   options.emphasizedCurves = emphasized_;
+  if (solution_ && !solution_->result.x.empty()) options.intervals = solution_->result.x;
   try {
     renderModelToPng(model, options, path.toStdString());
   } catch (const std::exception& e) {
@@ -430,7 +458,9 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   connect(session_.get(), &ModelSession::changed, this, [this] {
     refreshModelViews();
     refreshSelection();
+    solver_->request(session_->model(), session_->system());
   });
+  solution_.reset();
   history_->setStack(session_->undoStack());
   undo_->setEnabled(false);
   connect(session_->undoStack(), &QUndoStack::canUndoChanged, undo_, &QAction::setEnabled);
@@ -449,6 +479,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   tree_->setModel(&model);
   refreshModelViews();
   refreshSelection();
+  solver_->request(session_->model(), session_->system());
   const QString name = projectPath.isEmpty() ? session_->modelSpec() : projectPath;
   setWindowTitle(tr("IA Studio - %1").arg(name));
   statusBar()->showMessage(tr("%1: %2 volumes, %3 surfaces, %4 curves, %5 vertices")
@@ -592,6 +623,10 @@ void MainWindow::refreshSelection() {
   } else if (entity && entity->kind == EntityKind::Curve) {
     view_->setSurfaceOverlay(nullptr);
     curvePanel_->show(model, session_->system(), session_->settings(), entity->id);
+    curvePanel_->showIntervals(
+        solution_ && !solution_->result.x.empty()
+            ? std::optional<long>(solution_->result.x[static_cast<size_t>(entity->id - 1)])
+            : std::nullopt);
     editors_->setCurrentWidget(curvePanel_);
   } else {
     view_->setSurfaceOverlay(nullptr);

@@ -13,6 +13,7 @@ class QAction;
 class QTimer;
 class QUndoView;
 
+#include "iastudio/model_solve.h"
 #include "iastudio/project.h"
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
@@ -28,6 +29,7 @@ class SurfacePanel;
 class CurvePanel;
 class MessagePanel;
 class ConstraintsPanel;
+class SolveRunner;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -85,6 +87,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] CurvePanel* curvePanel() const { return curvePanel_; }
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
   [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
+  [[nodiscard]] SolveRunner* solveRunner() const { return solver_; }
+  /// The newest solution delivered (nullptr until the first solve finishes).
+  [[nodiscard]] const ModelSolution* solution() const { return solution_.get(); }
   [[nodiscard]] std::optional<PickedEntity> selection() const { return selection_; }
   [[nodiscard]] VtkViewWidget* view() const { return view_; }
   [[nodiscard]] ModelTree* tree() const { return tree_; }
@@ -114,6 +119,9 @@ class MainWindow : public QMainWindow {
   QAction* designate_ = nullptr;
   std::map<Id, SweepSettings> draft_;
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
+  SolveRunner* solver_ = nullptr;
+  std::unique_ptr<ModelSolution> solution_;
+  void showSolution(const ModelSolution& solution);
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;
   QUndoView* history_ = nullptr;

@@ -145,6 +145,12 @@ void VtkViewWidget::setSweepOverlay(const SweepOverlay* overlay) {
   update();
 }
 
+void VtkViewWidget::setIntervals(const std::vector<long>* intervals) {
+  if (!scene_) return;
+  scene_->setIntervals(intervals);
+  update();
+}
+
 void VtkViewWidget::setEmphasizedCurves(const std::vector<Id>& curves) {
   if (!scene_) return;
   scene_->setEmphasizedCurves(curves);

@@ -36,6 +36,8 @@ class VtkViewWidget : public QOpenGLWidget {
   void setSurfaceOverlay(const SurfaceOverlay* overlay);
   /// Draws (or with nullptr removes) the swept volumes' linking sets, super-vertices and paths.
   void setSweepOverlay(const SweepOverlay* overlay);
+  /// Each curve's intervals as node marks and counts (nullptr removes them).
+  void setIntervals(const std::vector<long>* intervals);
   /// Curves drawn thick (a selected constraint row's).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).

@@ -1,0 +1,22 @@
+#pragma once
+// Solving a model: its constraint system as a problem, the solver, and the paper's dynamic
+// submap non-overlap rows (added as they are violated, then solved again, until none is).
+
+#include <vector>
+
+#include "iastudio/constraint_system.h"
+#include "iastudio/solver.h"
+
+namespace iastudio {
+
+struct ModelSolution {
+  int generation = 0;              ///< for callers that solve in the background
+  SolveResult result;              ///< x indexed by curve id - 1
+  int overlapRowsAdded = 0;        ///< non-overlap rows the loop added
+  std::vector<Id> conflictCurves;  ///< when infeasible: curves of the conflicting rows and bounds
+};
+
+[[nodiscard]] ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
+                                       double timeLimitSeconds = 60);
+
+}  // namespace iastudio

@@ -1,0 +1,42 @@
+#include "solve_runner.h"
+
+#include <QtConcurrent/QtConcurrent>
+
+namespace iastudio::ui {
+
+SolveRunner::SolveRunner(QObject* parent) : QObject(parent) {
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(100);
+  connect(&debounce_, &QTimer::timeout, this, &SolveRunner::start);
+  connect(&watcher_, &QFutureWatcher<ModelSolution>::finished, this, [this] {
+    const ModelSolution solution = watcher_.result();
+    if (solution.generation == generation_) emit solved(solution);
+    if (pending_ && !debounce_.isActive()) start();  // a request came in while solving
+  });
+}
+
+SolveRunner::~SolveRunner() { watcher_.waitForFinished(); }
+
+void SolveRunner::request(const Model& model, const ConstraintSystem& system) {
+  model_ = std::make_shared<const Model>(model);
+  system_ = std::make_shared<const ConstraintSystem>(system);
+  ++generation_;
+  pending_ = true;
+  debounce_.start();
+}
+
+void SolveRunner::start() {
+  if (!pending_) return;
+  if (watcher_.isRunning()) return;  // picked up when the running solve finishes
+  pending_ = false;
+  const auto model = model_;
+  const auto system = system_;
+  const int generation = generation_;
+  watcher_.setFuture(QtConcurrent::run([model, system, generation] {
+    ModelSolution solution = solveModel(*model, *system, 20);
+    solution.generation = generation;
+    return solution;
+  }));
+}
+
+}  // namespace iastudio::ui

@@ -1,0 +1,41 @@
+#pragma once
+// Live re-solving: every change of the constraint system asks for a solve; requests are
+// debounced (100 ms), solved off the GUI thread (QtConcurrent), and only the newest request's
+// result is delivered, so the GUI never blocks and never shows a stale answer.
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QTimer>
+#include <memory>
+
+#include "iastudio/model_solve.h"
+
+namespace iastudio::ui {
+
+class SolveRunner : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit SolveRunner(QObject* parent = nullptr);
+  ~SolveRunner() override;
+  /// Asks for a solve of this state; supersedes every earlier request.
+  void request(const Model& model, const ConstraintSystem& system);
+  [[nodiscard]] bool busy() const { return pending_ || watcher_.isRunning(); }
+  [[nodiscard]] int generation() const { return generation_; }
+
+ signals:
+  /// The newest request's solution.
+  void solved(const iastudio::ModelSolution& solution);
+
+ private:
+  void start();
+
+  QTimer debounce_;
+  QFutureWatcher<ModelSolution> watcher_;
+  std::shared_ptr<const Model> model_;
+  std::shared_ptr<const ConstraintSystem> system_;
+  int generation_ = 0;
+  bool pending_ = false;
+};
+
+}  // namespace iastudio::ui
