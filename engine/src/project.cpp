@@ -49,6 +49,7 @@ std::string projectToJson(const Project& p) {
   doc["format"] = kFormat;
   doc["model"] = {{"spec", p.modelSpec}, {"hash", p.modelHash}};
   doc["settings"] = json::parse(settingsToJson(p.settings));
+  if (!p.solution.empty()) doc["solution"] = p.solution;
   return doc.dump(2) + "\n";
 }
 
@@ -81,6 +82,16 @@ Project readProject(const std::string& path) {
   p.modelHash = doc["model"]["hash"].get<std::string>();
   if (doc.contains("settings"))
     p.settings = parseSettingsJson(doc["settings"].dump(), path + " (settings)");
+  if (doc.contains("solution")) {
+    const json& x = doc["solution"];
+    if (!x.is_array()) throw InputError(path + ": solution: expected an array of interval counts");
+    for (size_t i = 0; i < x.size(); ++i) {
+      if (!x[i].is_number_integer() || x[i].get<long>() < 0)
+        throw InputError(path + ": solution[" + std::to_string(i) +
+                         "]: expected a whole number >= 0");
+      p.solution.push_back(x[i].get<long>());
+    }
+  }
   return p;
 }
 

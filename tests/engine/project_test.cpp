@@ -51,12 +51,14 @@ TEST(Project, RoundTripKeepsModelHashAndSettings) {
   p.settings.size = 0.4;
   p.settings.curves[3] = {std::nullopt, 8.0, Firmness::Hard, std::nullopt, std::nullopt};
   p.settings.sweeps[1].direction = Vec3{0, 0, -1};
+  p.solution = std::vector<long>(15, 3);
   const fs::path file = dir / "a.iaproj";
   writeProject(p, file.string());
   const Project back = readProject(file.string());
   EXPECT_EQ(back.modelSpec, p.modelSpec);
   EXPECT_EQ(back.modelHash, p.modelHash);
   EXPECT_EQ(settingsToJson(back.settings), settingsToJson(p.settings));
+  EXPECT_EQ(back.solution, p.solution);
   EXPECT_EQ(loadProjectModel(back).curves().size(), 15u);
   // No temporary file is left beside it.
   int files = 0;
@@ -98,7 +100,7 @@ TEST(Project, AChangedOrMissingModelIsReportedNotApplied) {
   const fs::path dir = scratch();
   const fs::path step = dir / "part.step";
   writeStep(buildExample("l-block"), step.string());
-  Project p{step.string(), contentHash(step.string()), {}};
+  Project p{step.string(), contentHash(step.string()), {}, {}};
   writeStep(buildExample("through-hole-block"), step.string());  // someone edits the part
   const std::string changed = failure([&] { (void)loadProjectModel(p); });
   EXPECT_NE(changed.find("part.step: changed since the project was saved"), std::string::npos)

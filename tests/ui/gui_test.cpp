@@ -26,6 +26,7 @@
 #include "curve_panel.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
+#include "iastudio/project.h"
 #include "image_compare.h"
 #include "main_window.h"
 #include "message_panel.h"
@@ -429,7 +430,9 @@ TEST_F(GuiTest, FiveEditsUndoThreeRedoOneSaveAndReopen) {
 
   QTemporaryDir dir;
   const QString project = dir.filePath("cam.iaproj");
+  const std::vector<long> solvedBeforeSaving = waitForSolution(*window_).result.x;
   ASSERT_TRUE(window_->saveProject(project));
+  EXPECT_EQ(readProject(project.toStdString()).solution, solvedBeforeSaving);  // the last solution
   EXPECT_TRUE(stack->isClean());
   const std::string before = systemText(window_->session()->system());
   MainWindow reopened;

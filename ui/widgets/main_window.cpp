@@ -511,6 +511,9 @@ Project MainWindow::currentProject() const {
   p.modelSpec = spec;
   p.modelHash = contentHash(spec);
   p.settings = session_->settings();
+  // The intervals on screen, when they answer these settings (not a solve still running).
+  if (solution_ && !solver_->busy() && solution_->generation == solver_->generation())
+    p.solution = solution_->result.x;
   return p;
 }
 

@@ -4,10 +4,11 @@
 //
 // {"format": "iastudio-project/1", "model": {"spec": "/abs/part.step", "hash":
 // "crc32:1a2b3c4d:20480"},
-//  "settings": {...the settings document...}}
+//  "settings": {...the settings document...}, "solution": [8, 26, ...]}   (solution optional)
 // An example model's spec is "example:NAME" and its hash "example" (built in, nothing to compare).
 
 #include <string>
+#include <vector>
 
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
@@ -18,6 +19,7 @@ struct Project {
   std::string modelSpec;  ///< a file path (absolute) or "example:NAME"
   std::string modelHash;  ///< contentHash(modelSpec) when saved
   Settings settings;
+  std::vector<long> solution;  ///< the last intervals per curve (curve id - 1), when solved
 };
 
 /// "crc32:<hex>:<bytes>" of a model file (zlib's CRC-32 of its bytes), "example" for a built-in
