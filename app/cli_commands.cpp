@@ -12,6 +12,7 @@
 #include "iastudio/constraint_system.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
+#include "iastudio/export.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
 #include "iastudio/model_solve.h"
@@ -99,6 +100,17 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   solve_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
   settings_.addTo(*solve_);
 
+  export_ =
+      app.add_subcommand("export", "Solve and write the intervals for Cubit, Gmsh or as JSON");
+  export_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  export_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
+  export_->add_option("--format", format_, "cubit, gmsh or json")
+      ->check(CLI::IsMember({"cubit", "gmsh", "json"}))
+      ->capture_default_str();
+  export_->add_option("--output,-o", output_, "file to write")->required();
+  export_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
+  settings_.addTo(*export_);
+
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
   render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
   render_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
@@ -128,6 +140,7 @@ int Commands::run() {
   if (*constraints_) return runConstraints();
   if (*solveProblem_) return runSolveProblem();
   if (*solve_) return runSolve();
+  if (*export_) return runExport();
   return 2;
 }
 
@@ -278,6 +291,27 @@ int Commands::runSolve() {
     return 1;
   }
   return r.x.empty() ? 1 : 0;
+}
+
+int Commands::runExport() {
+  const auto [model, base] = modelAndBase();
+  const ConstraintSystem system =
+      buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
+  if (!system.reduction.consistent()) {
+    std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
+              << system.reduction.conflictValue << ":\n"
+              << system.reduction.conflictText;
+    return 1;
+  }
+  const ModelSolution solution = solveModel(model, system, timeLimit_);
+  if (solution.result.x.empty()) {
+    std::cerr << "error: " << solveStatusName(solution.result.status) << "; nothing exported\n"
+              << solution.result.explanation;
+    return 1;
+  }
+  exportIntervals(model, system, solution.result.x, format_, output_);
+  std::cout << "wrote " << output_ << " (" << format_ << ")\n";
+  return 0;
 }
 
 int Commands::runExportStep() {

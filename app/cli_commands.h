@@ -28,6 +28,7 @@ class Commands {
   int runConstraints();
   int runSolveProblem();
   int runSolve();
+  int runExport();
 
   CLI::App& app_;
   int argc_;
@@ -39,6 +40,8 @@ class Commands {
   CLI::App* constraints_ = nullptr;
   CLI::App* solveProblem_ = nullptr;
   CLI::App* solve_ = nullptr;
+  CLI::App* export_ = nullptr;
+  std::string format_ = "json";
   double timeLimit_ = 60;
   SettingsOptions settings_;
 

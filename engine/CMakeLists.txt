@@ -31,6 +31,7 @@ add_library(iastudio_engine STATIC
   src/ilp.cpp
   src/solver.cpp
   src/model_solve.cpp
+  src/export.cpp
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})

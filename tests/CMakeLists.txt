@@ -16,6 +16,7 @@ add_executable(iastudio_engine_tests
   engine/problem_test.cpp
   engine/project_test.cpp
   engine/solver_test.cpp
+  engine/gmsh_check_test.cpp
   engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
@@ -149,6 +150,14 @@ if(EXISTS "${BENCHMARKS}/cubit")
   iastudio_cli_test(solve_problem_pave1 0 "scale_fin_pave1_AA: optimal in [^\n]*max f 1, sum f 1266, violations 0 rows 0 bounds"
                     solve-problem ${BENCHMARKS}/cubit/scale_fin_pave1_AA.json)
 endif()
+
+# exports: Cubit journal, Gmsh .geo, JSON; an unwritable output is refused and nothing is written
+iastudio_cli_test(export_gmsh 0 "wrote [^\n]*cam.geo \\(gmsh\\)" export example:cam-shaft --sweep-direction 0,0,-1
+                  --format gmsh --output ${CMAKE_CURRENT_BINARY_DIR}/cam.geo)
+iastudio_cli_test(export_cubit 0 "wrote [^\n]*cam.jou \\(cubit\\)" export example:cam-shaft --sweep-direction 0,0,-1
+                  --format cubit --output ${CMAKE_CURRENT_BINARY_DIR}/cam.jou)
+iastudio_cli_test(export_unwritable 1 "error: /nonexistent-dir/cam.geo.step: cannot write"
+                  export example:cam-shaft --format gmsh --output /nonexistent-dir/cam.geo)
 
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole

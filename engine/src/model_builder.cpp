@@ -305,6 +305,14 @@ struct Builder {
       GCPnts_AbscissaPoint half(adaptor, curve.length / 2, first);
       curve.midpoint = half.IsDone() ? toVec(adaptor.Value(half.Parameter()))
                                      : toVec(adaptor.Value(0.5 * (first + last)));
+      {
+        Bnd_Box exact;
+        BRepBndLib::AddOptimal(edge, exact, false, false);
+        double x0, y0, z0, x1, y1, z1;
+        exact.Get(x0, y0, z0, x1, y1, z1);
+        curve.box.add({x0, y0, z0});
+        curve.box.add({x1, y1, z1});
+      }
       if (adaptor.GetType() == GeomAbs_Line) {
         curve.polyline = {curve.startPoint, curve.endPoint};
       } else {
@@ -378,6 +386,14 @@ struct Builder {
       Surface& surface = surfaces[f];
       BRepAdaptor_Surface adaptor(face);
       surface.geometry = surfaceGeometryName(adaptor.GetType());
+      {
+        Bnd_Box exact;
+        BRepBndLib::AddOptimal(face, exact, false, false);
+        double x0, y0, z0, x1, y1, z1;
+        exact.Get(x0, y0, z0, x1, y1, z1);
+        surface.box.add({x0, y0, z0});
+        surface.box.add({x1, y1, z1});
+      }
       GProp_GProps props;
       BRepGProp::SurfaceProperties(face, props);
       surface.area = props.Mass();

@@ -564,6 +564,28 @@ TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
       << window_->messages()->latest().toStdString();
 }
 
+TEST_F(GuiTest, IntervalsAreExportedForCubitGmshAndJson) {
+  const std::vector<long> x = waitForSolution(*window_).result.x;
+  QTemporaryDir dir;
+  ASSERT_TRUE(window_->exportIntervalsTo(dir.filePath("cam.geo")));
+  ASSERT_TRUE(window_->exportIntervalsTo(dir.filePath("cam.jou")));
+  ASSERT_TRUE(window_->exportIntervalsTo(dir.filePath("cam.json")));
+  auto text = [&](const QString& name) {
+    QFile f(dir.filePath(name));
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+    return QString::fromUtf8(f.readAll());
+  };
+  EXPECT_TRUE(text("cam.geo").contains(QString("Transfinite Curve{ia(ia_i)} = %1;").arg(x[0] + 1)));
+  EXPECT_TRUE(text("cam.jou").contains(QString("curve 1 interval %1\n").arg(x[0])));
+  EXPECT_TRUE(
+      text("cam.jou").contains("volume 1 scheme sweep source surface 5 9 target surface 4"));
+  EXPECT_TRUE(text("cam.json").contains("\"intervals\""));
+  EXPECT_TRUE(QFile::exists(dir.filePath("cam.geo.step")));  // the example's geometry for Gmsh
+  EXPECT_FALSE(window_->exportIntervalsTo("/nonexistent-dir/cam.geo"));
+  EXPECT_TRUE(window_->messages()->latest().contains("cannot write"))
+      << window_->messages()->latest().toStdString();
+}
+
 TEST(GuiRecovery, EditsOfAKilledProcessAreOfferedBackAndRestored) {
   QTemporaryDir dir;
   qputenv("IASTUDIO_AUTOSAVE_DIR", dir.path().toUtf8());

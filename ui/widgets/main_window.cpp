@@ -22,6 +22,7 @@
 #include "constraints_panel.h"
 #include "curve_panel.h"
 #include "iastudio/examples.h"
+#include "iastudio/export.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
 #include "message_panel.h"
@@ -199,6 +200,30 @@ void MainWindow::showSolution(const ModelSolution& solution) {
   refreshSelection();
 }
 
+bool MainWindow::exportIntervalsTo(const QString& path) {
+  if (!session_) return false;
+  const bool current =
+      solution_ && !solver_->busy() && solution_->generation == solver_->generation();
+  if (!current || solution_->result.x.empty()) {
+    messages_->report(
+        tr("%1: no intervals to export yet (%2)")
+            .arg(path, current ? QString::fromStdString(solveStatusName(solution_->result.status))
+                               : tr("still solving")));
+    return false;
+  }
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  const std::string format = suffix == "jou" ? "cubit" : suffix == "geo" ? "gmsh" : "json";
+  try {
+    exportIntervals(session_->model(), session_->system(), solution_->result.x, format,
+                    path.toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("wrote %1 (%2)").arg(path, QString::fromStdString(format)));
+  return true;
+}
+
 bool MainWindow::exportImage(const QString& path, int width, int height) {
   if (!session_) return false;
   const Model& model = session_->model();
@@ -338,6 +363,13 @@ void MainWindow::buildMenus() {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save settings"), QString(), tr("Settings (*.json)"));
     if (!path.isEmpty()) saveSettings(path);
+  });
+  file->addAction(tr("Export &intervals..."), this, [this] {
+    if (!session_) return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export intervals"), QString(),
+        tr("Cubit journal (*.jou);;Gmsh geometry (*.geo);;JSON (*.json)"));
+    if (!path.isEmpty()) exportIntervalsTo(path);
   });
   file->addAction(tr("Export &image..."), this, [this] {
     if (!session_) return;

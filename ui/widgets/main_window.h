@@ -70,6 +70,9 @@ class MainWindow : public QMainWindow {
   /// Renders what the view shows (camera, selection, sweep overlay, highlighted row) offscreen at
   /// width x height into a PNG; errors go to the panel.
   bool exportImage(const QString& path, int width, int height);
+  /// Writes the current intervals for a mesher: format from the extension (.jou Cubit journal,
+  /// .geo Gmsh, .json); errors (no solution yet, unwritable path) go to the panel.
+  bool exportIntervalsTo(const QString& path);
 
   /// Designating sweeps by picking: a click toggles a surface as a source of its volume,
   /// Ctrl+click as a target. Each change is offered to the engine; until it accepts (a source and

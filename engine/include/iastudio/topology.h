@@ -64,6 +64,7 @@ struct Curve {
   Vec3 midpoint;  ///< at half the arc length (for a full circle: opposite its vertex)
   Vec3 startTangent, endTangent;  ///< unit tangents along the curve's own direction
   std::vector<Vec3> polyline;     ///< display polyline from start to end
+  BoundingBox box;                ///< exact (tight) bounding box, to find the curve in other tools
   std::vector<Id> surfaces;       ///< surfaces using this curve, ascending, each once
 };
 
@@ -89,6 +90,7 @@ struct Surface {
   bool planar = false;
   Vec3 planeNormal;  ///< outward unit normal, when planar
   TriangleMesh display;
+  BoundingBox box;  ///< exact (tight) bounding box
 };
 
 struct Shell {

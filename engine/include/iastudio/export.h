@@ -1,0 +1,39 @@
+#pragma once
+// Hand-off to meshers: a Cubit journal and a Gmsh .geo that carry the assigned intervals.
+// Entities are found in the other tool by geometry, never by assuming its ids equal ours.
+
+#include <string>
+#include <vector>
+
+#include "iastudio/constraint_system.h"
+
+namespace iastudio {
+
+/// Gmsh: merges `stepPath` (OpenCASCADE kernel); for every curve, the Gmsh curve whose bounding
+/// box equals ours gets `Transfinite Curve = intervals + 1`; every mapped surface (and every
+/// submapped one with four corners) found the same way is transfinite and recombined into quads,
+/// except periodic faces (a seam used twice), which Gmsh cannot make transfinite.
+[[nodiscard]] std::string gmshGeo(const Model& model, const ConstraintSystem& system,
+                                  const std::vector<long>& intervals, const std::string& stepPath);
+
+/// Cubit: imports `stepPath`, then `curve N interval K` (+ firmness), surface schemes and sweep
+/// designations. Cubit numbers entities of a STEP import in file order, as we do for faces; the
+/// journal names our ids and, as a comment, each curve's midpoint to check them by.
+[[nodiscard]] std::string cubitJournal(const Model& model, const ConstraintSystem& system,
+                                       const std::vector<long>& intervals,
+                                       const std::string& stepPath);
+
+/// The solve --json document: status, seconds and per curve id, midpoint, length, goal,
+/// firmness and intervals.
+[[nodiscard]] std::string intervalsJson(const Model& model, const ConstraintSystem& system,
+                                        const std::vector<long>& intervals);
+
+/// Writes `format` ("cubit", "gmsh" or "json") to `output` atomically. The meshers read the
+/// geometry from STEP: a file model's own (absolute) path, or for a built-in example a STEP
+/// written beside the output (output + ".step"). @throws InputError naming the path that cannot
+/// be written; nothing is then overwritten.
+void exportIntervals(const Model& model, const ConstraintSystem& system,
+                     const std::vector<long>& intervals, const std::string& format,
+                     const std::string& output);
+
+}  // namespace iastudio

@@ -1,0 +1,155 @@
+#include "iastudio/export.h"
+
+#include "iastudio/error.h"
+#include "iastudio/model_io.h"
+#include "iastudio/project.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace iastudio {
+
+namespace {
+
+std::string boxArgs(const BoundingBox& b, double tol) {
+  std::ostringstream s;
+  s << std::setprecision(12) << b.min.x - tol << ", " << b.min.y - tol << ", " << b.min.z - tol
+    << ", " << b.max.x + tol << ", " << b.max.y + tol << ", " << b.max.z + tol;
+  return s.str();
+}
+
+std::string matches(const BoundingBox& b, double tol) {
+  std::ostringstream s;
+  s << std::setprecision(12) << "Fabs(bb(0) - " << b.min.x << ") < " << tol << " && Fabs(bb(1) - "
+    << b.min.y << ") < " << tol << " && Fabs(bb(2) - " << b.min.z << ") < " << tol
+    << " && Fabs(bb(3) - " << b.max.x << ") < " << tol << " && Fabs(bb(4) - " << b.max.y << ") < "
+    << tol << " && Fabs(bb(5) - " << b.max.z << ") < " << tol;
+  return s.str();
+}
+
+}  // namespace
+
+std::string gmshGeo(const Model& model, const ConstraintSystem& system,
+                    const std::vector<long>& intervals, const std::string& stepPath) {
+  const double tol = 1e-5 * std::max(1.0, model.boundingBox().diagonal());
+  std::ostringstream g;
+  g << "// IA Studio: intervals for " << model.source() << "\n"
+    << "SetFactory(\"OpenCASCADE\");\n"
+    << "Merge \"" << stepPath << "\";\n"
+    << "Mesh.RecombineAll = 0;\n"
+    << "ia_matched = 0;\n";
+  for (const Curve& c : model.curves()) {
+    const long k = intervals.at(static_cast<size_t>(c.id - 1));
+    g << "// curve " << c.id << ": " << k << " intervals\n"
+      << "ia() = Curve In BoundingBox{" << boxArgs(c.box, tol) << "};\n"
+      << "For ia_i In {0 : #ia() - 1}\n"
+      << "  bb() = BoundingBox Curve{ia(ia_i)};\n"
+      << "  If (" << matches(c.box, tol) << ")\n"
+      << "    Transfinite Curve{ia(ia_i)} = " << k + 1 << ";\n"
+      << "    ia_matched += 1;\n"
+      << "  EndIf\n"
+      << "EndFor\n";
+  }
+  for (const SurfaceAnalysis& a : system.surfaces) {
+    const bool structured = a.scheme == Scheme::Map ||
+                            (a.scheme == Scheme::Submap && a.corners == 4 && a.loops.size() == 1);
+    if (!structured) continue;
+    const Surface& s = model.surface(a.surface);
+    // Gmsh cannot make a periodic face (a seam walked twice in its loop) transfinite: it sees the
+    // two rims as a face with a hole. Its curves still get their node counts.
+    bool seamed = false;
+    for (Id loopId : s.loops) {
+      const auto& uses = model.loop(loopId).uses;
+      for (size_t i = 0; i < uses.size(); ++i)
+        for (size_t k = i + 1; k < uses.size(); ++k)
+          seamed = seamed || uses[i].curve == uses[k].curve;
+    }
+    if (seamed) {
+      g << "// surface " << s.id << ": " << schemeName(a.scheme)
+        << " but periodic (seam): not transfinite in Gmsh\n";
+      continue;
+    }
+    g << "// surface " << s.id << ": " << schemeName(a.scheme) << "\n"
+      << "ia() = Surface In BoundingBox{" << boxArgs(s.box, tol) << "};\n"
+      << "For ia_i In {0 : #ia() - 1}\n"
+      << "  bb() = BoundingBox Surface{ia(ia_i)};\n"
+      << "  If (" << matches(s.box, tol) << ")\n"
+      << "    Transfinite Surface{ia(ia_i)};\n"
+      << "    Recombine Surface{ia(ia_i)};\n"
+      << "  EndIf\n"
+      << "EndFor\n";
+  }
+  g << "If (ia_matched != " << model.curves().size() << ")\n"
+    << "  Error(\"IA Studio: %g of " << model.curves().size()
+    << " curves found by geometry\", ia_matched);\n"
+    << "EndIf\n";
+  return g.str();
+}
+
+std::string cubitJournal(const Model& model, const ConstraintSystem& system,
+                         const std::vector<long>& intervals, const std::string& stepPath) {
+  std::ostringstream j;
+  j << "## IA Studio: intervals for " << model.source() << "\n"
+    << "reset\n"
+    << "import step \"" << stepPath << "\" heal\n";
+  for (const Curve& c : model.curves()) {
+    const CurveGoal& g = system.curves.at(static_cast<size_t>(c.id - 1));
+    j << std::setprecision(8) << "curve " << c.id << " interval "
+      << intervals.at(static_cast<size_t>(c.id - 1)) << "\n";
+    j << "curve " << c.id << " scheme equal\n";
+    if (g.firmness == Firmness::Hard) j << "curve " << c.id << " interval hard\n";
+    j << "## curve " << c.id << " midpoint " << c.midpoint.x << " " << c.midpoint.y << " "
+      << c.midpoint.z << "\n";
+  }
+  for (const SurfaceAnalysis& a : system.surfaces)
+    j << "surface " << a.surface << " scheme " << schemeName(a.scheme) << "\n";
+  for (const VolumeSweep& sweep : system.sweeps) {
+    j << "volume " << sweep.spec.volume << " scheme sweep source surface";
+    for (Id s : sweep.spec.sources) j << " " << s;
+    j << " target surface";
+    for (Id t : sweep.spec.targets) j << " " << t;
+    j << "\n";
+  }
+  j << "mesh volume all\n";
+  return j.str();
+}
+
+std::string intervalsJson(const Model& model, const ConstraintSystem& system,
+                          const std::vector<long>& intervals) {
+  nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+  for (const Curve& c : model.curves()) {
+    const CurveGoal& g = system.curves.at(static_cast<size_t>(c.id - 1));
+    curves.push_back({{"id", c.id},
+                      {"midpoint", {c.midpoint.x, c.midpoint.y, c.midpoint.z}},
+                      {"length", c.length},
+                      {"goal", g.goal},
+                      {"firmness", firmnessName(g.firmness)},
+                      {"intervals", intervals.at(static_cast<size_t>(c.id - 1))}});
+  }
+  nlohmann::ordered_json out;
+  out["model"] = model.source();
+  out["curves"] = curves;
+  return out.dump(2) + "\n";
+}
+
+void exportIntervals(const Model& model, const ConstraintSystem& system,
+                     const std::vector<long>& intervals, const std::string& format,
+                     const std::string& output) {
+  if (format != "cubit" && format != "gmsh" && format != "json")
+    throw InputError("export format '" + format + "': use cubit, gmsh or json");
+  std::string step = std::filesystem::absolute(model.source()).string();
+  const bool example = model.source().rfind("example:", 0) == 0;
+  if (example && format != "json") {
+    step = std::filesystem::absolute(output + ".step").string();
+    writeFileAtomically(step, "");  // fails early, naming the path, when it cannot be written
+    writeStep(model, step);
+  }
+  const std::string text = format == "gmsh"    ? gmshGeo(model, system, intervals, step)
+                           : format == "cubit" ? cubitJournal(model, system, intervals, step)
+                                               : intervalsJson(model, system, intervals);
+  writeFileAtomically(output, text);
+}
+
+}  // namespace iastudio
