@@ -174,6 +174,8 @@ TEST(GmshCheck, EveryExampleMeshesWithExactlyOurIntervals) {
     const auto problems = gmshDisagreements(m, system, solution.result.x, name, &structured);
     EXPECT_TRUE(problems.empty()) << problems.front();
     EXPECT_GE(structured, 4);  // the side walls at least
+    std::cout << name << ": " << m.curves().size() << " curves agree, " << structured
+              << " mapped surfaces structured\n";
   }
 }
 
