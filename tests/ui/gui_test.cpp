@@ -9,9 +9,11 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProcess>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -532,6 +534,70 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
       << window_->messages()->latest().toStdString();
   EXPECT_FALSE(window_->view()->scene()->emphasizedCurves().empty());
   EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 0u);
+}
+
+TEST_F(GuiTest, LoopMinimumsAndUserConstraintsAreUndoableEdits) {
+  QUndoStack* stack = window_->session()->undoStack();
+  const Id top = camTop();
+  ASSERT_NE(top, 0);
+  window_->select(PickedEntity{EntityKind::Surface, top});
+  QSpinBox* loopMin = window_->surfacePanel()->loopMinimumBox();
+  EXPECT_EQ(loopMin->value(), 0);
+  loopMin->setValue(30);
+  emit loopMin->editingFinished();
+  EXPECT_EQ(window_->session()->settings().surfaces.at(top).loopMin, 30);
+  EXPECT_EQ(stack->undoText(), QString("Set the loop minimum of surface %1 to 30").arg(top));
+  int loopRows = 0;
+  for (const ConstraintRow& r : window_->session()->system().rows)
+    loopRows += r.origin.kind == "loop-min" && r.origin.entity == top;
+  EXPECT_EQ(loopRows, 2);  // the cam outline and the bore
+  const std::vector<long> x = waitForSolution(*window_).result.x;
+  for (Id loop : window_->model()->surface(top).loops) {
+    long sum = 0;
+    for (const CurveUse& u : window_->model()->loop(loop).uses)
+      sum += x[static_cast<size_t>(u.curve - 1)];
+    EXPECT_GE(sum, 30) << "loop " << loop;
+  }
+
+  // A user row: typed, added, solved with; a bad one is refused and its text kept for fixing.
+  ConstraintsPanel* panel = window_->constraintsPanel();
+  panel->newConstraint()->setText("c2 >= c3 + 3");
+  panel->addButton()->click();
+  EXPECT_EQ(window_->session()->settings().constraints, std::vector<std::string>{"c2 >= c3 + 3"});
+  EXPECT_EQ(stack->undoText(), "Add user constraint 'c2 >= c3 + 3'");
+  EXPECT_TRUE(panel->newConstraint()->text().isEmpty());
+  const std::vector<long> y = waitForSolution(*window_).result.x;
+  EXPECT_GE(y[1], y[2] + 3);
+  panel->newConstraint()->setText("c2 + c99 = 4");
+  panel->addButton()->click();
+  EXPECT_TRUE(window_->messages()->latest().contains("curve 99 does not exist"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_EQ(window_->session()->settings().constraints.size(), 1u);
+  EXPECT_EQ(panel->newConstraint()->text(), "c2 + c99 = 4");
+
+  // Removing needs a user row selected.
+  QTableWidget* table = panel->table();
+  int userRow = -1;
+  for (int i = 0; i < table->rowCount(); ++i)
+    if (table->item(i, 1)->text() == "user") userRow = i;
+  ASSERT_GE(userRow, 0);
+  table->selectRow(userRow == 0 ? 1 : 0);
+  EXPECT_FALSE(panel->removeButton()->isEnabled());
+  table->selectRow(userRow);
+  ASSERT_TRUE(panel->removeButton()->isEnabled());
+  panel->removeButton()->click();
+  EXPECT_TRUE(window_->session()->settings().constraints.empty());
+  EXPECT_EQ(stack->undoText(), "Remove user constraint 1 'c2 >= c3 + 3'");
+
+  stack->undo();  // the row is back
+  EXPECT_EQ(window_->session()->settings().constraints.size(), 1u);
+  stack->undo();
+  stack->undo();  // and the loop minimum gone
+  EXPECT_TRUE(window_->session()->settings().constraints.empty());
+  EXPECT_FALSE(window_->session()->settings().surfaces.count(top) &&
+               window_->session()->settings().surfaces.at(top).loopMin);
+  window_->select(PickedEntity{EntityKind::Surface, top});
+  EXPECT_EQ(window_->surfacePanel()->loopMinimumBox()->value(), 0);
 }
 
 TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {

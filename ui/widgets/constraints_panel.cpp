@@ -1,7 +1,10 @@
 #include "constraints_panel.h"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <set>
@@ -21,6 +24,27 @@ ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   layout->addWidget(table_);
+  auto* editRow = new QHBoxLayout;
+  newRow_ = new QLineEdit(this);
+  newRow_->setObjectName("newConstraint");
+  newRow_->setPlaceholderText(tr("user constraint, e.g. c2 + c3 >= c4 + 4"));
+  add_ = new QPushButton(tr("Add"), this);
+  remove_ = new QPushButton(tr("Remove"), this);
+  remove_->setEnabled(false);
+  remove_->setToolTip(tr("Removes the selected user constraint"));
+  editRow->addWidget(newRow_, 1);
+  editRow->addWidget(add_);
+  editRow->addWidget(remove_);
+  layout->addLayout(editRow);
+  auto addTyped = [this] {
+    const QString text = newRow_->text().trimmed();
+    if (!text.isEmpty()) emit userConstraintAdded(text);
+  };
+  connect(add_, &QPushButton::clicked, this, addTyped);
+  connect(newRow_, &QLineEdit::returnPressed, this, addTyped);
+  connect(remove_, &QPushButton::clicked, this, [this] {
+    if (const int number = selectedUserConstraint()) emit userConstraintRemoved(number);
+  });
   connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
     std::vector<Id> curves;
     const auto selected = table_->selectedItems();
@@ -29,14 +53,24 @@ ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
       for (const Term& t : system_->rows.at(static_cast<size_t>(id - 1)).terms)
         curves.push_back(t.curve);
     }
+    remove_->setEnabled(selectedUserConstraint() != 0);
     emit rowCurvesSelected(curves);
   });
+}
+
+int ConstraintsPanel::selectedUserConstraint() const {
+  const auto selected = table_->selectedItems();
+  if (!system_ || selected.isEmpty()) return 0;
+  const int id = table_->item(selected.front()->row(), 0)->text().toInt();
+  const Provenance& origin = system_->rows.at(static_cast<size_t>(id - 1)).origin;
+  return origin.kind == "user" ? static_cast<int>(origin.entity) : 0;
 }
 
 void ConstraintsPanel::show(const ConstraintSystem* system) {
   system_ = system;
   const QSignalBlocker block(table_);
   table_->setRowCount(0);
+  remove_->setEnabled(false);
   if (!system) {
     summary_->clear();
     return;

@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSaveFile>
@@ -131,6 +132,28 @@ void MainWindow::buildInspector() {
                     .arg(scheme ? QString::fromStdString(schemeName(*scheme)) : tr("automatic")),
                 s);
           });
+  connect(surfacePanel_, &SurfacePanel::loopMinimumChosen, this,
+          [this](Id surface, std::optional<long> minimum) {
+            Settings s = session_->settings();
+            s.surfaces[surface].loopMin = minimum;
+            applySettings(
+                minimum ? tr("Set the loop minimum of surface %1 to %2").arg(surface).arg(*minimum)
+                        : tr("Remove the loop minimum of surface %1").arg(surface),
+                s);
+          });
+  connect(constraints_, &ConstraintsPanel::userConstraintAdded, this, [this](const QString& text) {
+    Settings s = session_->settings();
+    s.constraints.push_back(text.toStdString());
+    if (applySettings(tr("Add user constraint '%1'").arg(text), s))
+      constraints_->newConstraint()->clear();
+  });
+  connect(constraints_, &ConstraintsPanel::userConstraintRemoved, this, [this](int number) {
+    Settings s = session_->settings();
+    if (number < 1 || number > static_cast<int>(s.constraints.size())) return;
+    const QString text = QString::fromStdString(s.constraints[static_cast<size_t>(number - 1)]);
+    s.constraints.erase(s.constraints.begin() + (number - 1));
+    applySettings(tr("Remove user constraint %1 '%2'").arg(number).arg(text), s);
+  });
   connect(surfacePanel_, &SurfacePanel::vertexTypeChosen, this,
           [this](Id surface, Id vertex, std::optional<VertexType> type) {
             Settings s = session_->settings();

@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -40,6 +41,12 @@ SurfacePanel::SurfacePanel(QWidget* parent) : QWidget(parent) {
   scheme_->addItem(tr("automatic"));
   for (Scheme s : kSchemes) scheme_->addItem(QString::fromStdString(schemeName(s)));
   layout->addWidget(scheme_);
+  loopMin_ = new QSpinBox(this);
+  loopMin_->setObjectName("loopMinimumBox");
+  loopMin_->setRange(0, 1000000);
+  loopMin_->setPrefix(tr("every loop at least "));
+  loopMin_->setSpecialValueText(tr("no loop minimum"));
+  layout->addWidget(loopMin_);
   reason_ = new QLabel(this);
   reason_->setWordWrap(true);
   layout->addWidget(reason_);
@@ -53,6 +60,13 @@ SurfacePanel::SurfacePanel(QWidget* parent) : QWidget(parent) {
   rows_ = table({tr("#"), tr("kind"), tr("row")}, this);
   layout->addWidget(rows_, 1);
 
+  // One edit per finished entry, not per keystroke or arrow click.
+  connect(loopMin_, &QSpinBox::editingFinished, this, [this] {
+    if (filling_ || loopMin_->value() == shownLoopMin_) return;
+    shownLoopMin_ = loopMin_->value();
+    emit loopMinimumChosen(surface_,
+                           shownLoopMin_ == 0 ? std::nullopt : std::optional<long>(shownLoopMin_));
+  });
   connect(scheme_, &QComboBox::activated, this, [this](int index) {
     if (filling_) return;
     emit schemeChosen(surface_,
@@ -78,6 +92,8 @@ void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
                               .arg(QString::fromStdString(a.userScheme ? std::string("user")
                                                                        : schemeName(a.scheme))));
   scheme_->setCurrentIndex(index);
+  shownLoopMin_ = user && user->loopMin ? static_cast<int>(*user->loopMin) : 0;
+  loopMin_->setValue(shownLoopMin_);
   reason_->setText(QString::fromStdString(a.reason));
   // Its part in a sweep, as the engine found it.
   QString role = tr("not in a sweep");

@@ -1,6 +1,6 @@
 #pragma once
-// The selected surface: its scheme (changeable), vertex types (changeable) and its constraint
-// rows, all as the engine computed them.
+// The selected surface: its scheme, loop minimum and vertex types (all changeable) and its
+// constraint rows, all as the engine computed them.
 
 #include <QWidget>
 #include <optional>
@@ -9,6 +9,7 @@
 
 class QComboBox;
 class QLabel;
+class QSpinBox;
 class QTableWidget;
 
 namespace iastudio::ui {
@@ -23,6 +24,7 @@ class SurfacePanel : public QWidget {
             Id surface);
 
   [[nodiscard]] QComboBox* schemeBox() const { return scheme_; }
+  [[nodiscard]] QSpinBox* loopMinimumBox() const { return loopMin_; }
   [[nodiscard]] QTableWidget* vertexTable() const { return vertices_; }
   [[nodiscard]] QTableWidget* constraintTable() const { return rows_; }
   [[nodiscard]] QLabel* sweepRole() const { return role_; }
@@ -32,12 +34,16 @@ class SurfacePanel : public QWidget {
   void schemeChosen(iastudio::Id surface, std::optional<iastudio::Scheme> scheme);
   void vertexTypeChosen(iastudio::Id surface, iastudio::Id vertex,
                         std::optional<iastudio::VertexType> type);
+  /// nullopt: no minimum.
+  void loopMinimumChosen(iastudio::Id surface, std::optional<long> minimum);
 
  private:
   Id surface_ = 0;
   bool filling_ = false;
   QLabel* title_;
   QComboBox* scheme_;
+  QSpinBox* loopMin_;
+  int shownLoopMin_ = 0;
   QLabel* reason_;
   QLabel* role_;
   QTableWidget* vertices_;
