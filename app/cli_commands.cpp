@@ -26,6 +26,15 @@ namespace iastudio::cli {
 
 namespace {
 
+/// Prints the rows that combine into 0 = k, when there are any.
+bool reportedInconsistent(const ConstraintSystem& system) {
+  if (system.reduction.consistent()) return false;
+  std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
+            << system.reduction.conflictValue << ":\n"
+            << system.reduction.conflictText;
+  return true;
+}
+
 /// This binary renders in-process with these backends; the others are handed to the sibling
 /// binary (one process can bind gl* either to OSMesa or to the system's GL dispatch, not both).
 #ifdef IASTUDIO_GLVND_RENDERER
@@ -172,12 +181,7 @@ int Commands::runConstraints() {
       buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
   std::cout << (json_ ? constraintSystemToJson(model, system) + "\n"
                       : constraintSystemSummary(model, system));
-  if (!system.reduction.consistent()) {
-    std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
-              << system.reduction.conflictValue << ":\n"
-              << system.reduction.conflictText;
-    return 1;
-  }
+  if (reportedInconsistent(system)) return 1;
   return 0;
 }
 
@@ -239,42 +243,11 @@ int Commands::runSolve() {
   const auto [model, base] = modelAndBase();
   const ConstraintSystem system =
       buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
-  if (!system.reduction.consistent()) {
-    std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
-              << system.reduction.conflictValue << ":\n"
-              << system.reduction.conflictText;
-    return 1;
-  }
+  if (reportedInconsistent(system)) return 1;
   const ModelSolution solution = solveModel(model, system, timeLimit_);
   const SolveResult& r = solution.result;
-  const int added = solution.overlapRowsAdded;
   if (json_) {
-    nlohmann::ordered_json out;
-    out["status"] = solveStatusName(r.status);
-    out["seconds"] = r.seconds;
-    nlohmann::ordered_json curves = nlohmann::ordered_json::array();
-    for (const Curve& c : model.curves()) {
-      const CurveGoal& g = system.curves[static_cast<size_t>(c.id - 1)];
-      curves.push_back({{"id", c.id},
-                        {"midpoint", {c.midpoint.x, c.midpoint.y, c.midpoint.z}},
-                        {"length", c.length},
-                        {"goal", g.goal},
-                        {"firmness", firmnessName(g.firmness)},
-                        {"intervals", r.x.empty() ? nlohmann::ordered_json(nullptr)
-                                                  : nlohmann::ordered_json(
-                                                        r.x[static_cast<size_t>(c.id - 1)])}});
-    }
-    out["curves"] = curves;
-    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    for (const ConstraintRow& row : system.rows)
-      rows.push_back({{"id", row.id},
-                      {"kind", row.origin.kind},
-                      {"text", row.text},
-                      {"satisfied", r.x.empty() ? nlohmann::ordered_json(nullptr)
-                                                : nlohmann::ordered_json(row.satisfiedBy(r.x))}});
-    out["constraints"] = rows;
-    out["overlap_rows_added"] = added;
-    std::cout << out.dump(2) << "\n";
+    std::cout << solutionJson(model, system, solution);
   } else {
     std::cout << model.source() << ": " << solveStatusName(r.status) << " in " << r.seconds << " s";
     if (!r.ratios.empty()) std::cout << ", max f " << r.ratios.front();
@@ -297,19 +270,14 @@ int Commands::runExport() {
   const auto [model, base] = modelAndBase();
   const ConstraintSystem system =
       buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
-  if (!system.reduction.consistent()) {
-    std::cerr << "error: the constraints are inconsistent; these rows combine into 0 = "
-              << system.reduction.conflictValue << ":\n"
-              << system.reduction.conflictText;
-    return 1;
-  }
+  if (reportedInconsistent(system)) return 1;
   const ModelSolution solution = solveModel(model, system, timeLimit_);
   if (solution.result.x.empty()) {
     std::cerr << "error: " << solveStatusName(solution.result.status) << "; nothing exported\n"
               << solution.result.explanation;
     return 1;
   }
-  exportIntervals(model, system, solution.result.x, format_, output_);
+  exportIntervals(model, system, solution, format_, output_);
   std::cout << "wrote " << output_ << " (" << format_ << ")\n";
   return 0;
 }

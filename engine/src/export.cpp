@@ -116,29 +116,48 @@ std::string cubitJournal(const Model& model, const ConstraintSystem& system,
   return j.str();
 }
 
-std::string intervalsJson(const Model& model, const ConstraintSystem& system,
-                          const std::vector<long>& intervals) {
-  nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+std::string solutionJson(const Model& model, const ConstraintSystem& system,
+                         const ModelSolution& solution) {
+  using nlohmann::ordered_json;
+  const SolveResult& r = solution.result;
+  ordered_json out;
+  out["model"] = model.source();
+  out["status"] = solveStatusName(r.status);
+  out["seconds"] = r.seconds;
+  ordered_json curves = ordered_json::array();
   for (const Curve& c : model.curves()) {
     const CurveGoal& g = system.curves.at(static_cast<size_t>(c.id - 1));
-    curves.push_back({{"id", c.id},
-                      {"midpoint", {c.midpoint.x, c.midpoint.y, c.midpoint.z}},
-                      {"length", c.length},
-                      {"goal", g.goal},
-                      {"firmness", firmnessName(g.firmness)},
-                      {"intervals", intervals.at(static_cast<size_t>(c.id - 1))}});
+    curves.push_back(
+        {{"id", c.id},
+         {"midpoint", {c.midpoint.x, c.midpoint.y, c.midpoint.z}},
+         {"length", c.length},
+         {"goal", g.goal},
+         {"firmness", firmnessName(g.firmness)},
+         {"intervals",
+          r.x.empty() ? ordered_json(nullptr) : ordered_json(r.x[static_cast<size_t>(c.id - 1)])}});
   }
-  nlohmann::ordered_json out;
-  out["model"] = model.source();
   out["curves"] = curves;
+  ordered_json rows = ordered_json::array();
+  for (const ConstraintRow& row : system.rows)
+    rows.push_back(
+        {{"id", row.id},
+         {"kind", row.origin.kind},
+         {"text", row.text},
+         {"satisfied", r.x.empty() ? ordered_json(nullptr) : ordered_json(row.satisfiedBy(r.x))}});
+  out["constraints"] = rows;
+  out["overlap_rows_added"] = solution.overlapRowsAdded;
   return out.dump(2) + "\n";
 }
 
 void exportIntervals(const Model& model, const ConstraintSystem& system,
-                     const std::vector<long>& intervals, const std::string& format,
+                     const ModelSolution& solution, const std::string& format,
                      const std::string& output) {
   if (format != "cubit" && format != "gmsh" && format != "json")
     throw InputError("export format '" + format + "': use cubit, gmsh or json");
+  const std::vector<long>& intervals = solution.result.x;
+  if (intervals.empty())
+    throw InputError(model.source() + ": " + solveStatusName(solution.result.status) +
+                     ", no intervals to export");
   std::string step = std::filesystem::absolute(model.source()).string();
   const bool example = model.source().rfind("example:", 0) == 0;
   if (example && format != "json") {
@@ -148,7 +167,7 @@ void exportIntervals(const Model& model, const ConstraintSystem& system,
   }
   const std::string text = format == "gmsh"    ? gmshGeo(model, system, intervals, step)
                            : format == "cubit" ? cubitJournal(model, system, intervals, step)
-                                               : intervalsJson(model, system, intervals);
+                                               : solutionJson(model, system, solution);
   writeFileAtomically(output, text);
 }
 

@@ -8,6 +8,9 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -645,7 +648,16 @@ TEST_F(GuiTest, IntervalsAreExportedForCubitGmshAndJson) {
   EXPECT_TRUE(text("cam.jou").contains(QString("curve 1 interval %1\n").arg(x[0])));
   EXPECT_TRUE(
       text("cam.jou").contains("volume 1 scheme sweep source surface 5 9 target surface 4"));
-  EXPECT_TRUE(text("cam.json").contains("\"intervals\""));
+  // The solve --json document: status, every curve's intervals, every row satisfied.
+  const QJsonObject json = QJsonDocument::fromJson(text("cam.json").toUtf8()).object();
+  EXPECT_EQ(json["status"].toString(), "optimal");
+  const QJsonArray curves = json["curves"].toArray();
+  ASSERT_EQ(curves.size(), static_cast<int>(x.size()));
+  for (int i = 0; i < curves.size(); ++i)
+    EXPECT_EQ(curves[i].toObject()["intervals"].toInt(), x[static_cast<size_t>(i)]) << i;
+  for (const QJsonValue row : json["constraints"].toArray())
+    EXPECT_TRUE(row.toObject()["satisfied"].toBool())
+        << row.toObject()["text"].toString().toStdString();
   EXPECT_TRUE(QFile::exists(dir.filePath("cam.geo.step")));  // the example's geometry for Gmsh
   EXPECT_FALSE(window_->exportIntervalsTo("/nonexistent-dir/cam.geo"));
   EXPECT_TRUE(window_->messages()->latest().contains("cannot write"))

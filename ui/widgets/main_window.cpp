@@ -237,8 +237,7 @@ bool MainWindow::exportIntervalsTo(const QString& path) {
   const QString suffix = QFileInfo(path).suffix().toLower();
   const std::string format = suffix == "jou" ? "cubit" : suffix == "geo" ? "gmsh" : "json";
   try {
-    exportIntervals(session_->model(), session_->system(), solution_->result.x, format,
-                    path.toStdString());
+    exportIntervals(session_->model(), session_->system(), *solution_, format, path.toStdString());
   } catch (const std::exception& e) {
     messages_->report(QString::fromStdString(e.what()));
     return false;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "iastudio/constraint_system.h"
+#include "iastudio/model_solve.h"
 
 namespace iastudio {
 
@@ -26,17 +27,19 @@ namespace iastudio {
                                        const std::vector<long>& intervals,
                                        const std::string& stepPath);
 
-/// The solve --json document: status, seconds and per curve id, midpoint, length, goal,
-/// firmness and intervals.
-[[nodiscard]] std::string intervalsJson(const Model& model, const ConstraintSystem& system,
-                                        const std::vector<long>& intervals);
+/// The solve --json document: status, seconds, per curve id, midpoint, length, goal, firmness
+/// and intervals (null when there is no solution), every row with whether it holds, and the
+/// non-overlap rows the solve added.
+[[nodiscard]] std::string solutionJson(const Model& model, const ConstraintSystem& system,
+                                       const ModelSolution& solution);
 
 /// Writes `format` ("cubit", "gmsh" or "json") to `output` atomically. The meshers read the
 /// geometry from STEP: a file model's own (absolute) path, or for a built-in example a STEP
 /// written beside the output (output + ".step"). @throws InputError naming the path that cannot
 /// be written; nothing is then overwritten.
+/// @throws InputError too when the solution has no intervals.
 void exportIntervals(const Model& model, const ConstraintSystem& system,
-                     const std::vector<long>& intervals, const std::string& format,
+                     const ModelSolution& solution, const std::string& format,
                      const std::string& output);
 
 }  // namespace iastudio
