@@ -71,12 +71,24 @@ std::string gmshGeo(const Model& model, const ConstraintSystem& system,
         << " but periodic (seam): not transfinite in Gmsh\n";
       continue;
     }
-    g << "// surface " << s.id << ": " << schemeName(a.scheme) << "\n"
-      << "ia() = Surface In BoundingBox{" << boxArgs(s.box, tol) << "};\n"
+    g << "// surface " << s.id << ": " << schemeName(a.scheme) << "\n";
+    // Gmsh finds the corners itself only on a boundary of 3 or 4 vertices; otherwise it is told
+    // our corners, in loop order, each found as the Gmsh point at its position.
+    const Loop& outer = model.loop(a.loops[0].loop);
+    const bool namedCorners = outer.vertices.size() > 4;
+    if (namedCorners) {
+      g << "ia_c() = {};\n";
+      for (size_t k = 0; k < outer.vertices.size(); ++k) {
+        if (a.loops[0].vertexTypes[k] != VertexType::Corner) continue;
+        const Vec3& p = model.vertex(outer.vertices[k]).point;
+        g << "ia_c() += Point In BoundingBox{" << boxArgs(BoundingBox{p, p}, tol) << "};\n";
+      }
+    }
+    g << "ia() = Surface In BoundingBox{" << boxArgs(s.box, tol) << "};\n"
       << "For ia_i In {0 : #ia() - 1}\n"
       << "  bb() = BoundingBox Surface{ia(ia_i)};\n"
       << "  If (" << matches(s.box, tol) << ")\n"
-      << "    Transfinite Surface{ia(ia_i)};\n"
+      << "    Transfinite Surface{ia(ia_i)}" << (namedCorners ? " = {ia_c()}" : "") << ";\n"
       << "    Recombine Surface{ia(ia_i)};\n"
       << "  EndIf\n"
       << "EndFor\n";

@@ -179,6 +179,25 @@ TEST(GmshCheck, EveryExampleMeshesWithExactlyOurIntervals) {
   }
 }
 
+TEST(GmshCheck, MappedFacesWithSideVerticesAreStructuredOnOurCorners) {
+  // The block's top is split in two: its front and back are mapped with 5 vertices, which Gmsh
+  // cannot make transfinite unless told the 4 corners.
+  const Model m = importModel((fs::path(IASTUDIO_ASSETS_DIR) / "split-top-block.step").string());
+  Settings settings;
+  settings.sweeps[1].direction = Vec3{0, 0, -1};
+  const ConstraintSystem system = buildConstraintSystem(m, settings);
+  int withSideVertex = 0;
+  for (const SurfaceAnalysis& a : system.surfaces)
+    withSideVertex += a.scheme == Scheme::Map && m.loop(a.loops[0].loop).vertices.size() == 5;
+  ASSERT_EQ(withSideVertex, 2);
+  const ModelSolution solution = solveModel(m, system);
+  ASSERT_EQ(solution.result.status, SolveStatus::Optimal);
+  int structured = 0;
+  const auto problems = gmshDisagreements(m, system, solution.result.x, "split-top", &structured);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  EXPECT_EQ(structured, 7);  // every face: four walls, the two source halves, the target
+}
+
 TEST(GmshCheck, AWrongAssignmentFailsTheCheck) {
   const Model m = buildExample("cam-shaft");
   const ConstraintSystem system = intendedSystem(m);

@@ -14,9 +14,8 @@ namespace iastudio {
 /// box equals ours gets `Transfinite Curve = intervals + 1`; every mapped surface (and every
 /// submapped one with four corners) found the same way is transfinite and recombined into quads,
 /// except periodic faces (a seam used twice), which Gmsh cannot make transfinite.
-/// Limit: Gmsh finds the corners of a transfinite face itself only when its boundary has 3 or 4
-/// vertices; a mapped face with side vertices (more than 4) needs them named, which this export
-/// does not do yet (no example has such a face; Gmsh then reports the face and meshes it freely).
+/// Gmsh finds the corners of a transfinite face itself only when its boundary has 3 or 4
+/// vertices; on a face with side vertices the export names our 4 corners (found by position).
 [[nodiscard]] std::string gmshGeo(const Model& model, const ConstraintSystem& system,
                                   const std::vector<long>& intervals, const std::string& stepPath);
 
