@@ -137,7 +137,7 @@ iastudio_cli_test(project_render 0 "wrote" render --project ${DATA}/l-block.iapr
 # solving: models and problem files; infeasible problems exit 1 with their conflicting rows
 iastudio_cli_test(solve_cam_shaft 0 "example:cam-shaft: optimal in [^\n]*max f 1\\.0[0-9]*\n  curve 1: [0-9]+ \\(goal"
                   solve example:cam-shaft --sweep-direction 0,0,-1)
-iastudio_cli_test(solve_json 0 "\"status\": \"optimal\".*\"intervals\": [0-9]+.*\"satisfied\": true"
+iastudio_cli_test(solve_json 0 "\"status\": \"optimal\".*\"intervals\": [0-9]+.*\"satisfied\": true.*\"linking_sets\": \\[.*\"kind\": \"blind hole\".*\"paths\": \\[.*\"blind\": true"
                   solve example:blind-hole-block --sweep-direction 0,0,-1 --json)
 iastudio_cli_test(solve_contradictory_fixes 1 "error: the constraints are inconsistent"
                   solve example:through-hole-block --sweep-direction 0,0,-1 --fix curve:14=6 --fix curve:2=5)

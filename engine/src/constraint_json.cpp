@@ -12,7 +12,61 @@ namespace {
 bool labelled(const SurfaceAnalysis& a) {
   return a.scheme == Scheme::Map || a.scheme == Scheme::Submap;
 }
+
+/// The sweep's linking sets, groups and paths, as `constraints --json` and `solve --json` show
+/// them.
+json sweepParts(const ConstraintSystem& system) {
+  json sets = json::array(), groups = json::array(), paths = json::array();
+  for (const VolumeSweep& sweep : system.sweeps) {
+    const Id v = sweep.spec.volume;
+    for (const LinkingSet& l : sweep.linkingSets)
+      sets.push_back({{"id", l.id},
+                      {"volume", v},
+                      {"kind", linkingSetKindName(l.kind)},
+                      {"surfaces", l.surfaces},
+                      {"groups", l.groups}});
+    for (const SweepGroup& g : sweep.groups) {
+      json loops = json::array();
+      for (size_t k = 0; k < g.loops.size(); ++k)
+        loops.push_back(
+            {{"curves", g.loops[k]},
+             {"outer", static_cast<bool>(g.loopIsOuter[k])},
+             {"position", {g.loopPositions[k].x, g.loopPositions[k].y, g.loopPositions[k].z}}});
+      json level = json::array();
+      for (const Term& t : sweep.levels[static_cast<size_t>(g.id - 1)])
+        level.push_back({t.curve, t.coefficient});
+      groups.push_back({{"id", g.id},
+                        {"volume", v},
+                        {"role", g.source ? "source" : "target"},
+                        {"surfaces", g.surfaces},
+                        {"position", {g.position.x, g.position.y, g.position.z}},
+                        {"loops", loops},
+                        {"level", level}});
+    }
+    for (const SweepPath& p : sweep.paths) {
+      json uses = json::array();
+      for (const PathStep& st : p.steps)
+        uses.push_back({{"curve", st.curve}, {"weight", st.weight}});
+      paths.push_back({{"id", p.id},
+                       {"volume", v},
+                       {"linking_set", p.linkingSet},
+                       {"source", p.fromGroup},
+                       {"target", p.toGroup},
+                       {"from_loop", p.fromLoop},
+                       {"blind", p.blind},
+                       {"uses", uses}});
+    }
+  }
+  json out;
+  out["linking_sets"] = sets;
+  out["groups"] = groups;
+  out["paths"] = paths;
+  return out;
+}
+
 }  // namespace
+
+std::string sweepsToJson(const ConstraintSystem& system) { return sweepParts(system).dump(); }
 
 std::string constraintSystemToJson(const Model& model, const ConstraintSystem& system, int indent) {
   json out;
@@ -64,50 +118,8 @@ std::string constraintSystemToJson(const Model& model, const ConstraintSystem& s
                       {"hi", g.hi ? json(*g.hi) : json(nullptr)},
                       {"size", g.size}});
   out["curves"] = curves;
-  json sets = json::array(), groups = json::array(), paths = json::array();
-  for (const VolumeSweep& sweep : system.sweeps) {
-    const Id v = sweep.spec.volume;
-    for (const LinkingSet& l : sweep.linkingSets)
-      sets.push_back({{"id", l.id},
-                      {"volume", v},
-                      {"kind", linkingSetKindName(l.kind)},
-                      {"surfaces", l.surfaces},
-                      {"groups", l.groups}});
-    for (const SweepGroup& g : sweep.groups) {
-      json loops = json::array();
-      for (size_t k = 0; k < g.loops.size(); ++k)
-        loops.push_back(
-            {{"curves", g.loops[k]},
-             {"outer", static_cast<bool>(g.loopIsOuter[k])},
-             {"position", {g.loopPositions[k].x, g.loopPositions[k].y, g.loopPositions[k].z}}});
-      json level = json::array();
-      for (const Term& t : sweep.levels[static_cast<size_t>(g.id - 1)])
-        level.push_back({t.curve, t.coefficient});
-      groups.push_back({{"id", g.id},
-                        {"volume", v},
-                        {"role", g.source ? "source" : "target"},
-                        {"surfaces", g.surfaces},
-                        {"position", {g.position.x, g.position.y, g.position.z}},
-                        {"loops", loops},
-                        {"level", level}});
-    }
-    for (const SweepPath& p : sweep.paths) {
-      json uses = json::array();
-      for (const PathStep& st : p.steps)
-        uses.push_back({{"curve", st.curve}, {"weight", st.weight}});
-      paths.push_back({{"id", p.id},
-                       {"volume", v},
-                       {"linking_set", p.linkingSet},
-                       {"source", p.fromGroup},
-                       {"target", p.toGroup},
-                       {"from_loop", p.fromLoop},
-                       {"blind", p.blind},
-                       {"uses", uses}});
-    }
-  }
-  out["linking_sets"] = sets;
-  out["groups"] = groups;
-  out["paths"] = paths;
+  const json sweeps = sweepParts(system);
+  for (const char* key : {"linking_sets", "groups", "paths"}) out[key] = sweeps.at(key);
   const Reduction& r = system.reduction;
   out["reduction"] = {{"equality_rows", r.equalityRows},
                       {"independent", r.independent},

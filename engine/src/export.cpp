@@ -1,5 +1,6 @@
 #include "iastudio/export.h"
 
+#include "iastudio/constraint_json.h"
 #include "iastudio/error.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
@@ -158,6 +159,8 @@ std::string solutionJson(const Model& model, const ConstraintSystem& system,
          {"satisfied", r.x.empty() ? ordered_json(nullptr) : ordered_json(row.satisfiedBy(r.x))}});
   out["constraints"] = rows;
   out["overlap_rows_added"] = solution.overlapRowsAdded;
+  const ordered_json sweeps = ordered_json::parse(sweepsToJson(system));
+  for (const char* key : {"linking_sets", "groups", "paths"}) out[key] = sweeps.at(key);
   return out.dump(2) + "\n";
 }
 

@@ -15,6 +15,10 @@ namespace iastudio {
 [[nodiscard]] std::string constraintSystemToJson(const Model& model, const ConstraintSystem& system,
                                                  int indent = 2);
 
+/// {"linking_sets":[{"id","volume","kind","surfaces","groups"}], "groups":[...], "paths":[{"id",
+///  "volume","linking_set","source","target","from_loop","blind","uses":[{"curve","weight"}]}]}
+[[nodiscard]] std::string sweepsToJson(const ConstraintSystem& system);
+
 /// Schemes with their vertex types and labels, then every row's text, then the curve goals.
 [[nodiscard]] std::string constraintSystemSummary(const Model& model,
                                                   const ConstraintSystem& system);

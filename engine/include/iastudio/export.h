@@ -27,8 +27,8 @@ namespace iastudio {
                                        const std::string& stepPath);
 
 /// The solve --json document: status, seconds, per curve id, midpoint, length, goal, firmness
-/// and intervals (null when there is no solution), every row with whether it holds, and the
-/// non-overlap rows the solve added.
+/// and intervals (null when there is no solution), every row with whether it holds, the
+/// non-overlap rows the solve added, and the sweeps' linking sets, groups and paths.
 [[nodiscard]] std::string solutionJson(const Model& model, const ConstraintSystem& system,
                                        const ModelSolution& solution);
 
