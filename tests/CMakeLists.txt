@@ -17,6 +17,7 @@ add_executable(iastudio_engine_tests
   engine/project_test.cpp
   engine/solver_test.cpp
   engine/gmsh_check_test.cpp
+  engine/solve_cache_test.cpp
   engine/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE

@@ -7,11 +7,12 @@
 namespace iastudio {
 
 ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
-                         double timeLimitSeconds) {
+                         double timeLimitSeconds, SolveCache* cache) {
   ModelSolution solution;
   Problem problem = problemFromSystem(model, system);
   SolveOptions options;
   options.timeLimitSeconds = timeLimitSeconds;
+  options.cache = cache;
   solution.result = solveProblem(problem, options);
   for (int round = 0; round < 20 && !solution.result.x.empty(); ++round) {
     bool added = false;

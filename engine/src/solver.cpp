@@ -10,6 +10,8 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include "ilp.h"
 
@@ -62,6 +64,30 @@ struct Count {
   bool atLeast;  // counts f >= t (else f > t)
   int most;
 };
+
+/// Everything a component's answer depends on, exactly (doubles by their bits): its variables'
+/// bounds and goals and its rows, in local numbering. Names do not matter.
+std::string componentKey(const Problem& p, const std::vector<int>& vars,
+                         const std::vector<int>& rows) {
+  std::map<int, int> local;
+  for (size_t k = 0; k < vars.size(); ++k) local[vars[k]] = static_cast<int>(k);
+  std::ostringstream key;
+  key << std::hexfloat;
+  for (int j : vars) {
+    const ProblemVariable& v = p.variables[static_cast<size_t>(j)];
+    key << 'v' << (v.lo ? std::to_string(*v.lo) : "-") << ','
+        << (v.hi ? std::to_string(*v.hi) : "-") << ',';
+    if (v.goal) key << *v.goal;
+    key << ';';
+  }
+  for (int r : rows) {
+    const ProblemRow& row = p.rows[static_cast<size_t>(r)];
+    key << 'r' << static_cast<int>(row.sense) << ',' << row.rhs;
+    for (const auto& [j, a] : row.terms) key << ',' << local.at(j) << '*' << a;
+    key << ';';
+  }
+  return key.str();
+}
 
 /// One independent part of the problem.
 class ComponentSolver {
@@ -381,19 +407,37 @@ SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
     if (!holds) result.conflictRows.push_back(r);
   }
   std::vector<std::unique_ptr<ComponentSolver>> solvers;
-  for (auto& [root, part] : parts)
+  std::vector<std::string> keys;
+  std::vector<size_t> toSolve;
+  for (auto& [root, part] : parts) {
     solvers.push_back(std::make_unique<ComponentSolver>(p, part.first, part.second, deadline));
+    if (!options.cache) {
+      toSolve.push_back(solvers.size() - 1);
+      continue;
+    }
+    keys.push_back(componentKey(p, part.first, part.second));
+    if (auto x = options.cache->find(keys.back())) {
+      solvers.back()->status = SolveStatus::Optimal;
+      solvers.back()->x = std::move(*x);
+      ++result.componentsReused;
+    } else {
+      toSolve.push_back(solvers.size() - 1);
+    }
+  }
   result.components = static_cast<int>(solvers.size());
   // Solve the components on a few threads.
   std::atomic<size_t> next{0};
   auto worker = [&] {
-    for (size_t i; (i = next++) < solvers.size();) solvers[i]->run();
+    for (size_t i; (i = next++) < toSolve.size();) solvers[toSolve[i]]->run();
   };
   std::vector<std::future<void>> threads;
   for (int t = 1; t < std::max(1, options.threads); ++t)
     threads.push_back(std::async(std::launch::async, worker));
   worker();
   for (auto& t : threads) t.get();
+  if (options.cache)
+    for (size_t i : toSolve)
+      if (solvers[i]->status == SolveStatus::Optimal) options.cache->store(keys[i], solvers[i]->x);
 
   result.x.assign(n, 0);
   SolveStatus status = result.conflictRows.empty() ? SolveStatus::Optimal : SolveStatus::Infeasible;

@@ -26,6 +26,7 @@
 #include <QUndoStack>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
@@ -518,6 +519,11 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
   const ModelSolution& edited = waitForSolution(*window_);
   EXPECT_EQ(answers, 1);
   EXPECT_GT(edited.result.x[2], before);  // pulled towards its new goal (its rows hold others back)
+  // Incremental: the edited curve's part is solved again, the untouched parts are reused.
+  EXPECT_GT(edited.result.components, 1);
+  EXPECT_EQ(edited.result.componentsReused, edited.result.components - 1);
+  std::cout << "re-solve after a goal edit: " << edited.result.componentsReused << " of "
+            << edited.result.components << " parts reused\n";
   window_->select(PickedEntity{EntityKind::Curve, 3});
   EXPECT_EQ(window_->curvePanel()->intervalsLabel()->text(),
             QString("%1 intervals").arg(edited.result.x[2]));

@@ -216,9 +216,15 @@ void MainWindow::showSolution(const ModelSolution& solution) {
   } else {
     view_->setIntervals(&r.x);
     view_->setEmphasizedCurves(emphasized_);
-    statusBar()->showMessage(tr("solved in %1 ms: %2, max f %3")
+    const QString reused = r.componentsReused == 0
+                               ? QString()
+                               : tr("; %1 of %2 parts unchanged, not solved again")
+                                     .arg(r.componentsReused)
+                                     .arg(r.components);
+    statusBar()->showMessage(tr("solved in %1 ms: %2, max f %3%4")
                                  .arg(time, QString::fromStdString(solveStatusName(r.status)))
-                                 .arg(r.ratios.empty() ? 1.0 : r.ratios.front(), 0, 'g', 4));
+                                 .arg(r.ratios.empty() ? 1.0 : r.ratios.front(), 0, 'g', 4)
+                                 .arg(reused));
   }
   refreshSelection();
 }

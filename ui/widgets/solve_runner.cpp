@@ -32,8 +32,9 @@ void SolveRunner::start() {
   const auto model = model_;
   const auto system = system_;
   const int generation = generation_;
-  watcher_.setFuture(QtConcurrent::run([model, system, generation] {
-    ModelSolution solution = solveModel(*model, *system, 20);
+  const auto cache = cache_;
+  watcher_.setFuture(QtConcurrent::run([model, system, generation, cache] {
+    ModelSolution solution = solveModel(*model, *system, 20, cache.get());
     solution.generation = generation;
     return solution;
   }));

@@ -1,7 +1,8 @@
 #pragma once
 // Live re-solving: every change of the constraint system asks for a solve; requests are
 // debounced (100 ms), solved off the GUI thread (QtConcurrent), and only the newest request's
-// result is delivered, so the GUI never blocks and never shows a stale answer.
+// result is delivered, so the GUI never blocks and never shows a stale answer. Components an edit
+// did not touch keep their answers (SolveCache), so an edit re-solves only its own part.
 
 #include <QFutureWatcher>
 #include <QObject>
@@ -34,6 +35,7 @@ class SolveRunner : public QObject {
   QFutureWatcher<ModelSolution> watcher_;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ConstraintSystem> system_;
+  std::shared_ptr<SolveCache> cache_ = std::make_shared<SolveCache>();
   int generation_ = 0;
   bool pending_ = false;
 };

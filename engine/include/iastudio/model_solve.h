@@ -17,6 +17,6 @@ struct ModelSolution {
 };
 
 [[nodiscard]] ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
-                                       double timeLimitSeconds = 60);
+                                       double timeLimitSeconds = 60, SolveCache* cache = nullptr);
 
 }  // namespace iastudio

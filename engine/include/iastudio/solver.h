@@ -12,6 +12,7 @@
 //     (an integer program minimising binaries); then the next value with at most that many
 //     above it, and so on. Every value and count is proved by lp_solve, so the vector is the
 //     exact lexicographic optimum; a time limit returns the best point found, marked feasible.
+//  With a SolveCache, components whose data an edit did not touch reuse their proved optimum.
 //  4. Infeasible: a deletion filter finds an irreducible set of rows (and then bounds) that
 //     has no integer point, for the explanation.
 // lp_solve stays inside ilp.cpp.
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "iastudio/problem.h"
+#include "iastudio/solve_cache.h"
 
 namespace iastudio {
 
@@ -30,6 +32,7 @@ enum class SolveStatus { Optimal, Feasible, Infeasible, TimeLimit, Error };
 struct SolveOptions {
   double timeLimitSeconds = 60;
   int threads = 2;
+  SolveCache* cache = nullptr;  ///< optional: reuse and keep optimal components (thread-safe)
 };
 
 struct SolveResult {
@@ -38,6 +41,7 @@ struct SolveResult {
   std::vector<double> ratios;  ///< sorted decreasing
   double seconds = 0;
   int components = 0;
+  int componentsReused = 0;            ///< taken from the cache, not solved again
   std::vector<int> conflictRows;       ///< when infeasible: rows that together have no solution
   std::vector<int> conflictVariables;  ///< and the variables whose bounds take part
   std::string explanation;             ///< readable, one line per row or bound
