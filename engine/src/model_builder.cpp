@@ -48,6 +48,19 @@ namespace {
 Vec3 toVec(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 Vec3 toVec(const gp_Vec& v) { return {v.X(), v.Y(), v.Z()}; }
 
+/// The tight box of the shape's geometry (not its tolerance-inflated one): the exports find our
+/// curves and surfaces in other tools by it.
+BoundingBox exactBox(const TopoDS_Shape& shape) {
+  Bnd_Box exact;
+  BRepBndLib::AddOptimal(shape, exact, false, false);
+  double x0, y0, z0, x1, y1, z1;
+  exact.Get(x0, y0, z0, x1, y1, z1);
+  BoundingBox box;
+  box.add({x0, y0, z0});
+  box.add({x1, y1, z1});
+  return box;
+}
+
 std::string curveGeometryName(GeomAbs_CurveType type) {
   switch (type) {
     case GeomAbs_Line:
@@ -305,14 +318,7 @@ struct Builder {
       GCPnts_AbscissaPoint half(adaptor, curve.length / 2, first);
       curve.midpoint = half.IsDone() ? toVec(adaptor.Value(half.Parameter()))
                                      : toVec(adaptor.Value(0.5 * (first + last)));
-      {
-        Bnd_Box exact;
-        BRepBndLib::AddOptimal(edge, exact, false, false);
-        double x0, y0, z0, x1, y1, z1;
-        exact.Get(x0, y0, z0, x1, y1, z1);
-        curve.box.add({x0, y0, z0});
-        curve.box.add({x1, y1, z1});
-      }
+      curve.box = exactBox(edge);
       if (adaptor.GetType() == GeomAbs_Line) {
         curve.polyline = {curve.startPoint, curve.endPoint};
       } else {
@@ -386,14 +392,7 @@ struct Builder {
       Surface& surface = surfaces[f];
       BRepAdaptor_Surface adaptor(face);
       surface.geometry = surfaceGeometryName(adaptor.GetType());
-      {
-        Bnd_Box exact;
-        BRepBndLib::AddOptimal(face, exact, false, false);
-        double x0, y0, z0, x1, y1, z1;
-        exact.Get(x0, y0, z0, x1, y1, z1);
-        surface.box.add({x0, y0, z0});
-        surface.box.add({x1, y1, z1});
-      }
+      surface.box = exactBox(face);
       GProp_GProps props;
       BRepGProp::SurfaceProperties(face, props);
       surface.area = props.Mass();
