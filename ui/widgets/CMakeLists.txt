@@ -5,6 +5,7 @@ add_library(iastudio_ui STATIC
   model_tree.cpp
   properties_panel.cpp
   main_window.cpp
+  main_window_files.cpp
   model_session.cpp
   surface_panel.cpp
   curve_panel.cpp

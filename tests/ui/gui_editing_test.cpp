@@ -1,0 +1,282 @@
+// Editing in the GUI: schemes and vertex types, curve goals and bounds, sweep designation,
+// settings files, loop minimums and user rows, and the live re-solve that follows every edit.
+#include "gui_fixture.h"
+
+using namespace iastudio;
+using namespace iastudio::ui;
+using namespace guitest;
+
+TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
+  // Unswept, so the flank may take any scheme (swept, it must stay mapped: tested below).
+  menuAction(*window_, "Clear sweeps")->trigger();
+  const Id flank = camFlank(*window_->model());
+  ASSERT_NE(flank, 0);
+  window_->select(PickedEntity{EntityKind::Surface, flank});
+  EXPECT_GT(window_->view()->scene()->overlayPropCount(), 4u);  // glyphs, arrows, labels
+  SurfacePanel* panel = window_->surfacePanel();
+  EXPECT_TRUE(panel->isVisible());
+  EXPECT_EQ(panel->schemeBox()->currentText(), "automatic (map)");
+  EXPECT_EQ(panel->vertexTable()->rowCount(), 4);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 2);  // map: i row and j row
+  EXPECT_TRUE(panel->constraintTable()->item(0, 1)->text().startsWith("map-"));
+
+  // The user paves it: the engine recomputes, the table follows.
+  choose(panel->schemeBox(), "pave");
+  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::Pave);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 2);
+  EXPECT_EQ(panel->constraintTable()->item(0, 1)->text(), "pave-even");
+
+  // A vertex typed as a side leaves three corners: the automatic choice becomes triprimitive.
+  choose(panel->schemeBox(), "automatic (user)");
+  auto* type = qobject_cast<QComboBox*>(panel->vertexTable()->cellWidget(0, 3));
+  ASSERT_NE(type, nullptr);
+  choose(type, "side");
+  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::TriPrimitive);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 5);  // even, minimum, three sides
+  EXPECT_TRUE(window_->messages()->latest().isEmpty());
+}
+
+TEST_F(GuiTest, AnImpossibleSchemeIsRefusedAndNothingIsLost) {
+  Id top = 0;
+  for (const Surface& s : window_->model()->surfaces())
+    if (s.planar && s.planeNormal.z > 0.5 && s.loops.size() == 2) top = s.id;
+  window_->select(PickedEntity{EntityKind::Surface, top});
+  const Settings before = window_->session()->settings();
+  choose(window_->surfacePanel()->schemeBox(), "map");
+  EXPECT_TRUE(
+      window_->messages()->latest().contains(QString("surface %1: 2 loops, cannot map").arg(top)))
+      << window_->messages()->latest().toStdString();
+  EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(before));
+  EXPECT_EQ(window_->surfacePanel()->schemeBox()->currentIndex(), 0);  // back to automatic
+  // The example opened with its sweep: a linking flank cannot be paved.
+  const Id flank = camFlank(*window_->model());
+  window_->select(PickedEntity{EntityKind::Surface, flank});
+  EXPECT_EQ(window_->surfacePanel()->sweepRole()->text(),
+            "linking surface of volume 1: linking set 1 (outer shell)");
+  choose(window_->surfacePanel()->schemeBox(), "pave");
+  EXPECT_TRUE(window_->messages()->latest().contains(
+      QString("volume 1: linking surface %1 must be mapped or submapped").arg(flank)))
+      << window_->messages()->latest().toStdString();
+  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::Map);
+}
+
+TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
+  window_->select(PickedEntity{EntityKind::Curve, 3});
+  CurvePanel* panel = window_->curvePanel();
+  ASSERT_TRUE(panel->isVisible());
+  panel->intervalsBox()->setValue(8);
+  emit panel->intervalsBox()->editingFinished();
+  choose(panel->firmnessBox(), "hard");
+  const CurveGoal& goal = window_->session()->system().curves[2];
+  EXPECT_EQ(goal.firmness, Firmness::Hard);
+  EXPECT_DOUBLE_EQ(goal.goal, 8);
+  EXPECT_EQ(goal.lo, 8);
+  EXPECT_TRUE(panel->goalLabel()->text().startsWith("8 (hard"));
+
+  // Crossed bounds are refused with the curve named; the hard 8 stays.
+  choose(panel->firmnessBox(), "default");
+  panel->loBox()->setValue(5);
+  panel->hiBox()->setValue(3);
+  emit panel->hiBox()->editingFinished();
+  EXPECT_EQ(window_->messages()->latest(), "curve 3: lower bound 5 exceeds upper bound 3");
+  EXPECT_EQ(window_->session()->settings().curves.at(3).hi, std::nullopt);
+}
+
+TEST_F(GuiTest, SweepShowsLinkingSetsPathsAndRowsAndARowHighlightsItsCurves) {
+  QAction* sweep = menuAction(*window_, "Sweep along -z");
+  ASSERT_NE(sweep, nullptr);
+  sweep->trigger();
+  const ConstraintSystem& system = window_->session()->system();
+  ASSERT_EQ(system.sweeps.size(), 1u);
+  EXPECT_EQ(system.sweeps[0].linkingSets.size(), 3u);
+  EXPECT_GT(window_->view()->scene()->sweepPropCount(),
+            5u);  // spheres, ties, tubes, labels, legend
+  ConstraintsPanel* panel = window_->constraintsPanel();
+  EXPECT_EQ(panel->table()->rowCount(), static_cast<int>(system.rows.size()));
+  EXPECT_TRUE(panel->summary()->text().contains("independent"));
+  // The Figure 7 row (the one volume row the reduction keeps): its three curves drawn thick.
+  const ConstraintRow* kept = nullptr;
+  for (const ConstraintRow& r : system.rows)
+    if (r.origin.kind == "sweep-path" &&
+        std::count(system.reduction.independent.begin(), system.reduction.independent.end(), r.id))
+      kept = &r;
+  ASSERT_NE(kept, nullptr);
+  panel->selectRow(kept->id);
+  std::vector<Id> curves;
+  for (const Term& t : kept->terms) curves.push_back(t.curve);
+  EXPECT_EQ(window_->view()->scene()->emphasizedCurves(), curves);
+  EXPECT_EQ(curves.size(), 3u);
+}
+
+TEST_F(GuiTest, SourcesAndTargetsAreDesignatedByPicking) {
+  ASSERT_TRUE(window_->openModel("example:through-hole-block"));
+  window_->view()->grabFramebuffer();
+  const Model& m = *window_->model();
+  Id top = 0, bottom = 0, front = 0;
+  for (const Surface& f : m.surfaces()) {
+    if (f.planar && f.planeNormal.z > 0.5) top = f.id;
+    if (f.planar && f.planeNormal.z < -0.5) bottom = f.id;
+    if (f.planar && f.planeNormal.y < -0.5) front = f.id;
+  }
+  ASSERT_EQ(window_->session()->system().sweeps.size(), 1u);  // an example opens with its sweep
+  menuAction(*window_, "Clear sweeps")->trigger();
+  EXPECT_TRUE(window_->session()->system().sweeps.empty());
+  window_->setDesignating(true);
+  // Click the top near a corner, away from the hole: it becomes the draft's source.
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier,
+                    window_->view()->projectToWidget({0.4, 0.4, 2}));
+  ASSERT_EQ(window_->sweepDraft().at(1).sources, std::vector<Id>{top});
+  EXPECT_TRUE(window_->session()->system().sweeps.empty());  // no target yet: nothing applied
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains("pick a target"));
+  // A target that shares a curve with the source is refused; the draft stays for the next pick.
+  window_->toggleSweepRole(front, true);
+  EXPECT_TRUE(window_->messages()->latest().contains("share curve"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_TRUE(window_->session()->system().sweeps.empty());
+  window_->toggleSweepRole(front, true);   // unpick it
+  window_->toggleSweepRole(bottom, true);  // the bottom: accepted
+  ASSERT_EQ(window_->session()->system().sweeps.size(), 1u);
+  EXPECT_EQ(window_->session()->system().sweeps[0].spec.sources, std::vector<Id>{top});
+  EXPECT_EQ(window_->session()->system().sweeps[0].spec.targets, std::vector<Id>{bottom});
+  EXPECT_EQ(window_->session()->settings().sweeps.at(1).targets, std::vector<Id>{bottom});
+}
+
+TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
+  // The CLI's settings file: a hard count, a loop minimum and a user row on the cam shaft.
+  const std::string path = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-settings.json";
+  {
+    std::ofstream out(path);
+    out << R"({"format": "iastudio-settings/1", "curves": {"1": {"intervals": 6, "firmness": "hard"}},
+               "surfaces": {"5": {"loop_min": 30}}, "constraints": ["c2 >= c3 + 1"]})";
+  }
+  ASSERT_TRUE(window_->loadSettings(QString::fromStdString(path)));
+  const ConstraintSystem& system = window_->session()->system();
+  EXPECT_EQ(system.curves[0].firmness, Firmness::Hard);
+  EXPECT_EQ(system.rows.back().text, "user constraint 1: curve 2 >= curve 3 + 1");
+  // The file replaces the settings as a whole (as --settings does): it names no sweep.
+  EXPECT_TRUE(window_->session()->settings().sweeps.empty());
+  // Saved and read back: the same settings.
+  const std::string saved = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-settings-saved.json";
+  ASSERT_TRUE(window_->saveSettings(QString::fromStdString(saved)));
+  EXPECT_EQ(settingsToJson(readSettingsFile(saved)),
+            settingsToJson(window_->session()->settings()));
+  // A bad file is reported and changes nothing.
+  {
+    std::ofstream out(path);
+    out << R"({"curves": {"1": {"lo": 9, "hi": 2}}})";
+  }
+  EXPECT_FALSE(window_->loadSettings(QString::fromStdString(path)));
+  EXPECT_EQ(window_->messages()->latest(), "curve 1: lower bound 9 exceeds upper bound 2");
+  EXPECT_EQ(window_->session()->system().curves[0].firmness, Firmness::Hard);
+  EXPECT_FALSE(window_->saveSettings("/nonexistent-dir/s.json"));
+  EXPECT_TRUE(window_->messages()->latest().startsWith(
+      "/nonexistent-dir/s.json: cannot write the settings"));
+}
+
+TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
+  const ModelSolution& first = waitForSolution(*window_);
+  ASSERT_EQ(first.result.status, SolveStatus::Optimal);
+  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);  // node marks and counts
+  for (const ConstraintRow& r : window_->session()->system().rows)
+    EXPECT_TRUE(r.satisfiedBy(first.result.x)) << r.text;
+  const long before = first.result.x[2];
+  // Three quick edits: only the newest is answered.
+  int answers = 0;
+  QObject::connect(window_->solveRunner(), &SolveRunner::solved, [&] { ++answers; });
+  for (double goal : {2.0 * before, 3.0 * before, 4.0 * before}) {
+    Settings s = window_->session()->settings();
+    s.curves[3].intervals = goal;
+    ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  }
+  const ModelSolution& edited = waitForSolution(*window_);
+  EXPECT_EQ(answers, 1);
+  EXPECT_GT(edited.result.x[2], before);  // pulled towards its new goal (its rows hold others back)
+  // Incremental: the edited curve's part is solved again, the untouched parts are reused.
+  EXPECT_GT(edited.result.components, 1);
+  EXPECT_EQ(edited.result.componentsReused, edited.result.components - 1);
+  std::cout << "re-solve after a goal edit: " << edited.result.componentsReused << " of "
+            << edited.result.components << " parts reused\n";
+  window_->select(PickedEntity{EntityKind::Curve, 3});
+  EXPECT_EQ(window_->curvePanel()->intervalsLabel()->text(),
+            QString("%1 intervals").arg(edited.result.x[2]));
+  EXPECT_TRUE(window_->statusBar()->currentMessage().startsWith("solved in"))
+      << window_->statusBar()->currentMessage().toStdString();
+  // Bounds that the rows cannot meet: no intervals, the reason, the curves drawn thick.
+  Settings s = window_->session()->settings();
+  s.curves[3] = {};
+  s.curves[3].hi = 1;
+  s.curves[1].lo = 50;
+  ASSERT_TRUE(window_->applySettings("Bound curves 1 and 3", s));
+  const ModelSolution& none = waitForSolution(*window_);
+  EXPECT_EQ(none.result.status, SolveStatus::Infeasible);
+  EXPECT_TRUE(window_->messages()->latest().contains("no intervals: infeasible"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_TRUE(window_->messages()->latest().contains("curve 3 bounds [1, 1]"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_FALSE(window_->view()->scene()->emphasizedCurves().empty());
+  EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 0u);
+}
+
+TEST_F(GuiTest, LoopMinimumsAndUserConstraintsAreUndoableEdits) {
+  QUndoStack* stack = window_->session()->undoStack();
+  const Id top = camTop();
+  ASSERT_NE(top, 0);
+  window_->select(PickedEntity{EntityKind::Surface, top});
+  QSpinBox* loopMin = window_->surfacePanel()->loopMinimumBox();
+  EXPECT_EQ(loopMin->value(), 0);
+  loopMin->setValue(30);
+  emit loopMin->editingFinished();
+  EXPECT_EQ(window_->session()->settings().surfaces.at(top).loopMin, 30);
+  EXPECT_EQ(stack->undoText(), QString("Set the loop minimum of surface %1 to 30").arg(top));
+  int loopRows = 0;
+  for (const ConstraintRow& r : window_->session()->system().rows)
+    loopRows += r.origin.kind == "loop-min" && r.origin.entity == top;
+  EXPECT_EQ(loopRows, 2);  // the cam outline and the bore
+  const std::vector<long> x = waitForSolution(*window_).result.x;
+  for (Id loop : window_->model()->surface(top).loops) {
+    long sum = 0;
+    for (const CurveUse& u : window_->model()->loop(loop).uses)
+      sum += x[static_cast<size_t>(u.curve - 1)];
+    EXPECT_GE(sum, 30) << "loop " << loop;
+  }
+
+  // A user row: typed, added, solved with; a bad one is refused and its text kept for fixing.
+  ConstraintsPanel* panel = window_->constraintsPanel();
+  panel->newConstraint()->setText("c2 >= c3 + 3");
+  panel->addButton()->click();
+  EXPECT_EQ(window_->session()->settings().constraints, std::vector<std::string>{"c2 >= c3 + 3"});
+  EXPECT_EQ(stack->undoText(), "Add user constraint 'c2 >= c3 + 3'");
+  EXPECT_TRUE(panel->newConstraint()->text().isEmpty());
+  const std::vector<long> y = waitForSolution(*window_).result.x;
+  EXPECT_GE(y[1], y[2] + 3);
+  panel->newConstraint()->setText("c2 + c99 = 4");
+  panel->addButton()->click();
+  EXPECT_TRUE(window_->messages()->latest().contains("curve 99 does not exist"))
+      << window_->messages()->latest().toStdString();
+  EXPECT_EQ(window_->session()->settings().constraints.size(), 1u);
+  EXPECT_EQ(panel->newConstraint()->text(), "c2 + c99 = 4");
+
+  // Removing needs a user row selected.
+  QTableWidget* table = panel->table();
+  int userRow = -1;
+  for (int i = 0; i < table->rowCount(); ++i)
+    if (table->item(i, 1)->text() == "user") userRow = i;
+  ASSERT_GE(userRow, 0);
+  table->selectRow(userRow == 0 ? 1 : 0);
+  EXPECT_FALSE(panel->removeButton()->isEnabled());
+  table->selectRow(userRow);
+  ASSERT_TRUE(panel->removeButton()->isEnabled());
+  panel->removeButton()->click();
+  EXPECT_TRUE(window_->session()->settings().constraints.empty());
+  EXPECT_EQ(stack->undoText(), "Remove user constraint 1 'c2 >= c3 + 3'");
+
+  stack->undo();  // the row is back
+  EXPECT_EQ(window_->session()->settings().constraints.size(), 1u);
+  stack->undo();
+  stack->undo();  // and the loop minimum gone
+  EXPECT_TRUE(window_->session()->settings().constraints.empty());
+  EXPECT_FALSE(window_->session()->settings().surfaces.count(top) &&
+               window_->session()->settings().surfaces.at(top).loopMin);
+  window_->select(PickedEntity{EntityKind::Surface, top});
+  EXPECT_EQ(window_->surfacePanel()->loopMinimumBox()->value(), 0);
+}

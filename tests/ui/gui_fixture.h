@@ -1,0 +1,70 @@
+#pragma once
+// What the GUI tests share: a main window on the cam shaft under Xvfb, and the few gestures and
+// waits the tests repeat (picking in a combo box, finding a menu action, waiting for a solve).
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidgetItem>
+#include <QUndoStack>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "constraints_panel.h"
+#include "curve_panel.h"
+#include "iastudio/examples.h"
+#include "iastudio/model_io.h"
+#include "iastudio/project.h"
+#include "image_compare.h"
+#include "main_window.h"
+#include "message_panel.h"
+#include "model_session.h"
+#include "model_tree.h"
+#include "properties_panel.h"
+#include "solve_runner.h"
+#include "surface_panel.h"
+#include "vtk_surface_format.h"
+#include "vtk_view_widget.h"
+
+namespace guitest {
+
+class GuiTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  /// Surface of the cam top: planar, facing +z, two loops, four curves outside.
+  [[nodiscard]] iastudio::Id camTop() const;
+
+  std::unique_ptr<iastudio::ui::MainWindow> window_;
+  QStringList errors_;
+};
+
+/// The menu action whose text starts with `text`, or null.
+QAction* menuAction(QMainWindow& window, const QString& text);
+/// The first mapped flank of the cam (a planar side face).
+iastudio::Id camFlank(const iastudio::Model& model);
+/// Picks an entry of a combo box as a user would (activated is what the panels listen to).
+void choose(QComboBox* box, const QString& text);
+/// Waits until the newest requested solve has been delivered.
+const iastudio::ModelSolution& waitForSolution(iastudio::ui::MainWindow& window);
+/// Everything the engine derived, as text: equal texts mean the same problem for the solver.
+std::string systemText(const iastudio::ConstraintSystem& s);
+
+}  // namespace guitest

@@ -1,0 +1,120 @@
+// The GUI's view under Xvfb: the hosted VTK view's framebuffer against a baseline, clicks that
+// select surfaces and curves, tree/view/properties kept in sync, mouse rotation, and a bad file
+// reported without losing the open model.
+#include "gui_fixture.h"
+
+using namespace iastudio;
+using namespace iastudio::ui;
+using namespace guitest;
+
+TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
+  VtkViewWidget view;
+  view.resize(400, 300);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  view.setModel(buildExample("cam-shaft"));
+  const QImage image = view.grabFramebuffer();
+  ASSERT_EQ(image.width(), 400);
+  const std::string out = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-cam-shaft.png";
+  ASSERT_TRUE(image.convertToFormat(QImage::Format_RGB888).save(QString::fromStdString(out)));
+  const ImageComparison result =
+      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15,
+                          IASTUDIO_TEST_OUTPUT_DIR);
+  EXPECT_TRUE(result.passed) << result.message;
+  // The same widget with a highlighted surface must not match: the comparison can fail.
+  view.setHighlight(PickedEntity{EntityKind::Curve, 9});  // drawn thick and orange
+  const std::string changed = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-cam-shaft-changed.png";
+  ASSERT_TRUE(view.grabFramebuffer()
+                  .convertToFormat(QImage::Format_RGB888)
+                  .save(QString::fromStdString(changed)));
+  const ImageComparison differs =
+      compareWithBaseline(changed, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15,
+                          IASTUDIO_TEST_OUTPUT_DIR);
+  EXPECT_FALSE(differs.passed) << differs.message;
+}
+
+TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {
+  const Model& model = *window_->model();
+  const Id top = camTop();
+  ASSERT_NE(top, 0);
+  // The point of the cam top farthest out on the nose is never hidden by the cylinder.
+  const Surface& s = model.surface(top);
+  Vec3 best{-1e9, 0, 0};
+  for (const auto& t : s.display.triangles) {
+    const Vec3 c =
+        (1.0 / 3) * (s.display.points[t[0]] + s.display.points[t[1]] + s.display.points[t[2]]);
+    if (c.x > best.x) best = c;
+  }
+  const QPoint at = window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, at);
+  ASSERT_TRUE(window_->selection().has_value());
+  EXPECT_EQ(window_->selection()->kind, EntityKind::Surface);
+  EXPECT_EQ(window_->selection()->id, top);
+  ASSERT_EQ(window_->tree()->selectedItems().size(), 1);
+  EXPECT_EQ(window_->tree()->selectedItems().front()->text(0), QString("surface %1").arg(top));
+  EXPECT_TRUE(window_->properties()->toHtml().contains(QString("surface %1").arg(top)));
+  EXPECT_TRUE(window_->properties()->toPlainText().contains("inner loop"));
+  ASSERT_TRUE(window_->view()->scene()->highlight().has_value());
+  EXPECT_EQ(window_->view()->scene()->highlight()->id, top);
+
+  // A click on the background clears the selection.
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, QPoint(3, 3));
+  EXPECT_FALSE(window_->selection().has_value());
+  EXPECT_TRUE(window_->tree()->selectedItems().isEmpty());
+}
+
+TEST_F(GuiTest, ClickOnACurveSelectsTheCurve) {
+  const Model& model = *window_->model();
+  // The vertical flank line nearest the eye (the iso view looks from +x, -y, +z).
+  Id nearest = 0;
+  double score = -1e9;
+  for (const Curve& c : model.curves()) {
+    if (c.geometry != "line" || std::abs(c.startTangent.z) < 0.99) continue;
+    const double d = c.midpoint.x - c.midpoint.y;
+    if (d > score) score = d, nearest = c.id;
+  }
+  ASSERT_NE(nearest, 0);
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier,
+                    window_->view()->projectToWidget(model.curve(nearest).midpoint));
+  ASSERT_TRUE(window_->selection().has_value());
+  EXPECT_EQ(window_->selection()->kind, EntityKind::Curve);
+  EXPECT_EQ(window_->selection()->id, nearest);
+  EXPECT_TRUE(window_->properties()->toPlainText().contains("length"));
+}
+
+TEST_F(GuiTest, SelectingInTheTreeHighlightsInTheView) {
+  QTreeWidgetItem* volume = window_->tree()->topLevelItem(0);
+  ASSERT_NE(volume, nullptr);
+  QTreeWidgetItem* surface = volume->child(2);
+  ASSERT_NE(surface, nullptr);
+  window_->tree()->setCurrentItem(surface);
+  ASSERT_TRUE(window_->selection().has_value());
+  EXPECT_EQ(QString("surface %1").arg(window_->selection()->id), surface->text(0));
+  EXPECT_EQ(window_->view()->scene()->highlight()->id, window_->selection()->id);
+}
+
+TEST_F(GuiTest, DraggingRotatesTheCamera) {
+  const QImage before = window_->view()->grabFramebuffer();
+  const QPoint c = window_->view()->rect().center();
+  QTest::mousePress(window_->view(), Qt::LeftButton, Qt::NoModifier, c);
+  for (int i = 1; i <= 10; ++i) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(8 * i, 0)),
+                     window_->view()->mapToGlobal(QPointF(c + QPoint(8 * i, 0))), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_->view(), &move);
+  }
+  QTest::mouseRelease(window_->view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(80, 0));
+  EXPECT_FALSE(window_->selection().has_value()) << "a drag is not a click";
+  EXPECT_NE(window_->view()->grabFramebuffer(), before);
+}
+
+TEST_F(GuiTest, ABadFileIsReportedAndTheOpenModelStays) {
+  EXPECT_FALSE(window_->openModel("/nonexistent/part.step"));
+  ASSERT_EQ(errors_.size(), 1);
+  EXPECT_EQ(errors_.front(), "/nonexistent/part.step: file does not exist");
+  ASSERT_NE(window_->model(), nullptr);
+  EXPECT_EQ(window_->model()->source(), "example:cam-shaft");
+  EXPECT_FALSE(window_->openModel(QString(IASTUDIO_DATA_DIR) + "/truncated.step"));
+  EXPECT_TRUE(errors_.back().contains("truncated STEP file"));
+  EXPECT_EQ(window_->model()->surfaces().size(), 9u);
+}

@@ -1,0 +1,237 @@
+// MainWindow's files: projects (save, open, autosave and crash recovery), settings files, and
+// the exports of intervals and images. Split from main_window.cpp, which builds the window.
+#include "main_window.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSaveFile>
+#include <QStandardPaths>
+#include <QStatusBar>
+
+#include "iastudio/export.h"
+#include "iastudio/model_io.h"
+#include "iastudio/project.h"
+#include "message_panel.h"
+#include "model_session.h"
+#include "offscreen_render.h"
+#include "solve_runner.h"
+#include "surface_overlay.h"
+#include "sweep_overlay.h"
+#include "vtk_view_widget.h"
+
+namespace iastudio::ui {
+
+bool MainWindow::loadSettings(const QString& path) {
+  if (!session_) return false;
+  try {
+    return applySettings(tr("Load settings from %1").arg(path),
+                         readSettingsFile(path.toStdString()));
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveSettings(const QString& path) {
+  if (!session_) return false;
+  // QSaveFile writes a temporary file and renames it: an old file is never left half written.
+  QSaveFile out(path);
+  const QByteArray json = QByteArray::fromStdString(settingsToJson(session_->settings()) + "\n");
+  if (!out.open(QIODevice::WriteOnly) || out.write(json) != json.size() || !out.commit()) {
+    messages_->report(tr("%1: cannot write the settings (%2)").arg(path, out.errorString()));
+    return false;
+  }
+  statusBar()->showMessage(tr("settings saved to %1").arg(path));
+  return true;
+}
+
+bool MainWindow::exportIntervalsTo(const QString& path) {
+  if (!session_) return false;
+  const bool current =
+      solution_ && !solver_->busy() && solution_->generation == solver_->generation();
+  if (!current || solution_->result.x.empty()) {
+    messages_->report(
+        tr("%1: no intervals to export yet (%2)")
+            .arg(path, current ? QString::fromStdString(solveStatusName(solution_->result.status))
+                               : tr("still solving")));
+    return false;
+  }
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  const std::string format = suffix == "jou" ? "cubit" : suffix == "geo" ? "gmsh" : "json";
+  try {
+    exportIntervals(session_->model(), session_->system(), *solution_, format, path.toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("wrote %1 (%2)").arg(path, QString::fromStdString(format)));
+  return true;
+}
+
+bool MainWindow::exportImage(const QString& path, int width, int height) {
+  if (!session_) return false;
+  const Model& model = session_->model();
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.camera = view_->cameraState();
+  // This process already talks to an X server for its windows; without one, Mesa's EGL.
+  options.backend = qEnvironmentVariableIsSet("DISPLAY") ? RenderBackend::Glx : RenderBackend::Egl;
+  const bool drawable = selection_ && (selection_->kind == EntityKind::Surface ||
+                                       selection_->kind == EntityKind::Curve);
+  if (drawable) options.highlight = selection_;
+  if (selection_ && selection_->kind == EntityKind::Surface)
+    options.overlay = makeSurfaceOverlay(
+        model, session_->system().surfaces.at(static_cast<size_t>(selection_->id - 1)));
+  if (!session_->system().sweeps.empty())
+    options.sweep = makeSweepOverlay(model, session_->system().sweeps);
+  options.emphasizedCurves = emphasized_;
+  if (solution_ && !solution_->result.x.empty()) options.intervals = solution_->result.x;
+  try {
+    renderModelToPng(model, options, path.toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(tr("cannot export the image: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  statusBar()->showMessage(tr("wrote %1 (%2x%3)").arg(path).arg(width).arg(height));
+  return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+  std::unique_ptr<ModelSession> loaded;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    const Project project = readProject(path.toStdString());
+    loaded = std::make_unique<ModelSession>(
+        loadProjectModel(project), QString::fromStdString(project.modelSpec), project.settings);
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  adopt(std::move(loaded), path);
+  return true;
+}
+
+QString MainWindow::autosavePath() const {
+  if (!session_) return {};
+  if (!projectPath_.isEmpty()) return projectPath_ + ".autosave";
+  QString dir = qEnvironmentVariable("IASTUDIO_AUTOSAVE_DIR");
+  if (dir.isEmpty())
+    dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
+  QDir().mkpath(dir);
+  const QByteArray key =
+      QCryptographicHash::hash(session_->modelSpec().toUtf8(), QCryptographicHash::Sha1).toHex();
+  return dir + "/" + QString::fromLatin1(key.left(16)) + ".iaproj";
+}
+
+Project MainWindow::currentProject() const {
+  Project p;
+  std::string spec = session_->modelSpec().toStdString();
+  if (spec.rfind("example:", 0) != 0)
+    spec = QFileInfo(QString::fromStdString(spec)).absoluteFilePath().toStdString();
+  p.modelSpec = spec;
+  p.modelHash = contentHash(spec);
+  p.settings = session_->settings();
+  // The intervals on screen, when they answer these settings (not a solve still running).
+  if (solution_ && !solver_->busy() && solution_->generation == solver_->generation())
+    p.solution = solution_->result.x;
+  return p;
+}
+
+bool MainWindow::saveProject(const QString& path) {
+  if (!session_) return false;
+  try {
+    writeProject(currentProject(), path.toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+    return false;
+  }
+  const QString oldAutosave = autosavePath();
+  projectPath_ = path;
+  QFile::remove(oldAutosave);
+  QFile::remove(autosavePath());
+  session_->undoStack()->setClean();
+  setWindowTitle(tr("IA Studio - %1").arg(path));
+  statusBar()->showMessage(tr("saved %1").arg(path));
+  return true;
+}
+
+bool MainWindow::autosaveNow() {
+  if (!session_ || session_->undoStack()->isClean() || !autosaveDue_) return false;
+  try {
+    writeProject(currentProject(), autosavePath().toStdString());
+  } catch (const std::exception& e) {
+    messages_->report(tr("autosave failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  autosaveDue_ = false;
+  return true;
+}
+
+void MainWindow::offerRecovery() {
+  const QString path = autosavePath();
+  if (path.isEmpty() || !QFile::exists(path)) return;
+  if (!projectPath_.isEmpty() &&
+      QFileInfo(path).lastModified() < QFileInfo(projectPath_).lastModified()) {
+    QFile::remove(path);  // older than the saved project: nothing to recover
+    return;
+  }
+  const QString question =
+      tr("Unsaved edits of %1 were kept when IA Studio stopped (autosaved %2). Restore them?")
+          .arg(session_->modelSpec(),
+               QFileInfo(path).lastModified().toString("yyyy-MM-dd HH:mm:ss"));
+  const bool restore = recoveryChooser_ ? recoveryChooser_(question)
+                                        : QMessageBox::question(this, tr("Recover edits"),
+                                                                question) == QMessageBox::Yes;
+  if (!restore) {
+    QFile::remove(path);
+    return;
+  }
+  try {
+    const Project saved = readProject(path.toStdString());
+    if (auto refusal = session_->edit(tr("Restore autosaved edits"), saved.settings))
+      messages_->report(*refusal);
+  } catch (const std::exception& e) {
+    messages_->report(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (session_ && !session_->undoStack()->isClean()) {
+    const QString question =
+        tr("Save the edits to %1 before closing?")
+            .arg(projectPath_.isEmpty() ? session_->modelSpec() : projectPath_);
+    const int answer =
+        closeChooser_
+            ? closeChooser_(question)
+            : QMessageBox::question(this, tr("Unsaved edits"), question,
+                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      QString path = projectPath_;
+      if (path.isEmpty())
+        path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(),
+                                            tr("IA Studio projects (*.iaproj)"));
+      if (path.isEmpty() || !saveProject(path)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
+  // Saved, discarded on purpose, or nothing to save: an autosave would only offer stale edits.
+  if (session_) QFile::remove(autosavePath());
+  event->accept();
+}
+
+}  // namespace iastudio::ui
