@@ -26,6 +26,16 @@ namespace iastudio::cli {
 
 namespace {
 
+/// 0 with intervals; 1 without, and for an infeasible problem the rows and bounds that conflict.
+int solveExitCode(const SolveResult& r) {
+  if (r.status == SolveStatus::Infeasible) {
+    std::cerr << "error: infeasible; these rows and bounds have no integer solution together:\n"
+              << r.explanation;
+    return 1;
+  }
+  return r.x.empty() ? 1 : 0;
+}
+
 /// Prints the rows that combine into 0 = k, when there are any.
 bool reportedInconsistent(const ConstraintSystem& system) {
   if (system.reduction.consistent()) return false;
@@ -231,12 +241,7 @@ int Commands::runSolveProblem() {
                 << summary["violations"]["bounds"] << " bounds";
     std::cout << "\n";
   }
-  if (r.status == SolveStatus::Infeasible) {
-    std::cerr << "error: infeasible; these rows and bounds have no integer solution together:\n"
-              << r.explanation;
-    return 1;
-  }
-  return r.x.empty() ? 1 : 0;
+  return solveExitCode(r);
 }
 
 int Commands::runSolve() {
@@ -258,12 +263,7 @@ int Commands::runSolve() {
                   << r.x[static_cast<size_t>(c.id - 1)] << " (goal "
                   << system.curves[static_cast<size_t>(c.id - 1)].goal << ")\n";
   }
-  if (r.status == SolveStatus::Infeasible) {
-    std::cerr << "error: infeasible; these rows and bounds have no integer solution together:\n"
-              << r.explanation;
-    return 1;
-  }
-  return r.x.empty() ? 1 : 0;
+  return solveExitCode(r);
 }
 
 int Commands::runExport() {
