@@ -29,6 +29,7 @@ add_library(iastudio_engine STATIC
   src/problem.cpp
   src/project.cpp
   src/ilp.cpp
+  src/parity_join.cpp
   src/solve_cache.cpp
   src/solver.cpp
   src/model_solve.cpp

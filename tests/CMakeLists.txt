@@ -16,6 +16,8 @@ add_executable(iastudio_engine_tests
   engine/problem_test.cpp
   engine/project_test.cpp
   engine/solver_test.cpp
+  engine/parity_join_test.cpp
+  engine/cubit_benchmarks.cpp
   engine/gmsh_check_test.cpp
   engine/solve_cache_test.cpp
   engine/test_solids.cpp

@@ -201,14 +201,15 @@ Violations checkSolution(const Problem& p, const std::vector<long>& x) {
   return v;
 }
 
+double goalRatio(double g, long x) {
+  const double v = static_cast<double>(x);
+  return x <= 0 ? std::numeric_limits<double>::infinity() : (v >= g ? v / g : g / v);
+}
+
 std::vector<double> ratioVector(const Problem& p, const std::vector<long>& x) {
   std::vector<double> f;
-  for (size_t j = 0; j < p.variables.size(); ++j) {
-    if (!p.variables[j].goal) continue;
-    const double g = *p.variables[j].goal;
-    const double v = static_cast<double>(x[j]);
-    f.push_back(v <= 0 ? std::numeric_limits<double>::infinity() : (v >= g ? v / g : g / v));
-  }
+  for (size_t j = 0; j < p.variables.size(); ++j)
+    if (p.variables[j].goal) f.push_back(goalRatio(*p.variables[j].goal, x[j]));
   std::sort(f.begin(), f.end(), std::greater<>());
   return f;
 }

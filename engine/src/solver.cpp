@@ -14,6 +14,7 @@
 #include <string>
 
 #include "ilp.h"
+#include "parity_join.h"
 
 namespace iastudio {
 
@@ -37,12 +38,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kTolerance = 1e-12;
-
-double ratio(double g, long x) {
-  if (x <= 0) return kUnbounded;
-  const double v = static_cast<double>(x);
-  return v >= g ? v / g : g / v;
-}
+constexpr double kLargestFinite = 1e300;  // a ratio bound that only excludes x <= 0
 
 struct Box {
   double lo, hi;  // integers or infinities
@@ -93,8 +89,12 @@ std::string componentKey(const Problem& p, const std::vector<int>& vars,
 class ComponentSolver {
  public:
   ComponentSolver(const Problem& p, std::vector<int> vars, std::vector<int> rows,
-                  Clock::time_point deadline)
-      : p_(p), vars_(std::move(vars)), rows_(std::move(rows)), deadline_(deadline) {
+                  Clock::time_point deadline, bool parityJoin)
+      : p_(p),
+        vars_(std::move(vars)),
+        rows_(std::move(rows)),
+        deadline_(deadline),
+        parityJoin_(parityJoin) {
     for (size_t k = 0; k < vars_.size(); ++k) local_[vars_[k]] = static_cast<int>(k);
     for (size_t k = 0; k < vars_.size(); ++k)
       if (p_.variables[static_cast<size_t>(vars_[k])].goal) goals_.push_back(static_cast<int>(k));
@@ -102,9 +102,33 @@ class ComponentSolver {
 
   SolveStatus status = SolveStatus::Error;
   std::vector<long> x;  // local
+  bool solvedByJoin = false;
   std::vector<int> conflictRows, conflictVariables;
 
   void run() {
+    if (indivisibleRow()) return;
+    if (parityJoin_) {
+      ParityJoinResult joined = solveParityJoin(p_, vars_, rows_, deadline_);
+      if (joined.status == ParityJoinStatus::Optimal) {
+        x = std::move(joined.x);
+        status = SolveStatus::Optimal;
+        solvedByJoin = true;
+        return;
+      }
+      if (joined.status == ParityJoinStatus::Infeasible) {
+        status = SolveStatus::Infeasible;
+        solvedByJoin = true;
+        conflictRows = std::move(joined.conflictRows);
+        conflictVariables = std::move(joined.conflictVariables);
+        return;
+      }
+      if (joined.status == ParityJoinStatus::Stopped) {  // the general method goes on from it
+        x = std::move(joined.x);
+        status = SolveStatus::Feasible;
+        if (!goals_.empty()) levels();
+        return;
+      }
+    }
     if (tryIdealPoint()) return;
     auto first = feasiblePoint(std::nullopt, {}, rows_);
     if (!first) {
@@ -137,6 +161,23 @@ class ComponentSolver {
   bool late() const { return Clock::now() > deadline_; }
   double secondsLeft() const {
     return std::max(0.5, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+  }
+
+  /// A row that no integers satisfy because the gcd of its coefficients (with 2 for an `even`
+  /// row) does not divide its right-hand side: the conflict on its own. Branch and bound cannot
+  /// see this through its relaxations and would search until the time limit.
+  bool indivisibleRow() {
+    for (int r : rows_) {
+      const ProblemRow& row = p_.rows[static_cast<size_t>(r)];
+      if (row.sense == ProblemSense::LessEqual || row.sense == ProblemSense::GreaterEqual) continue;
+      long g = row.sense == ProblemSense::Even ? 2 : 0;
+      for (const auto& term : row.terms) g = std::gcd(g, term.second);
+      if (g == 0 || row.rhs % g == 0) continue;
+      status = SolveStatus::Infeasible;
+      conflictRows = {r};
+      return true;
+    }
+    return false;
   }
 
   /// The base program: x (integer, bounds), the rows (even rows with their k >= 2), the cap.
@@ -240,7 +281,7 @@ class ComponentSolver {
         if (std::isinf(candidate)) continue;
         const long v =
             static_cast<long>(std::clamp(candidate, std::max(b.lo, -1e15), std::min(b.hi, 1e15)));
-        const double f = ratio(g, v);
+        const double f = goalRatio(g, v);
         if (f < bestF - kTolerance || (std::abs(f - bestF) <= kTolerance && v < best))
           best = v, bestF = f;
       }
@@ -257,7 +298,7 @@ class ComponentSolver {
   /// The goal variables' ratios at a point, decreasing.
   std::vector<double> sortedRatios(const std::vector<long>& point) const {
     std::vector<double> f;
-    for (int k : goals_) f.push_back(ratio(goal(k), point[static_cast<size_t>(k)]));
+    for (int k : goals_) f.push_back(goalRatio(goal(k), point[static_cast<size_t>(k)]));
     std::sort(f.begin(), f.end(), std::greater<>());
     return f;
   }
@@ -272,7 +313,7 @@ class ComponentSolver {
       double best = kUnbounded;
       for (double c : {std::floor(g), std::ceil(g), b.lo, b.hi})
         if (!std::isinf(c) && c >= b.lo && c <= b.hi)
-          best = std::min(best, ratio(g, static_cast<long>(c)));
+          best = std::min(best, goalRatio(g, static_cast<long>(c)));
       m.push_back(best);
     }
     std::sort(m.begin(), m.end(), std::greater<>());
@@ -300,7 +341,9 @@ class ComponentSolver {
       double level = sortedRatios(best)[determined];
       double lower = minima[determined];
       for (;;) {
-        const double justBelow = level * (1 - 1e-9);
+        // An infinite level (a goal variable at x <= 0) first asks whether every ratio can be
+        // finite: f <= 1e300 means x >= 1.
+        const double justBelow = std::isinf(level) ? kLargestFinite : level * (1 - 1e-9);
         if (justBelow < lower * (1 - 1e-9)) break;  // the level meets its lower bound
         double t = lower > 0 ? std::sqrt(lower * level) : level / 2;
         if (t >= justBelow || level / std::max(lower, 1e-300) < 1 + 1e-6) t = justBelow;
@@ -364,6 +407,7 @@ class ComponentSolver {
   Clock::time_point deadline_;
   std::map<int, int> local_;
   std::vector<int> goals_;
+  bool parityJoin_;
   bool timedOut_ = false;
 };
 
@@ -410,7 +454,8 @@ SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
   std::vector<std::string> keys;
   std::vector<size_t> toSolve;
   for (auto& [root, part] : parts) {
-    solvers.push_back(std::make_unique<ComponentSolver>(p, part.first, part.second, deadline));
+    solvers.push_back(std::make_unique<ComponentSolver>(p, part.first, part.second, deadline,
+                                                        options.parityJoin));
     if (!options.cache) {
       toSolve.push_back(solvers.size() - 1);
       continue;
@@ -463,6 +508,7 @@ SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
   for (auto& [root, part] : parts) {
     ComponentSolver& s = *solvers[index++];
     status = worse(status, s.status);
+    result.componentsJoined += s.solvedByJoin;
     if (s.status == SolveStatus::Infeasible) {
       result.conflictRows.insert(result.conflictRows.end(), s.conflictRows.begin(),
                                  s.conflictRows.end());

@@ -3,33 +3,20 @@
 // IIA's own solutions serve as the reference for the check and the ratios.
 
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 
+#include "cubit_benchmarks.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
 #include "iastudio/problem.h"
 
 using namespace iastudio;
+using iastudio::test::iiaSolution;
+using iastudio::test::kBenchmarks;
 namespace fs = std::filesystem;
 
 namespace {
-
-const fs::path kBenchmarks = IASTUDIO_BENCHMARKS_DIR;
-
-std::vector<long> iiaSolution(const std::string& name) {
-  const fs::path path = kBenchmarks / "iia-solutions" / (name + ".json.gz");
-  gzFile file = gzopen(path.c_str(), "rb");
-  EXPECT_NE(file, nullptr) << path;
-  std::string text;
-  char buffer[4096];
-  for (int n; (n = gzread(file, buffer, sizeof buffer)) > 0;)
-    text.append(buffer, static_cast<size_t>(n));
-  gzclose(file);
-  return nlohmann::json::parse(text).get<std::vector<long>>();
-}
 
 std::string readFailure(const std::string& text) {
   try {
@@ -41,11 +28,6 @@ std::string readFailure(const std::string& text) {
 }
 
 }  // namespace
-
-// CI lays shared/ beside the clone; a checkout without it cannot run these two.
-#define REQUIRE_BENCHMARKS()                    \
-  if (!fs::is_directory(kBenchmarks / "cubit")) \
-  GTEST_SKIP() << kBenchmarks << " is missing (shared/benchmarks lies beside the repository)"
 
 TEST(Problem, CubitFilesReadWithTheAnchorsSizes) {
   REQUIRE_BENCHMARKS();

@@ -52,6 +52,8 @@ struct Violations {
 };
 [[nodiscard]] Violations checkSolution(const Problem& problem, const std::vector<long>& x);
 
+/// One variable's ratio (FORMAT.md): x/g at or above the goal, g/x below it, +infinity at x <= 0.
+[[nodiscard]] double goalRatio(double goal, long x);
 /// f_j = x/g above the goal, g/x below it (FORMAT.md), for variables with a goal, sorted in
 /// decreasing order; +infinity where x <= 0.
 [[nodiscard]] std::vector<double> ratioVector(const Problem& problem, const std::vector<long>& x);
