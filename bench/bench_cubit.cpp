@@ -1,6 +1,8 @@
 // Solves every ia-problem file of a folder (Cubit's problems) several times and writes a Markdown
-// table: status, median seconds, max f, the sorted ratio vector against IIA's (from its own
-// solutions), and violations counted by the independent check.
+// table: status, median seconds, IIA's median seconds (ANCHOR-IIA.md) and the speed-up, max f,
+// the sorted ratio vector against IIA's (from its own solutions), violations counted by the
+// independent check, and the same problem by the general method alone (no parity join: the
+// solver before it), for the before/after comparison.
 // Usage: iastudio-bench-cubit BENCHMARKS_DIR [--runs R] [--time-limit S] [--output results.md]
 
 #include <zlib.h>
@@ -8,7 +10,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -29,6 +33,51 @@ std::optional<std::vector<long>> iiaSolution(const fs::path& file) {
     text.append(buffer, static_cast<size_t>(n));
   gzclose(in);
   return nlohmann::json::parse(text).get<std::vector<long>>();
+}
+
+/// IIA's median solve seconds per problem, from the anchor's first table.
+std::map<std::string, double> anchorSeconds(const fs::path& file) {
+  std::ifstream in(file);
+  std::map<std::string, double> seconds;
+  int column = -1;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| ", 0) != 0) {
+      if (column >= 0) break;  // the end of the first table
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');)
+      cells.push_back(cell.substr(cell.find_first_not_of(' ')));
+    if (column < 0) {
+      for (size_t c = 0; c < cells.size(); ++c)
+        if (cells[c].rfind("IIA median solve s", 0) == 0) column = static_cast<int>(c);
+      continue;
+    }
+    try {
+      seconds[cells[0].substr(0, cells[0].find(' '))] =
+          std::stod(cells[static_cast<size_t>(column)]);
+    } catch (const std::exception&) {  // the separator row
+    }
+  }
+  return seconds;
+}
+
+struct Measured {
+  SolveResult last;
+  double median = 0;
+};
+
+Measured measure(const Problem& p, SolveOptions options, int runs) {
+  Measured m;
+  std::vector<double> times;
+  for (int k = 0; k < runs; ++k) {
+    m.last = solveProblem(p, options);
+    times.push_back(m.last.seconds);
+  }
+  std::sort(times.begin(), times.end());
+  m.median = times[times.size() / 2];
+  return m;
 }
 
 std::string lexAgainst(const std::vector<double>& ours, const std::vector<double>& theirs) {
@@ -67,27 +116,26 @@ int main(int argc, char** argv) {
   for (const auto& e : fs::directory_iterator(root / "cubit"))
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  const std::map<std::string, double> iiaSeconds = anchorSeconds(root / "ANCHOR-IIA.md");
   std::ostringstream table;
-  table << "| problem | vars | rows | status | median s | max f | sum f | vs IIA's vector | "
-           "violations |\n"
-        << "| --- | ---: | ---: | --- | ---: | ---: | ---: | --- | --- |\n";
+  table << "| problem | vars | rows | status | median s | IIA median s | faster | max f | sum f | "
+           "vs IIA's vector | violations | general method alone: status, median s, vs IIA |\n"
+        << "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | --- | --- | --- |\n";
   for (const fs::path& file : files) {
     const Problem p = readProblemFile(file.string());
-    std::vector<double> times;
-    SolveResult r;
     SolveOptions options;
     options.timeLimitSeconds = limit;
-    for (int k = 0; k < runs; ++k) {
-      r = solveProblem(p, options);
-      times.push_back(r.seconds);
-    }
-    std::sort(times.begin(), times.end());
+    const Measured ours = measure(p, options, runs);
+    options.parityJoin = false;
+    const Measured general = measure(p, options, runs);
+    const SolveResult& r = ours.last;
     const std::string name = file.stem().string();
-    std::string versus = "-";
-    if (const auto iia = iiaSolution(root / "iia-solutions" / (name + ".json.gz"));
-        iia && !r.x.empty())
-      versus = checkSolution(p, *iia).none() ? lexAgainst(r.ratios, ratioVector(p, *iia))
-                                             : "IIA's point infeasible";
+    const auto iia = iiaSolution(root / "iia-solutions" / (name + ".json.gz"));
+    auto versusIia = [&](const SolveResult& result) -> std::string {
+      if (!iia || result.x.empty()) return "-";
+      return checkSolution(p, *iia).none() ? lexAgainst(result.ratios, ratioVector(p, *iia))
+                                           : "IIA's point infeasible";
+    };
     double sum = 0;
     for (double f : r.ratios) sum += f;
     std::string violations = "-";
@@ -99,12 +147,20 @@ int main(int argc, char** argv) {
       violations = "conflict: " + std::to_string(r.conflictRows.size()) + " rows, " +
                    std::to_string(r.conflictVariables.size()) + " bounds";
     }
+    std::string iiaMedian = "-", faster = "-";
+    if (const auto it = iiaSeconds.find(name); it != iiaSeconds.end()) {
+      std::ostringstream a, b;
+      a << it->second;
+      b << std::setprecision(3) << it->second / ours.median << "x";
+      iiaMedian = a.str(), faster = b.str();
+    }
     table << "| " << name << " | " << p.variables.size() << " | " << p.rows.size() << " | "
-          << solveStatusName(r.status) << " | " << times[times.size() / 2] << " | "
-          << (r.ratios.empty() ? 0 : r.ratios.front()) << " | " << sum << " | " << versus << " | "
-          << violations << " |\n";
-    std::cerr << name << ": " << solveStatusName(r.status) << " " << times[times.size() / 2]
-              << " s\n";
+          << solveStatusName(r.status) << " | " << ours.median << " | " << iiaMedian << " | "
+          << faster << " | " << (r.ratios.empty() ? 0 : r.ratios.front()) << " | " << sum << " | "
+          << versusIia(r) << " | " << violations << " | " << solveStatusName(general.last.status)
+          << ", " << general.median << ", " << versusIia(general.last) << " |\n";
+    std::cerr << name << ": " << solveStatusName(r.status) << " " << ours.median << " s (general "
+              << solveStatusName(general.last.status) << " " << general.median << " s)\n";
   }
   std::cout << table.str();
   if (!output.empty()) {
@@ -117,7 +173,10 @@ int main(int argc, char** argv) {
         << " runs in one process. \"vs IIA's vector\" compares our sorted ratio vector "
         << "with the one of IIA's own solution (shared/benchmarks/iia-solutions); violations come "
            "from the "
-        << "independent check.\n\n"
+        << "independent check. IIA's medians are the anchor's (shared/benchmarks/ANCHOR-IIA.md, "
+           "same machine type); \"faster\" is IIA's median over ours. The last column solves "
+           "the same problem without the parity join (SolveOptions::parityJoin = false), i.e. "
+           "the solver before it.\n\n"
         << table.str();
   }
   return 0;

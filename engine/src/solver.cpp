@@ -106,7 +106,7 @@ class ComponentSolver {
   std::vector<int> conflictRows, conflictVariables;
 
   void run() {
-    if (indivisibleRow()) return;
+    if (singleRowConflict()) return;
     if (parityJoin_) {
       ParityJoinResult joined = solveParityJoin(p_, vars_, rows_, deadline_);
       if (joined.status == ParityJoinStatus::Optimal) {
@@ -163,16 +163,27 @@ class ComponentSolver {
     return std::max(0.5, std::chrono::duration<double>(deadline_ - Clock::now()).count());
   }
 
-  /// A row that no integers satisfy because the gcd of its coefficients (with 2 for an `even`
-  /// row) does not divide its right-hand side: the conflict on its own. Branch and bound cannot
-  /// see this through its relaxations and would search until the time limit.
-  bool indivisibleRow() {
+  /// A conflict that one row shows on its own, found before any program is built: the gcd of
+  /// its coefficients (with 2 for an `even` row) does not divide its right-hand side (branch and
+  /// bound cannot see that through its relaxations and would search until the time limit), or
+  /// it fixes its one variable outside that variable's bounds.
+  bool singleRowConflict() {
     for (int r : rows_) {
       const ProblemRow& row = p_.rows[static_cast<size_t>(r)];
       if (row.sense == ProblemSense::LessEqual || row.sense == ProblemSense::GreaterEqual) continue;
       long g = row.sense == ProblemSense::Even ? 2 : 0;
       for (const auto& term : row.terms) g = std::gcd(g, term.second);
-      if (g == 0 || row.rhs % g == 0) continue;
+      bool conflict = g != 0 && row.rhs % g != 0;
+      if (!conflict && row.sense == ProblemSense::Equal && row.terms.size() == 1) {
+        const auto [j, a] = row.terms[0];
+        const ProblemVariable& v = p_.variables[static_cast<size_t>(j)];
+        const long value = row.rhs / a;  // exact: a divides rhs here
+        if ((v.lo && value < *v.lo) || (v.hi && value > *v.hi)) {
+          conflict = true;
+          conflictVariables = {j};
+        }
+      }
+      if (!conflict) continue;
       status = SolveStatus::Infeasible;
       conflictRows = {r};
       return true;
@@ -476,8 +487,9 @@ SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
     for (size_t i; (i = next++) < toSolve.size();) solvers[toSolve[i]]->run();
   };
   std::vector<std::future<void>> threads;
-  for (int t = 1; t < std::max(1, options.threads); ++t)
-    threads.push_back(std::async(std::launch::async, worker));
+  const auto helpers =
+      std::min<size_t>(static_cast<size_t>(std::max(1, options.threads)), toSolve.size());
+  for (size_t t = 1; t < helpers; ++t) threads.push_back(std::async(std::launch::async, worker));
   worker();
   for (auto& t : threads) t.get();
   if (options.cache)
