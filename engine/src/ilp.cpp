@@ -3,10 +3,17 @@
 #include <lpsolve/lp_lib.h>
 
 #include <cmath>
+#include <mutex>
 
 namespace iastudio {
 
 namespace {
+// make_lp re-initialises lp_solve's global BLAS function pointers each time (it tries
+// dlopen("libmyBLAS.so"), fails, and points them at its own routines again): components solved
+// in parallel create their models one at a time. The pointers only ever get the same values, so
+// solves already running are not disturbed.
+std::mutex creation;
+
 double finite(double v, lprec* lp) {
   if (std::isinf(v)) return v > 0 ? get_infinite(lp) : -get_infinite(lp);
   return v;
@@ -16,7 +23,11 @@ double finite(double v, lprec* lp) {
 IlpResult solveIlp(const IlpModel& m, double timeLimitSeconds) {
   IlpResult result;
   const int n = static_cast<int>(m.lo.size());
-  lprec* lp = make_lp(0, n);
+  lprec* lp = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(creation);
+    lp = make_lp(0, n);
+  }
   if (!lp) return result;
   set_verbose(lp, NEUTRAL);
   set_add_rowmode(lp, TRUE);
