@@ -30,6 +30,7 @@ add_library(iastudio_engine STATIC
   src/project.cpp
   src/ilp.cpp
   src/parity_join.cpp
+  src/refutation.cpp
   src/solve_cache.cpp
   src/solver.cpp
   src/model_solve.cpp

@@ -15,6 +15,7 @@
 
 #include "ilp.h"
 #include "parity_join.h"
+#include "refutation.h"
 
 namespace iastudio {
 
@@ -39,6 +40,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kTolerance = 1e-12;
 constexpr double kLargestFinite = 1e300;  // a ratio bound that only excludes x <= 0
+// Row terms below which a second thread costs more (tens of microseconds) than it saves.
+constexpr size_t kParallelWork = 2000;
 
 struct Box {
   double lo, hi;  // integers or infinities
@@ -103,10 +106,18 @@ class ComponentSolver {
   SolveStatus status = SolveStatus::Error;
   std::vector<long> x;  // local
   bool solvedByJoin = false;
+  bool skipped = false;  ///< not solved: another component's row refutes itself
+
+  /// Row terms: the work a component is.
+  [[nodiscard]] size_t size() const {
+    size_t terms = 0;
+    for (int r : rows_) terms += p_.rows[static_cast<size_t>(r)].terms.size();
+    return terms;
+  }
   std::vector<int> conflictRows, conflictVariables;
 
   void run() {
-    if (singleRowConflict()) return;
+    if (refuted(true)) return;
     if (parityJoin_) {
       ParityJoinResult joined = solveParityJoin(p_, vars_, rows_, deadline_);
       if (joined.status == ParityJoinStatus::Optimal) {
@@ -149,6 +160,17 @@ class ComponentSolver {
     levels();
   }
 
+  /// A quick exact refutation (refutation.h) of this component, when there is one.
+  bool refuted(bool withElimination) {
+    auto conflict =
+        withElimination ? equalityConflict(p_, vars_, rows_) : singleRowConflict(p_, rows_);
+    if (!conflict) return false;
+    status = SolveStatus::Infeasible;
+    conflictRows = std::move(conflict->rows);
+    conflictVariables = std::move(conflict->variables);
+    return true;
+  }
+
  private:
   double goal(int k) const {
     return *p_.variables[static_cast<size_t>(vars_[static_cast<size_t>(k)])].goal;
@@ -161,34 +183,6 @@ class ComponentSolver {
   bool late() const { return Clock::now() > deadline_; }
   double secondsLeft() const {
     return std::max(0.5, std::chrono::duration<double>(deadline_ - Clock::now()).count());
-  }
-
-  /// A conflict that one row shows on its own, found before any program is built: the gcd of
-  /// its coefficients (with 2 for an `even` row) does not divide its right-hand side (branch and
-  /// bound cannot see that through its relaxations and would search until the time limit), or
-  /// it fixes its one variable outside that variable's bounds.
-  bool singleRowConflict() {
-    for (int r : rows_) {
-      const ProblemRow& row = p_.rows[static_cast<size_t>(r)];
-      if (row.sense == ProblemSense::LessEqual || row.sense == ProblemSense::GreaterEqual) continue;
-      long g = row.sense == ProblemSense::Even ? 2 : 0;
-      for (const auto& term : row.terms) g = std::gcd(g, term.second);
-      bool conflict = g != 0 && row.rhs % g != 0;
-      if (!conflict && row.sense == ProblemSense::Equal && row.terms.size() == 1) {
-        const auto [j, a] = row.terms[0];
-        const ProblemVariable& v = p_.variables[static_cast<size_t>(j)];
-        const long value = row.rhs / a;  // exact: a divides rhs here
-        if ((v.lo && value < *v.lo) || (v.hi && value > *v.hi)) {
-          conflict = true;
-          conflictVariables = {j};
-        }
-      }
-      if (!conflict) continue;
-      status = SolveStatus::Infeasible;
-      conflictRows = {r};
-      return true;
-    }
-    return false;
   }
 
   /// The base program: x (integer, bounds), the rows (even rows with their k >= 2), the cap.
@@ -402,8 +396,15 @@ class ComponentSolver {
       if (!read(solveIlp(base(std::nullopt, without), secondsLeft()))) rows = without;
     }
     conflictRows = rows;
-    std::set<int> relaxed;
+    // Variables in none of the kept rows cannot take part: their bounds go untested.
+    std::set<int> relaxed, inRows;
+    for (int r : rows)
+      for (const auto& term : p_.rows[static_cast<size_t>(r)].terms)
+        inRows.insert(local_.at(term.first));
+    for (size_t k = 0; k < vars_.size(); ++k)
+      if (!inRows.count(static_cast<int>(k))) relaxed.insert(static_cast<int>(k));
     for (size_t k = 0; k < vars_.size() && !late(); ++k) {
+      if (!inRows.count(static_cast<int>(k))) continue;
       std::set<int> trial = relaxed;
       trial.insert(static_cast<int>(k));
       if (!read(solveIlp(base(std::nullopt, rows, true, trial), secondsLeft())))
@@ -481,14 +482,39 @@ SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
     }
   }
   result.components = static_cast<int>(solvers.size());
-  // Solve the components on a few threads.
+  // A row that refutes itself makes the whole problem infeasible: nothing else is solved, unless
+  // a cache keeps the other components for the next edit.
+  std::vector<size_t> unrefuted;
+  for (size_t i : toSolve)
+    if (!solvers[i]->refuted(false)) unrefuted.push_back(i);
+  if (unrefuted.size() < toSolve.size()) {
+    if (!options.cache)
+      for (size_t i : unrefuted) solvers[i]->skipped = true;
+    toSolve = options.cache ? unrefuted : std::vector<size_t>{};
+  }
+  // Solve the components on a few threads, when there is enough work to share.
+  size_t work = 0;
+  for (size_t i : toSolve) work += solvers[i]->size();
   std::atomic<size_t> next{0};
+  // Once a component is infeasible so is the problem: without a cache the ones not started yet
+  // are skipped; with one (interactive editing) they are solved and kept for the next edit.
+  std::atomic<bool> infeasible{false};
   auto worker = [&] {
-    for (size_t i; (i = next++) < toSolve.size();) solvers[toSolve[i]]->run();
+    for (size_t i; (i = next++) < toSolve.size();) {
+      ComponentSolver& s = *solvers[toSolve[i]];
+      if (infeasible) {
+        s.skipped = true;
+        continue;
+      }
+      s.run();
+      if (s.status == SolveStatus::Infeasible && !options.cache) infeasible = true;
+    }
   };
   std::vector<std::future<void>> threads;
   const auto helpers =
-      std::min<size_t>(static_cast<size_t>(std::max(1, options.threads)), toSolve.size());
+      work < kParallelWork
+          ? 1
+          : std::min<size_t>(static_cast<size_t>(std::max(1, options.threads)), toSolve.size());
   for (size_t t = 1; t < helpers; ++t) threads.push_back(std::async(std::launch::async, worker));
   worker();
   for (auto& t : threads) t.get();
@@ -519,6 +545,7 @@ SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
   size_t index = 0;
   for (auto& [root, part] : parts) {
     ComponentSolver& s = *solvers[index++];
+    if (s.skipped) continue;
     status = worse(status, s.status);
     result.componentsJoined += s.solvedByJoin;
     if (s.status == SolveStatus::Infeasible) {

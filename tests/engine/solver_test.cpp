@@ -125,6 +125,29 @@ TEST(Solver, InfeasibleProblemsAreExplainedByAnIrreducibleSet) {
   EXPECT_EQ(r.explanation, "a = b\nb = c\na = c + 1\n");
 }
 
+TEST(Solver, RowsThatRefuteThemselvesOrCombineIntoZeroEqualsKAreNamedAtOnce) {
+  // 2 a + 2 b = 3 has no integer point (gcd 2 does not divide 3): the row alone.
+  Problem odd;
+  odd.variables = {var(1, 9, 2.0), var(1, 9, 2.0)};
+  odd.rows = {row({{0, 2}, {1, 2}}, ProblemSense::Equal, 3)};
+  odd.rows[0].name = "2a + 2b = 3";
+  SolveResult r = solveProblem(odd);
+  ASSERT_EQ(r.status, SolveStatus::Infeasible);
+  EXPECT_EQ(r.explanation, "2a + 2b = 3\n");
+  // a + b = 2 and a + b + c = 5 give c = 3, but c is fixed at 2; d = a is not involved.
+  Problem fixed;
+  fixed.variables = {var(1, 9, 1.0), var(1, 9, 1.0), var(2, 2, std::nullopt), var(1, 9, 1.0)};
+  fixed.variables[2].name = "c";
+  fixed.rows = {row({{0, 1}, {1, 1}}, ProblemSense::Equal, 2),
+                row({{0, 1}, {3, -1}}, ProblemSense::Equal, 0),
+                row({{0, 1}, {1, 1}, {2, 1}}, ProblemSense::Equal, 5)};
+  fixed.rows[0].name = "a + b = 2", fixed.rows[1].name = "d = a",
+  fixed.rows[2].name = "a + b + c = 5";
+  r = solveProblem(fixed);
+  ASSERT_EQ(r.status, SolveStatus::Infeasible);
+  EXPECT_EQ(r.explanation, "a + b = 2\na + b + c = 5\nc bounds [2, 2]\n");
+}
+
 TEST(Solver, AgreesWithBruteForceOn500RandomProblems) {
   std::mt19937 rng(5150);
   auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
