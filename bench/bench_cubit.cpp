@@ -5,15 +5,12 @@
 // solver before it), for the before/after comparison.
 // Usage: iastudio-bench-cubit BENCHMARKS_DIR [--runs R] [--time-limit S] [--output results.md]
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "iastudio/problem.h"
@@ -25,14 +22,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::optional<std::vector<long>> iiaSolution(const fs::path& file) {
-  gzFile in = gzopen(file.c_str(), "rb");
-  if (!in) return std::nullopt;
-  std::string text;
-  char buffer[1 << 14];
-  for (int n; (n = gzread(in, buffer, sizeof buffer)) > 0;)
-    text.append(buffer, static_cast<size_t>(n));
-  gzclose(in);
-  return nlohmann::json::parse(text).get<std::vector<long>>();
+  if (!fs::exists(file)) return std::nullopt;
+  return readSolutionFile(file.string());
 }
 
 /// IIA's median solve seconds per problem, from the anchor's first table.

@@ -152,9 +152,11 @@ Problem parseProblemJson(const std::string& text, const std::string& origin) {
   return ProblemReader(origin).read(doc);
 }
 
-Problem readProblemFile(const std::string& path) {
+namespace {
+/// The whole file, inflated when it is gzipped (zlib passes plain files through).
+std::string readPlainOrGzipped(const std::string& path, const std::string& what) {
   gzFile file = gzopen(path.c_str(), "rb");
-  if (!file) throw InputError(path + ": cannot open the problem file");
+  if (!file) throw InputError(path + ": cannot open the " + what);
   std::string content;
   char buffer[1 << 16];
   int n = 0;
@@ -163,7 +165,21 @@ Problem readProblemFile(const std::string& path) {
   const bool bad = n < 0;
   gzclose(file);
   if (bad) throw InputError(path + ": corrupt gzip data");
-  return parseProblemJson(content, path);
+  return content;
+}
+}  // namespace
+
+Problem readProblemFile(const std::string& path) {
+  return parseProblemJson(readPlainOrGzipped(path, "problem file"), path);
+}
+
+std::vector<long> readSolutionFile(const std::string& path) {
+  const std::string text = readPlainOrGzipped(path, "solution file");
+  try {
+    return json::parse(text).get<std::vector<long>>();
+  } catch (const json::exception& e) {
+    throw InputError(path + ": expected a JSON array of integers (" + e.what() + ")");
+  }
 }
 
 std::string problemToJson(const Problem& p) {

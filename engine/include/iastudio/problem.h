@@ -43,6 +43,9 @@ struct Problem {
 /// Reads a file (plain or gzipped). @throws InputError.
 [[nodiscard]] Problem readProblemFile(const std::string& path);
 [[nodiscard]] std::string problemToJson(const Problem& problem);
+/// A solution vector: a JSON array with one integer per variable, plain or gzipped (the
+/// iia-solutions files of shared/benchmarks). @throws InputError.
+[[nodiscard]] std::vector<long> readSolutionFile(const std::string& path);
 
 /// Independent check of a vector against every row and bound.
 struct Violations {
