@@ -106,7 +106,7 @@ class ComponentSolver {
   SolveStatus status = SolveStatus::Error;
   std::vector<long> x;  // local
   bool solvedByJoin = false;
-  bool skipped = false;  ///< not solved: another component's row refutes itself
+  bool skipped = false;  ///< not solved: another component is infeasible (no cache)
 
   /// Row terms: the work a component is.
   [[nodiscard]] size_t size() const {
@@ -135,7 +135,8 @@ class ComponentSolver {
       }
       if (joined.status == ParityJoinStatus::Stopped) {  // the general method goes on from it
         x = std::move(joined.x);
-        status = SolveStatus::Feasible;
+        status =
+            goals_.empty() ? SolveStatus::Optimal : SolveStatus::Feasible;  // any point will do
         if (!goals_.empty()) levels();
         return;
       }
