@@ -17,8 +17,10 @@
 #include "iastudio/model_json.h"
 #include "iastudio/model_solve.h"
 #include "iastudio/problem.h"
+#include "iastudio/problem_json.h"
 #include "iastudio/project.h"
 #include "iastudio/solver.h"
+#include "iastudio/sweep.h"
 #include "image_compare.h"
 #include "offscreen_render.h"
 
@@ -146,7 +148,9 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   render_->add_option("--highlight", highlight_,
                       "curve:N or surface:N to draw highlighted (a surface with its vertex types "
                       "and i-j labels)");
-  render_->add_option("--row", emphasizeRow_, "constraint row N: draw its curves thick");
+  render_->add_option("--row", emphasizeRow_,
+                      "constraint row N, or the first row of a kind (sweep-order, map-i, ...): "
+                      "draw its curves thick");
   render_->add_flag("--solve", solve_flag_, "solve and draw each curve's intervals");
   settings_.addTo(*render_, "--interval-size");
 }
@@ -170,7 +174,7 @@ int Commands::runExamples() {
 
 int Commands::runInfo() {
   const Model model = loadModel(model_);
-  const auto sweeps = intendedSweep(model);
+  const auto sweeps = intendedSweeps(model);
   std::cout << (json_ ? modelToJson(model, sweeps) + "\n" : modelSummary(model, sweeps));
   return 0;
 }
@@ -196,6 +200,22 @@ int Commands::runConstraints() {
 }
 
 namespace {
+/// "--row N" (a row id) or "--row KIND" (the first row of that kind).
+const ConstraintRow& rowNamed(const ConstraintSystem& system, const std::string& spec) {
+  if (!spec.empty() && spec.find_first_not_of("0123456789") == std::string::npos) {
+    const long id = spec.size() > 9 ? 0 : std::stol(spec);
+    if (id < 1 || id > static_cast<long>(system.rows.size()))
+      throw InputError("--row " + spec + ": there are " + std::to_string(system.rows.size()) +
+                       " constraint rows");
+    return system.row(static_cast<int>(id));
+  }
+  const auto kind = parseRowKind(spec);
+  if (!kind) throw InputError("--row " + spec + ": expected a row number or a row kind");
+  for (const ConstraintRow& r : system.rows)
+    if (r.origin.kind == *kind) return r;
+  throw InputError("--row " + spec + ": the model has no row of that kind");
+}
+
 nlohmann::ordered_json problemSummary(const Problem& problem, const SolveResult& r) {
   nlohmann::ordered_json out;
   out["status"] = solveStatusName(r.status);
@@ -259,9 +279,8 @@ int Commands::runSolve() {
     std::cout << "\n";
     for (const Curve& c : model.curves())
       if (!r.x.empty())
-        std::cout << "  " << displayName(EntityKind::Curve, c.id) << ": "
-                  << r.x[static_cast<size_t>(c.id - 1)] << " (goal "
-                  << system.curves[static_cast<size_t>(c.id - 1)].goal << ")\n";
+        std::cout << "  " << displayName(EntityKind::Curve, c.id) << ": " << intervalOf(r.x, c.id)
+                  << " (goal " << system.curves[c.id].goal << ")\n";
   }
   return solveExitCode(r);
 }
@@ -310,10 +329,10 @@ int Commands::runRender() {
   const Settings settings = settings_.resolve(model.volumes().size(), base);
   const bool surfaceSelected = options.highlight && options.highlight->kind == EntityKind::Surface;
   if (surfaceSelected) (void)model.surface(options.highlight->id);
-  if (surfaceSelected || !settings.sweeps.empty() || emphasizeRow_ > 0 || solve_flag_) {
+  if (surfaceSelected || !settings.sweeps.empty() || !emphasizeRow_.empty() || solve_flag_) {
     const ConstraintSystem system = buildConstraintSystem(model, settings);
     if (surfaceSelected)
-      options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id - 1]);
+      options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id]);
     if (!system.sweeps.empty()) options.sweep = ui::makeSweepOverlay(model, system.sweeps);
     if (solve_flag_) {
       const ModelSolution solution = solveModel(model, system, timeLimit_);
@@ -322,13 +341,9 @@ int Commands::runRender() {
                          solution.result.explanation);
       options.intervals = solution.result.x;
     }
-    if (emphasizeRow_ > 0) {
-      if (emphasizeRow_ > static_cast<int>(system.rows.size()))
-        throw InputError("--row " + std::to_string(emphasizeRow_) + ": there are " +
-                         std::to_string(system.rows.size()) + " constraint rows");
-      for (const Term& t : system.rows[static_cast<size_t>(emphasizeRow_ - 1)].terms)
+    if (!emphasizeRow_.empty())
+      for (const Term& t : rowNamed(system, emphasizeRow_).terms)
         options.emphasizedCurves.push_back(t.curve);
-    }
   }
   try {
     ui::renderModelToPng(model, options, output_);

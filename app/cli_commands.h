@@ -57,7 +57,7 @@ class Commands {
   std::string reference_;
   double threshold_ = 0.15;
   std::string highlight_;
-  int emphasizeRow_ = 0;
+  std::string emphasizeRow_;  ///< "N" (a row id) or "KIND" (its first row, e.g. sweep-order)
   bool solve_flag_ = false;
 };
 

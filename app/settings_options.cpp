@@ -112,15 +112,16 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
   };
   for (const std::string& v : sweeps_) {
     const auto m = expect("--sweep", v, sweep, "volume:N:source=A,B:target=C");
-    SweepSettings w;
+    SweepSpec w;
+    w.volume = std::stoi(m[1]);
     w.sources = ids(m[2]);
     w.targets = ids(m[3]);
-    s.sweeps[std::stoi(m[1])] = w;
+    s.sweeps[w.volume] = w;
   }
   if (!sweepDirection_.empty() || autoSweep_) {
     if (!sweepDirection_.empty() && autoSweep_)
       throw InputError("--sweep-direction and --auto-sweep exclude each other");
-    SweepSettings w;
+    SweepSpec w;
     if (autoSweep_) {
       w.automatic = true;
     } else {
@@ -129,8 +130,10 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
       const auto m = expect("--sweep-direction", sweepDirection_, vector, "X,Y,Z");
       w.direction = Vec3{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
     }
-    for (Id volume = 1; volume <= static_cast<Id>(volumes_); ++volume)
+    for (Id volume = 1; volume <= static_cast<Id>(volumes_); ++volume) {
+      w.volume = volume;
       if (!s.sweeps.count(volume)) s.sweeps[volume] = w;
+    }
   }
   return s;
 }

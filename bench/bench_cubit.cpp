@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "iastudio/problem.h"
+#include "iastudio/problem_json.h"
 #include "iastudio/solver.h"
 
 using namespace iastudio;

@@ -1,4 +1,4 @@
-# The engine: topology, import, examples and (later) constraints and the solver.
+# The engine: topology, import, examples, constraints, the sweep graph and the solver.
 # No Qt, no VTK. OpenCASCADE stays PRIVATE and out of the public headers.
 find_package(OpenCASCADE CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -8,35 +8,55 @@ find_package(Boost REQUIRED)
 find_library(LPSOLVE_LIBRARY NAMES liblpsolve55_pic.a lpsolve55_pic REQUIRED)
 find_library(COLAMD_LIBRARY NAMES colamd REQUIRED)  # header-only Boost.Geometry, for projected overlaps
 
+# One folder per pipeline stage (docs/ARCHITECTURE.md): geometry -> surface -> sweep ->
+# constraints -> solve, with io (file formats) and common (small shared pieces) beside them.
 add_library(iastudio_engine STATIC
-  src/model.cpp
-  src/model_builder.cpp
-  src/model_io.cpp
-  src/model_json.cpp
-  src/examples.cpp
-  src/vertex_type.cpp
-  src/scheme.cpp
-  src/settings.cpp
-  src/constraint.cpp
-  src/surface_analysis.cpp
-  src/constraint_system.cpp
-  src/constraint_json.cpp
-  src/reduction.cpp
-  src/sweep.cpp
-  src/sweep_orientation.cpp
-  src/sweep_designation.cpp
-  src/sweep_projection.cpp
-  src/problem.cpp
-  src/project.cpp
-  src/ilp.cpp
-  src/parity_join.cpp
-  src/refutation.cpp
-  src/solve_cache.cpp
-  src/solver.cpp
-  src/model_solve.cpp
-  src/export.cpp
+  src/common/ratio.cpp
+  src/common/sense.cpp
+  src/geometry/examples.cpp
+  src/geometry/model.cpp
+  src/geometry/model_builder.cpp
+  src/geometry/model_io.cpp
+  src/surface/scheme.cpp
+  src/surface/scheme_rows.cpp
+  src/surface/submap_overlap.cpp
+  src/surface/surface_analysis.cpp
+  src/surface/vertex_type.cpp
+  src/sweep/blind_holes.cpp
+  src/sweep/cycle_rows.cpp
+  src/sweep/linking_orientation.cpp
+  src/sweep/linking_sets.cpp
+  src/sweep/path_rows.cpp
+  src/sweep/path_search.cpp
+  src/sweep/projected_overlap.cpp
+  src/sweep/super_vertices.cpp
+  src/sweep/surface_groups.cpp
+  src/sweep/sweep_designation.cpp
+  src/sweep/sweep_graph.cpp
+  src/sweep/volume_sweep.cpp
+  src/constraints/constraint_row.cpp
+  src/constraints/constraint_system.cpp
+  src/constraints/curve_goals.cpp
+  src/constraints/reduction.cpp
+  src/constraints/settings.cpp
+  src/constraints/user_constraint.cpp
+  src/solve/ilp.cpp
+  src/solve/model_problem.cpp
+  src/solve/model_solve.cpp
+  src/solve/parity_join.cpp
+  src/solve/problem.cpp
+  src/solve/refutation.cpp
+  src/solve/solve_cache.cpp
+  src/solve/solver.cpp
+  src/io/constraint_json.cpp
+  src/io/export.cpp
+  src/io/files.cpp
+  src/io/model_json.cpp
+  src/io/problem_json.cpp
+  src/io/project.cpp
 )
-target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 target_link_libraries(iastudio_engine
   PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh

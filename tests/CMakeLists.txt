@@ -5,26 +5,39 @@ find_package(ZLIB REQUIRED)
 include(GoogleTest)
 include(RenderTest)
 
-# --- engine suites (mirror engine/src) ---
+# --- engine suites: one folder per engine stage (engine/src/<stage>), one suite per file ---
 add_executable(iastudio_engine_tests
-  engine/topology_test.cpp
-  engine/import_test.cpp
-  engine/model_json_test.cpp
-  engine/surface_constraints_test.cpp
-  engine/sweep_test.cpp
-  engine/sweep_property_test.cpp
-  engine/problem_test.cpp
-  engine/project_test.cpp
-  engine/solver_test.cpp
-  engine/parity_join_test.cpp
-  engine/cubit_benchmarks.cpp
-  engine/gmsh_check_test.cpp
-  engine/solve_cache_test.cpp
-  engine/test_solids.cpp
+  engine/common/deletion_filter_test.cpp
+  engine/common/ratio_test.cpp
+  engine/common/sense_test.cpp
+  engine/common/union_find_test.cpp
+  engine/geometry/model_io_test.cpp
+  engine/geometry/topology_test.cpp
+  engine/surface/scheme_rows_test.cpp
+  engine/sweep/sweep_property_test.cpp
+  engine/sweep/volume_sweep_test.cpp
+  engine/constraints/reduction_test.cpp
+  engine/solve/ilp_test.cpp
+  engine/solve/model_problem_test.cpp
+  engine/solve/parity_join_test.cpp
+  engine/solve/refutation_test.cpp
+  engine/solve/solve_cache_test.cpp
+  engine/solve/solver_test.cpp
+  engine/io/constraint_json_test.cpp
+  engine/io/export_test.cpp
+  engine/io/gmsh_export_test.cpp
+  engine/io/model_json_test.cpp
+  engine/io/problem_json_test.cpp
+  engine/io/project_test.cpp
+  engine/support/cubit_benchmarks.cpp
+  engine/support/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
   IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
-  IASTUDIO_BENCHMARKS_DIR="${CMAKE_SOURCE_DIR}/../shared/benchmarks")
+  IASTUDIO_BENCH_PROBLEMS_DIR="${CMAKE_SOURCE_DIR}/bench/problems")
+# Suites of private engine pieces (union-find, lp_solve wrapper, refutation) include engine/src.
+target_include_directories(iastudio_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine
+                                                         ${CMAKE_SOURCE_DIR}/engine/src)
 # Tests may build odd fixtures (a lone face) with the kernel directly.
 target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine GTest::gtest_main
@@ -146,13 +159,11 @@ iastudio_cli_test(solve_contradictory_fixes 1 "error: the constraints are incons
                   solve example:through-hole-block --sweep-direction 0,0,-1 --fix curve:14=6 --fix curve:2=5)
 iastudio_cli_test(solve_infeasible_bounds 1 "error: infeasible; these rows and bounds have no integer solution together:\nsurface 1 \\(map, i\\): curve 1 = curve 3\ncurve 1 bounds \\[1, 2\\]\ncurve 3 bounds \\[5, 5\\]"
                   solve example:l-block --bounds curve:1=:2 --fix curve:3=5)
-set(BENCHMARKS "${CMAKE_SOURCE_DIR}/../shared/benchmarks")
-if(EXISTS "${BENCHMARKS}/cubit")
-  iastudio_cli_test(solve_problem_infeasible 1 "infeasible in .*error: infeasible; these rows and bounds have no integer solution together:\nrow 1\nx2 bounds \\[0, inf\\]"
-                    solve-problem ${BENCHMARKS}/cubit/1583197819390.json)
-  iastudio_cli_test(solve_problem_pave1 0 "scale_fin_pave1_AA: optimal in [^\n]*max f 1, sum f 1266, violations 0 rows 0 bounds"
-                    solve-problem ${BENCHMARKS}/cubit/scale_fin_pave1_AA.json)
-endif()
+set(PROBLEMS "${CMAKE_SOURCE_DIR}/bench/problems/cubit")
+iastudio_cli_test(solve_problem_infeasible 1 "infeasible in .*error: infeasible; these rows and bounds have no integer solution together:\nrow 1\nx2 bounds \\[0, inf\\]"
+                  solve-problem ${PROBLEMS}/1583197819390.json.gz)
+iastudio_cli_test(solve_problem_pave1 0 "scale_fin_pave1_AA: optimal in [^\n]*max f 1, sum f 1266, violations 0 rows 0 bounds"
+                  solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz)
 
 # exports: Cubit journal, Gmsh .geo, JSON; an unwritable output is refused and nothing is written
 iastudio_cli_test(export_gmsh 0 "wrote [^\n]*cam.geo \\(gmsh\\)" export example:cam-shaft --sweep-direction 0,0,-1
@@ -181,7 +192,7 @@ iastudio_render_test(plate-holes-9-sweep example:plate-holes-9 SIZE 480x360 ARGS
 iastudio_render_test(cam-shaft-solved example:cam-shaft SIZE 480x360 ARGS --sweep-direction 0,0,-1 --solve)
 # A selected constraint row's curves drawn thick (the blind hole's order row).
 iastudio_render_test(blind-hole-block-row example:blind-hole-block SIZE 480x360
-                     ARGS --sweep-direction 0,0,-1 --row 34)
+                     ARGS --sweep-direction 0,0,-1 --row sweep-order)
 # EGL gives the same pixels as OSMesa: the same baseline serves.
 iastudio_render_test(cam-shaft-egl example:cam-shaft BACKEND egl BASELINE cam-shaft)
 # The comparison can fail: a highlighted curve, a different solid, another view.

@@ -22,8 +22,8 @@ TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
 
   // The user paves it: the engine recomputes, the table follows.
   choose(panel->schemeBox(), "pave");
-  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::Pave);
-  EXPECT_EQ(panel->constraintTable()->rowCount(), 2);
+  EXPECT_EQ(window_->session()->system().surfaces[flank].scheme, Scheme::Pave);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 1);  // even and at least 4
   EXPECT_EQ(panel->constraintTable()->item(0, 1)->text(), "pave-even");
 
   // A vertex typed as a side leaves three corners: the automatic choice becomes triprimitive.
@@ -31,8 +31,8 @@ TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
   auto* type = qobject_cast<QComboBox*>(panel->vertexTable()->cellWidget(0, 3));
   ASSERT_NE(type, nullptr);
   choose(type, "side");
-  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::TriPrimitive);
-  EXPECT_EQ(panel->constraintTable()->rowCount(), 5);  // even, minimum, three sides
+  EXPECT_EQ(window_->session()->system().surfaces[flank].scheme, Scheme::TriPrimitive);
+  EXPECT_EQ(panel->constraintTable()->rowCount(), 4);  // even and at least 6, three sides
   EXPECT_TRUE(window_->messages()->latest().isEmpty());
 }
 
@@ -57,7 +57,7 @@ TEST_F(GuiTest, AnImpossibleSchemeIsRefusedAndNothingIsLost) {
   EXPECT_TRUE(window_->messages()->latest().contains(
       QString("volume 1: linking surface %1 must be mapped or submapped").arg(flank)))
       << window_->messages()->latest().toStdString();
-  EXPECT_EQ(window_->session()->system().surfaces[flank - 1].scheme, Scheme::Map);
+  EXPECT_EQ(window_->session()->system().surfaces[flank].scheme, Scheme::Map);
 }
 
 TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
@@ -67,7 +67,7 @@ TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
   panel->intervalsBox()->setValue(8);
   emit panel->intervalsBox()->editingFinished();
   choose(panel->firmnessBox(), "hard");
-  const CurveGoal& goal = window_->session()->system().curves[2];
+  const CurveGoal& goal = window_->session()->system().curves[3];
   EXPECT_EQ(goal.firmness, Firmness::Hard);
   EXPECT_DOUBLE_EQ(goal.goal, 8);
   EXPECT_EQ(goal.lo, 8);
@@ -97,7 +97,7 @@ TEST_F(GuiTest, SweepShowsLinkingSetsPathsAndRowsAndARowHighlightsItsCurves) {
   // The Figure 7 row (the one volume row the reduction keeps): its three curves drawn thick.
   const ConstraintRow* kept = nullptr;
   for (const ConstraintRow& r : system.rows)
-    if (r.origin.kind == "sweep-path" &&
+    if (r.origin.kind == RowKind::SweepPath &&
         std::count(system.reduction.independent.begin(), system.reduction.independent.end(), r.id))
       kept = &r;
   ASSERT_NE(kept, nullptr);
@@ -151,7 +151,7 @@ TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
   }
   ASSERT_TRUE(window_->loadSettings(QString::fromStdString(path)));
   const ConstraintSystem& system = window_->session()->system();
-  EXPECT_EQ(system.curves[0].firmness, Firmness::Hard);
+  EXPECT_EQ(system.curves[1].firmness, Firmness::Hard);
   EXPECT_EQ(system.rows.back().text, "user constraint 1: curve 2 >= curve 3 + 1");
   // The file replaces the settings as a whole (as --settings does): it names no sweep.
   EXPECT_TRUE(window_->session()->settings().sweeps.empty());
@@ -167,7 +167,7 @@ TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
   }
   EXPECT_FALSE(window_->loadSettings(QString::fromStdString(path)));
   EXPECT_EQ(window_->messages()->latest(), "curve 1: lower bound 9 exceeds upper bound 2");
-  EXPECT_EQ(window_->session()->system().curves[0].firmness, Firmness::Hard);
+  EXPECT_EQ(window_->session()->system().curves[1].firmness, Firmness::Hard);
   EXPECT_FALSE(window_->saveSettings("/nonexistent-dir/s.json"));
   EXPECT_TRUE(window_->messages()->latest().startsWith(
       "/nonexistent-dir/s.json: cannot write the settings"));
@@ -230,7 +230,7 @@ TEST_F(GuiTest, LoopMinimumsAndUserConstraintsAreUndoableEdits) {
   EXPECT_EQ(stack->undoText(), QString("Set the loop minimum of surface %1 to 30").arg(top));
   int loopRows = 0;
   for (const ConstraintRow& r : window_->session()->system().rows)
-    loopRows += r.origin.kind == "loop-min" && r.origin.entity == top;
+    loopRows += r.origin.kind == RowKind::LoopMin && r.origin.entity == top;
   EXPECT_EQ(loopRows, 2);  // the cam outline and the bore
   const std::vector<long> x = waitForSolution(*window_).result.x;
   for (Id loop : window_->model()->surface(top).loops) {

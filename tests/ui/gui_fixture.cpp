@@ -48,9 +48,7 @@ void choose(QComboBox* box, const QString& text) {
 const ModelSolution& waitForSolution(MainWindow& window) {
   QElapsedTimer clock;
   clock.start();
-  while ((window.solveRunner()->busy() || !window.solution() ||
-          window.solution()->generation != window.solveRunner()->generation()) &&
-         clock.elapsed() < 30000)
+  while ((!window.solution() || !window.solveRunner()->current()) && clock.elapsed() < 30000)
     QApplication::processEvents(QEventLoop::AllEvents, 20);
   EXPECT_NE(window.solution(), nullptr);
   return *window.solution();

@@ -31,7 +31,7 @@ TEST_F(GuiTest, FiveEditsUndoThreeRedoOneSaveAndReopen) {
   EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(afterTwo));
   menuAction(*window_, "&Redo")->trigger();
   EXPECT_EQ(settingsToJson(window_->session()->settings()), settingsToJson(afterThree));
-  EXPECT_EQ(window_->session()->system().surfaces[3].scheme, Scheme::Pave);
+  EXPECT_EQ(window_->session()->system().surfaces[4].scheme, Scheme::Pave);
 
   QTemporaryDir dir;
   const QString project = dir.filePath("cam.iaproj");

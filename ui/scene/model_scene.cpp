@@ -291,7 +291,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals) {
   auto verts = vtkSmartPointer<vtkCellArray>::New();
   const bool labels = model_->curves().size() <= 400;
   for (const Curve& c : model_->curves()) {
-    const long k = (*intervals)[static_cast<size_t>(c.id - 1)];
+    const long k = intervalOf(*intervals, c.id);
     if (k < 1 || c.polyline.size() < 2) continue;
     // The k + 1 nodes at equal arc length along the display polyline.
     std::vector<double> along{0};

@@ -21,7 +21,7 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
     const std::string volume =
         sweeps.size() > 1 ? displayName(EntityKind::Volume, sweep.spec.volume) + " " : "";
     std::map<int, Vec3> groupAt;
-    for (const SweepGroup& g : sweep.groups) {
+    for (const SuperVertex& g : sweep.superVertices) {
       // On the group's surfaces: the display triangle nearest the centroid (the centroid of an
       // annulus lies in its hole).
       Vec3 on = g.position;
@@ -45,8 +45,8 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
       for (Id s : g.surfaces) o.surfaceColors[s] = c;
       o.superVertices.push_back(
           {at, c, volume + (g.source ? "source " : "target ") + std::to_string(g.id)});
-      for (size_t k = 0; k < g.loops.size(); ++k) {
-        const Vec3 loopAt = g.loopPositions[k] + lift * normal;
+      for (const SubVertex& sub : g.subVertices) {
+        const Vec3 loopAt = sub.position + lift * normal;
         o.subVertices.push_back({loopAt, c, ""});
         o.ties.push_back({loopAt, at});
       }

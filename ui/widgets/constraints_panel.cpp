@@ -50,8 +50,7 @@ ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
     const auto selected = table_->selectedItems();
     if (system_ && !selected.isEmpty()) {
       const int id = table_->item(selected.front()->row(), 0)->text().toInt();
-      for (const Term& t : system_->rows.at(static_cast<size_t>(id - 1)).terms)
-        curves.push_back(t.curve);
+      for (const Term& t : system_->row(id).terms) curves.push_back(t.curve);
     }
     remove_->setEnabled(selectedUserConstraint() != 0);
     emit rowCurvesSelected(curves);
@@ -62,8 +61,8 @@ int ConstraintsPanel::selectedUserConstraint() const {
   const auto selected = table_->selectedItems();
   if (!system_ || selected.isEmpty()) return 0;
   const int id = table_->item(selected.front()->row(), 0)->text().toInt();
-  const Provenance& origin = system_->rows.at(static_cast<size_t>(id - 1)).origin;
-  return origin.kind == "user" ? static_cast<int>(origin.entity) : 0;
+  const Provenance& origin = system_->row(id).origin;
+  return origin.kind == RowKind::User ? static_cast<int>(origin.entity) : 0;
 }
 
 void ConstraintsPanel::show(const ConstraintSystem* system) {
@@ -87,11 +86,12 @@ void ConstraintsPanel::show(const ConstraintSystem* system) {
   for (const ConstraintRow& row : system->rows) {
     const int i = table_->rowCount();
     table_->insertRow(i);
-    QString status = row.sense == RowSense::Equal ? tr("kept") : tr("inequality");
+    QString status = row.sense == Sense::Equal ? tr("kept") : tr("inequality");
     if (redundant.count(row.id)) status = tr("redundant");
     if (conflict.count(row.id)) status = tr("conflict");
-    const QString cells[] = {QString::number(row.id), QString::fromStdString(row.origin.kind),
-                             status, QString::fromStdString(row.text)};
+    const QString cells[] = {QString::number(row.id),
+                             QString::fromStdString(rowKindName(row.origin.kind)), status,
+                             QString::fromStdString(row.text)};
     for (int c = 0; c < 4; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       if (redundant.count(row.id)) item->setForeground(QColor(150, 150, 150));

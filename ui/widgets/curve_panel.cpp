@@ -49,7 +49,7 @@ void CurvePanel::show(const Model& model, const ConstraintSystem& system, const 
   filling_ = true;
   curve_ = curve;
   const Curve& c = model.curve(curve);
-  const CurveGoal& g = system.curves.at(static_cast<size_t>(curve - 1));
+  const CurveGoal& g = system.curves[curve];
   CurveSettings user;
   if (auto it = settings.curves.find(curve); it != settings.curves.end()) user = it->second;
   title_->setText(QString("<b>%1</b> (%2, length %3)")

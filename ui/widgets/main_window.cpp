@@ -16,6 +16,7 @@
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
+#include "iastudio/by_id.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
@@ -201,7 +202,8 @@ void MainWindow::sweepAll(std::optional<Vec3> direction) {
   if (!session_) return;
   Settings s = session_->settings();
   for (const Volume& v : session_->model().volumes()) {
-    SweepSettings w;
+    SweepSpec w;
+    w.volume = v.id;
     w.direction = direction;
     w.automatic = !direction;
     s.sweeps[v.id] = w;
@@ -220,7 +222,8 @@ void MainWindow::setDesignating(bool on) {
   // Start from what the engine designated (by direction or automatically), as explicit ids.
   draft_.clear();
   for (const VolumeSweep& sweep : session_->system().sweeps)
-    draft_[sweep.spec.volume] = {sweep.spec.sources, sweep.spec.targets, std::nullopt, false};
+    draft_[sweep.spec.volume] = {sweep.spec.volume, sweep.spec.sources, sweep.spec.targets,
+                                 std::nullopt, false};
   statusBar()->showMessage(
       tr("Designating sweeps: click a surface for a source, Ctrl+click for a target"));
 }
@@ -228,7 +231,8 @@ void MainWindow::setDesignating(bool on) {
 void MainWindow::toggleSweepRole(Id surface, bool target) {
   if (!session_) return;
   const Id volume = session_->model().surface(surface).volume;
-  SweepSettings& w = draft_[volume];
+  SweepSpec& w = draft_[volume];
+  w.volume = volume;
   auto toggle = [surface](std::vector<Id>& list) {
     auto it = std::find(list.begin(), list.end(), surface);
     if (it == list.end())
@@ -396,10 +400,11 @@ bool MainWindow::openModel(const QString& spec) {
   QApplication::setOverrideCursor(Qt::WaitCursor);
   try {
     Model model = loadModel(spec.toStdString());
-    // A built-in example comes with its intended sweep; other models start without one.
+    // A built-in example comes with its intended sweep (as surface ids); other models start
+    // without one.
     Settings settings;
-    for (const SweepDesignation& d : intendedSweep(model))
-      settings.sweeps[d.volume] = {d.sources, d.targets, std::nullopt, false};
+    for (const SweepSpec& d : intendedSweeps(model))
+      settings.sweeps[d.volume] = {d.volume, d.sources, d.targets, std::nullopt, false};
     loaded = std::make_unique<ModelSession>(std::move(model), spec, settings);
   } catch (const std::exception& e) {
     QApplication::restoreOverrideCursor();
@@ -493,7 +498,7 @@ void MainWindow::refreshSelection() {
   view_->setHighlight(drawable ? entity : std::nullopt);
   properties_->show(&model, entity);
   if (entity && entity->kind == EntityKind::Surface) {
-    const SurfaceAnalysis& a = session_->system().surfaces.at(static_cast<size_t>(entity->id - 1));
+    const SurfaceAnalysis& a = session_->system().surfaces[entity->id];
     const SurfaceOverlay overlay = makeSurfaceOverlay(model, a);
     view_->setSurfaceOverlay(&overlay);
     surfacePanel_->show(model, session_->system(), session_->settings(), entity->id);
@@ -503,7 +508,7 @@ void MainWindow::refreshSelection() {
     curvePanel_->show(model, session_->system(), session_->settings(), entity->id);
     curvePanel_->showIntervals(
         solution_ && !solution_->result.x.empty()
-            ? std::optional<long>(solution_->result.x[static_cast<size_t>(entity->id - 1)])
+            ? std::optional<long>(intervalOf(solution_->result.x, entity->id))
             : std::nullopt);
     editors_->setCurrentWidget(curvePanel_);
   } else {

@@ -79,7 +79,7 @@ class MainWindow : public QMainWindow {
   /// a target at least), the draft is kept and drawn.
   void setDesignating(bool on);
   void toggleSweepRole(Id surface, bool target);
-  [[nodiscard]] const std::map<Id, SweepSettings>& sweepDraft() const { return draft_; }
+  [[nodiscard]] const std::map<Id, SweepSpec>& sweepDraft() const { return draft_; }
 
   /// Replaces the error dialog for failed loads (tests capture messages instead of a modal box).
   void setErrorReporter(std::function<void(const QString&)> reporter);
@@ -120,7 +120,7 @@ class MainWindow : public QMainWindow {
   MessagePanel* messages_ = nullptr;
   ConstraintsPanel* constraints_ = nullptr;
   QAction* designate_ = nullptr;
-  std::map<Id, SweepSettings> draft_;
+  std::map<Id, SweepSpec> draft_;
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
   SolveRunner* solver_ = nullptr;
   std::unique_ptr<ModelSolution> solution_;

@@ -53,8 +53,7 @@ bool MainWindow::saveSettings(const QString& path) {
 
 bool MainWindow::exportIntervalsTo(const QString& path) {
   if (!session_) return false;
-  const bool current =
-      solution_ && !solver_->busy() && solution_->generation == solver_->generation();
+  const bool current = solution_ && solver_->current();
   if (!current || solution_->result.x.empty()) {
     messages_->report(
         tr("%1: no intervals to export yet (%2)")
@@ -87,8 +86,7 @@ bool MainWindow::exportImage(const QString& path, int width, int height) {
                                        selection_->kind == EntityKind::Curve);
   if (drawable) options.highlight = selection_;
   if (selection_ && selection_->kind == EntityKind::Surface)
-    options.overlay = makeSurfaceOverlay(
-        model, session_->system().surfaces.at(static_cast<size_t>(selection_->id - 1)));
+    options.overlay = makeSurfaceOverlay(model, session_->system().surfaces[selection_->id]);
   if (!session_->system().sweeps.empty())
     options.sweep = makeSweepOverlay(model, session_->system().sweeps);
   options.emphasizedCurves = emphasized_;
@@ -141,8 +139,7 @@ Project MainWindow::currentProject() const {
   p.modelHash = contentHash(spec);
   p.settings = session_->settings();
   // The intervals on screen, when they answer these settings (not a solve still running).
-  if (solution_ && !solver_->busy() && solution_->generation == solver_->generation())
-    p.solution = solution_->result.x;
+  if (solution_ && solver_->current()) p.solution = solution_->result.x;
   return p;
 }
 

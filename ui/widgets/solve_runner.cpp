@@ -8,9 +8,12 @@ SolveRunner::SolveRunner(QObject* parent) : QObject(parent) {
   debounce_.setSingleShot(true);
   debounce_.setInterval(100);
   connect(&debounce_, &QTimer::timeout, this, &SolveRunner::start);
-  connect(&watcher_, &QFutureWatcher<ModelSolution>::finished, this, [this] {
-    const ModelSolution solution = watcher_.result();
-    if (solution.generation == generation_) emit solved(solution);
+  connect(&watcher_, &QFutureWatcher<Answer>::finished, this, [this] {
+    const Answer answer = watcher_.result();
+    if (answer.generation == generation_) {
+      delivered_ = answer.generation;
+      emit solved(answer.solution);
+    }
     if (pending_ && !debounce_.isActive()) start();  // a request came in while solving
   });
 }
@@ -34,9 +37,7 @@ void SolveRunner::start() {
   const int generation = generation_;
   const auto cache = cache_;
   watcher_.setFuture(QtConcurrent::run([model, system, generation, cache] {
-    ModelSolution solution = solveModel(*model, *system, 20, cache.get());
-    solution.generation = generation;
-    return solution;
+    return Answer{generation, solveModel(*model, *system, 20, cache.get())};
   }));
 }
 

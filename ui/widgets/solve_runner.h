@@ -22,7 +22,8 @@ class SolveRunner : public QObject {
   /// Asks for a solve of this state; supersedes every earlier request.
   void request(const Model& model, const ConstraintSystem& system);
   [[nodiscard]] bool busy() const { return pending_ || watcher_.isRunning(); }
-  [[nodiscard]] int generation() const { return generation_; }
+  /// Whether the last solution delivered answers the newest request (nothing newer is pending).
+  [[nodiscard]] bool current() const { return !busy() && delivered_ == generation_; }
 
  signals:
   /// The newest request's solution.
@@ -31,12 +32,19 @@ class SolveRunner : public QObject {
  private:
   void start();
 
+  /// A solution with the request it answers.
+  struct Answer {
+    int generation = 0;
+    ModelSolution solution;
+  };
+
   QTimer debounce_;
-  QFutureWatcher<ModelSolution> watcher_;
+  QFutureWatcher<Answer> watcher_;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ConstraintSystem> system_;
   std::shared_ptr<SolveCache> cache_ = std::make_shared<SolveCache>();
-  int generation_ = 0;
+  int generation_ = 0;  ///< of the newest request
+  int delivered_ = -1;  ///< of the last solution delivered
   bool pending_ = false;
 };
 

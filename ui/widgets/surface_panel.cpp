@@ -78,7 +78,7 @@ void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
                         const Settings& settings, Id surface) {
   filling_ = true;
   surface_ = surface;
-  const SurfaceAnalysis& a = system.surfaces.at(static_cast<size_t>(surface - 1));
+  const SurfaceAnalysis& a = system.surfaces[surface];
   const SurfaceSettings* user = nullptr;
   if (auto it = settings.surfaces.find(surface); it != settings.surfaces.end()) user = &it->second;
   title_->setText(QString("<b>%1</b>: %2")
@@ -100,12 +100,12 @@ void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
   for (const VolumeSweep& sweep : system.sweeps) {
     const QString volume =
         QString::fromStdString(displayName(EntityKind::Volume, sweep.spec.volume));
-    for (const SweepGroup& g : sweep.groups)
+    for (const SuperVertex& g : sweep.superVertices)
       if (std::count(g.surfaces.begin(), g.surfaces.end(), surface))
         role = tr("%1 of %2 (group %3, %4 loops)")
                    .arg(g.source ? tr("source") : tr("target"), volume)
                    .arg(g.id)
-                   .arg(g.loops.size());
+                   .arg(g.subVertices.size());
     for (const LinkingSet& l : sweep.linkingSets)
       if (std::count(l.surfaces.begin(), l.surfaces.end(), surface))
         role = tr("linking surface of %1: linking set %2 (%3)")
@@ -153,7 +153,7 @@ void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
     const int row = rows_->rowCount();
     rows_->insertRow(row);
     rows_->setItem(row, 0, cell(QString::number(r.id)));
-    rows_->setItem(row, 1, cell(QString::fromStdString(r.origin.kind)));
+    rows_->setItem(row, 1, cell(QString::fromStdString(rowKindName(r.origin.kind))));
     const std::string& text = r.text;
     rows_->setItem(row, 2, cell(QString::fromStdString(text.substr(text.find(": ") + 2))));
   }

@@ -2,19 +2,37 @@
 // A linear constraint row on curve intervals, with where it came from and a readable form:
 // "surface 4 (map, j): curve 3 + curve 7 = curve 9 + curve 12".
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "iastudio/sense.h"
 #include "iastudio/topology.h"
 
 namespace iastudio {
 
-/// `Even`: the sum of the terms is an even number (the solver adds an integer helper k with
-/// sum = 2k); its rhs is unused.
-enum class RowSense { Equal, LessEqual, GreaterEqual, Even };
+/// What made a row: a scheme (of a surface), the user, a fixed count, or a swept volume.
+enum class RowKind {
+  MapI,           ///< map, i direction: sum(+i) = sum(-i)              (paper eq. 3)
+  MapJ,           ///< map, j direction: sum(+j) = sum(-j)              (paper eq. 4)
+  SubmapI,        ///< submap, per loop, i direction                     (paper eq. 3)
+  SubmapJ,        ///< submap, per loop, j direction                     (paper eq. 4)
+  SubmapOverlap,  ///< submap non-overlap, added as violated (submap_overlap.cpp)
+  PaveEven,       ///< paving: the boundary sum is even and at least 4
+  TriEven,        ///< triprimitive: the boundary sum is even and at least 6
+  TriSide,        ///< triprimitive: each side at most the other two minus 2
+  LoopMin,        ///< the user's minimum per loop of a surface
+  User,           ///< a user constraint ("c2 + c3 >= c4 + 4")
+  Fixed,          ///< a hard interval count (only in the reduction)
+  SweepPath,      ///< two edge paths between one source and one target are equal (the paper)
+  SweepCycle,     ///< a cycle of the collapsed sweep graph sums to 0 (path initialisation)
+  SweepOrder,     ///< a blind hole or layer order: at least one layer between two groups
+};
 
-/// "=", "<=", ">=", "even".
-[[nodiscard]] std::string senseName(RowSense sense);
+/// "map-i", "map-j", "submap-i", "submap-j", "submap-overlap", "pave-even", "tri-even",
+/// "tri-side", "loop-min", "user", "fixed", "sweep-path", "sweep-cycle", "sweep-order".
+[[nodiscard]] std::string rowKindName(RowKind kind);
+[[nodiscard]] std::optional<RowKind> parseRowKind(const std::string& name);
 
 struct Term {
   Id curve = 0;
@@ -26,10 +44,9 @@ struct Term {
 
 /// Where a row came from.
 struct Provenance {
-  std::string kind;  ///< map-i, map-j, submap-i, submap-j, submap-overlap, pave-even, pave-min,
-                     ///< tri-even, tri-min, tri-side, loop-min, user, ...
+  RowKind kind = RowKind::User;
   EntityKind entityKind = EntityKind::Surface;
-  Id entity = 0;      ///< the surface, volume or user-constraint number
+  Id entity = 0;      ///< the surface, volume or curve; for a user constraint, its number
   std::string label;  ///< the parenthesised part of the text: "map, j", "pave, even", ...
 };
 
@@ -37,12 +54,12 @@ struct ConstraintRow {
   int id = 0;  ///< 1-based within its system
   Provenance origin;
   std::vector<Term> terms;  ///< sorted by curve, no zero coefficients, each curve once
-  RowSense sense = RowSense::Equal;
+  Sense sense = Sense::Equal;
   long rhs = 0;
   std::string text;  ///< readable form, set by formatRow
 
-  /// Left side minus right side for an assignment (intervals indexed by curve id - 1).
-  [[nodiscard]] long activity(const std::vector<long>& intervals) const;
+  /// The sum of the terms for an assignment (intervals laid out by curve id, see by_id.h).
+  [[nodiscard]] __int128 activity(const std::vector<long>& intervals) const;
   /// Whether an assignment satisfies the row.
   [[nodiscard]] bool satisfiedBy(const std::vector<long>& intervals) const;
 };

@@ -10,8 +10,7 @@
 namespace iastudio {
 
 struct ModelSolution {
-  int generation = 0;              ///< for callers that solve in the background
-  SolveResult result;              ///< x indexed by curve id - 1
+  SolveResult result;              ///< x laid out by curve id (by_id.h)
   int overlapRowsAdded = 0;        ///< non-overlap rows the loop added
   std::vector<Id> conflictCurves;  ///< when infeasible: curves of the conflicting rows and bounds
 };

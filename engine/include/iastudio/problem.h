@@ -1,20 +1,18 @@
 #pragma once
-// An interval-assignment problem as plain data, independent of geometry: the `ia-problem/1`
-// format of shared/benchmarks/FORMAT.md. Integer variables with bounds and optional real goals,
-// and rows over them. The solver (a later module) works on this; models become problems through
-// problemFromSystem.
+// An interval-assignment problem as plain data, independent of geometry: integer variables with
+// bounds and optional real goals, and rows over them (the ia-problem/1
+// format, docs/problem-format.md; problem_json.h reads and writes it). The solver works on this and
+// knows nothing of models; model_problem.h makes a model's constraint system into one.
 
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "iastudio/constraint_system.h"
+#include "iastudio/ratio.h"
+#include "iastudio/sense.h"
 
 namespace iastudio {
-
-/// `Even`: sum - rhs is an even number of at least 4 (sum = rhs + 2k, k >= 2).
-enum class ProblemSense { Equal, LessEqual, GreaterEqual, Even };
 
 struct ProblemVariable {
   std::optional<long> lo = 1;  ///< nullopt: unbounded
@@ -25,7 +23,7 @@ struct ProblemVariable {
 
 struct ProblemRow {
   std::vector<std::pair<int, long>> terms;  ///< (0-based column, coefficient), columns ascending
-  ProblemSense sense = ProblemSense::Equal;
+  Sense sense = Sense::Equal;
   long rhs = 0;
   std::string name;  ///< the readable row, or "row 7" for files
 };
@@ -36,16 +34,8 @@ struct Problem {
   std::vector<ProblemRow> rows;
 };
 
-/// Parses an ia-problem/1 document. Unknown fields are ignored (as the format asks).
-/// @throws InputError naming `origin`, the field and the index: bad JSON, wrong types, columns out
-///         of range or repeated, NaN or non-positive goals, crossed bounds, unknown senses.
-[[nodiscard]] Problem parseProblemJson(const std::string& text, const std::string& origin);
-/// Reads a file (plain or gzipped). @throws InputError.
-[[nodiscard]] Problem readProblemFile(const std::string& path);
-[[nodiscard]] std::string problemToJson(const Problem& problem);
-/// A solution vector: a JSON array with one integer per variable, plain or gzipped (the
-/// iia-solutions files of shared/benchmarks). @throws InputError.
-[[nodiscard]] std::vector<long> readSolutionFile(const std::string& path);
+/// Whether a row holds at x (128-bit sums: no overflow).
+[[nodiscard]] bool rowHolds(const ProblemRow& row, const std::vector<long>& x);
 
 /// Independent check of a vector against every row and bound.
 struct Violations {
@@ -53,20 +43,11 @@ struct Violations {
   std::vector<int> variables;  ///< indices of variables out of bounds
   [[nodiscard]] bool none() const { return rows.empty() && variables.empty(); }
 };
+/// @throws InputError when x does not have one value per variable.
 [[nodiscard]] Violations checkSolution(const Problem& problem, const std::vector<long>& x);
 
-/// One variable's ratio (FORMAT.md): x/g at or above the goal, g/x below it, +infinity at x <= 0.
-[[nodiscard]] double goalRatio(double goal, long x);
-/// f_j = x/g above the goal, g/x below it (FORMAT.md), for variables with a goal, sorted in
+/// f_j = x/g above the goal, g/x below it (ratio.h), for variables with a goal, sorted in
 /// decreasing order; +infinity where x <= 0.
 [[nodiscard]] std::vector<double> ratioVector(const Problem& problem, const std::vector<long>& x);
-/// -1 when a is lexicographically smaller (better) than b, 1 when larger, 0 when equal within a
-/// relative tolerance.
-[[nodiscard]] int compareRatioVectors(const std::vector<double>& a, const std::vector<double>& b,
-                                      double tolerance = 1e-9);
-
-/// The model's problem: one variable per curve (goal, bounds; a hard count fixes both bounds) and
-/// one row per constraint row; a surface's "even" and "at least 4" rows become one Even row.
-[[nodiscard]] Problem problemFromSystem(const Model& model, const ConstraintSystem& system);
 
 }  // namespace iastudio

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "iastudio/files.h"
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
 
@@ -31,9 +32,7 @@ struct Project {
 [[nodiscard]] Project readProject(const std::string& path);
 [[nodiscard]] std::string projectToJson(const Project& project);
 
-/// Writes to a temporary file beside `path`, flushes it to disk, then renames it over `path`.
-/// @throws InputError naming the path when it cannot be written; the old file is then untouched.
-void writeFileAtomically(const std::string& path, const std::string& content);
+/// Writes the project atomically (files.h). @throws InputError naming the path.
 inline void writeProject(const Project& project, const std::string& path) {
   writeFileAtomically(path, projectToJson(project));
 }

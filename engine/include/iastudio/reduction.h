@@ -1,19 +1,29 @@
 #pragma once
-// Exact Gaussian elimination of the equality rows (paper, "Interval Assignment": "A Gaussian
+// Exact Gaussian elimination of equality rows (paper, "Interval Assignment": "A Gaussian
 // elimination step reduces the constraints to a minimal spanning set"). Arithmetic is
 // fraction-free on integers (each combined row is divided by the gcd of its entries), never
 // floating point, so a redundant row is recognised exactly and an inconsistent system (0 = k)
 // is proved, with the original rows that combine into it.
+//
+// It works on plain sparse rows, so the constraint system (rows over curve ids) and the solver
+// (rows over problem columns) share it; neither knows the other's types.
 
 #include <string>
+#include <utility>
 #include <vector>
-
-#include "iastudio/constraint.h"
 
 namespace iastudio {
 
+/// One equality row: sum(coefficient * x[variable]) = rhs.
+struct SparseRow {
+  int id = 0;  ///< the caller's name for the row, reported back in Reduction
+  std::vector<std::pair<int, long>> terms;  ///< (variable, coefficient), variables ascending
+  long rhs = 0;
+  std::string text;  ///< readable form, for the conflict text
+};
+
 struct Reduction {
-  int equalityRows = 0;          ///< rows considered (Equal rows, plus fixed curves)
+  int equalityRows = 0;          ///< rows considered
   std::vector<int> independent;  ///< ids of the rows kept: a minimal spanning subset, in order
   std::vector<int> redundant;    ///< ids of the rows implied by earlier ones
   /// When inconsistent: the ids of the rows whose combination reads 0 = k (k != 0), and k.
@@ -24,11 +34,9 @@ struct Reduction {
   [[nodiscard]] bool consistent() const { return conflict.empty(); }
 };
 
-/// Reduces the Equal rows of `rows` in their order (earlier rows are preferred as pivots, so
-/// surface rows come before volume rows). `extra` rows (e.g. fixed curves, "curve 7 fixed = 3")
-/// join the elimination after `rows`; give them ids that do not clash.
+/// Reduces the rows in their order (earlier rows are preferred as pivots, so surface rows given
+/// first stay before volume rows) and stops at the first inconsistent combination.
 /// @throws Error when coefficients outgrow 64 bits (never seen on real models).
-[[nodiscard]] Reduction reduceEqualities(const std::vector<ConstraintRow>& rows,
-                                         const std::vector<ConstraintRow>& extra = {});
+[[nodiscard]] Reduction reduceEqualities(const std::vector<SparseRow>& rows);
 
 }  // namespace iastudio

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "iastudio/scheme.h"
+#include "iastudio/sweep_spec.h"
 #include "iastudio/topology.h"
 #include "iastudio/vertex_type.h"
 
@@ -49,16 +50,9 @@ struct VolumeSettings {
   std::optional<double> size;
 };
 
-/// A volume's sweep: explicit sources and targets, or a direction, or found automatically.
-struct SweepSettings {
-  std::vector<Id> sources, targets;
-  std::optional<Vec3> direction;
-  bool automatic = false;
-};
-
 struct Settings {
   std::optional<double> size;
-  std::map<Id, SweepSettings> sweeps;  ///< by volume
+  std::map<Id, SweepSpec> sweeps;  ///< by volume (each spec's volume is its key)
   std::map<Id, VolumeSettings> volumes;
   std::map<Id, SurfaceSettings> surfaces;
   std::map<Id, CurveSettings> curves;

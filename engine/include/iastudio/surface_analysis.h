@@ -47,6 +47,9 @@ struct SurfaceAnalysis {
 [[nodiscard]] SurfaceAnalysis analyzeSurface(const Model& model, Id surface,
                                              const SurfaceSettings* settings = nullptr);
 
+/// "outer loop 7" or "inner loop 9": how rows and messages name a loop.
+[[nodiscard]] std::string loopName(const LoopLabels& loop);
+
 /// Why `scheme` cannot mesh the analysed surface, or nullopt when it can.
 [[nodiscard]] std::optional<std::string> schemeRefusal(const SurfaceAnalysis& analysis,
                                                        Scheme scheme);

@@ -1,0 +1,87 @@
+// Collecting a model's rows: surfaces, user, volumes; then the reduction (constraint_system.h).
+
+#include "iastudio/constraint_system.h"
+
+#include <map>
+
+namespace iastudio {
+
+namespace {
+
+SparseRow sparseRowOf(const ConstraintRow& row) {
+  SparseRow out;
+  out.id = row.id;
+  for (const Term& t : row.terms) out.terms.push_back({t.curve, t.coefficient});
+  out.rhs = row.rhs;
+  out.text = row.text;
+  return out;
+}
+
+/// Every equality row, then one "curve N fixed = K" row per hard count (ids after the rows), so
+/// contradictory fixed counts are caught with the rows.
+Reduction reduceSystem(const ConstraintSystem& system) {
+  std::vector<SparseRow> equalities;
+  for (const ConstraintRow& r : system.rows)
+    if (r.sense == Sense::Equal) equalities.push_back(sparseRowOf(r));
+  int nextId = static_cast<int>(system.rows.size()) + 1;
+  for (const CurveGoal& g : system.curves) {
+    if (g.firmness != Firmness::Hard) continue;
+    equalities.push_back(
+        {nextId++,
+         {{g.curve, 1}},
+         g.lo,
+         displayName(EntityKind::Curve, g.curve) + " fixed = " + std::to_string(g.lo)});
+  }
+  return reduceEqualities(equalities);
+}
+
+}  // namespace
+
+ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings) {
+  validateSettings(model, settings);
+  ConstraintSystem system;
+  system.curves = curveGoals(model, settings);
+  std::map<Id, const SurfaceSettings*> surfaceSettings;
+  for (const Surface& s : model.surfaces()) {
+    const SurfaceSettings* ss = nullptr;
+    if (auto it = settings.surfaces.find(s.id); it != settings.surfaces.end()) ss = &it->second;
+    surfaceSettings[s.id] = ss;
+    system.surfaces.push_back(analyzeSurface(model, s.id, ss));
+  }
+  std::vector<SweepSpec> specs;
+  std::map<Id, Id> projectedTargets;  // target surface -> its volume
+  for (const auto& [volume, request] : settings.sweeps) {
+    SweepSpec spec = request;
+    spec.volume = volume;
+    spec = resolveSweep(model, spec, system.surfaces);
+    for (Id t : spec.targets) projectedTargets[t] = volume;
+    specs.push_back(spec);
+  }
+  for (const Surface& s : model.surfaces()) {
+    SurfaceAnalysis& a = system.surfaces[s.id];
+    const auto target = projectedTargets.find(s.id);
+    if (target != projectedTargets.end())
+      a.reason += "; target of " + displayName(EntityKind::Volume, target->second) +
+                  ", meshed by projection: no scheme rows";
+    auto rows =
+        surfaceRows(model, a, surfaceSettings[s.id], static_cast<int>(system.rows.size()) + 1,
+                    target == projectedTargets.end());
+    system.rows.insert(system.rows.end(), rows.begin(), rows.end());
+  }
+  for (size_t i = 0; i < settings.constraints.size(); ++i) {
+    ConstraintRow row =
+        parseUserConstraint(settings.constraints[i], static_cast<int>(i) + 1, model);
+    row.id = static_cast<int>(system.rows.size()) + 1;
+    system.rows.push_back(row);
+  }
+  for (const SweepSpec& spec : specs) {
+    VolumeSweep sweep =
+        analyzeSweep(model, system.surfaces, spec, static_cast<int>(system.rows.size()) + 1);
+    system.rows.insert(system.rows.end(), sweep.rows.begin(), sweep.rows.end());
+    system.sweeps.push_back(std::move(sweep));
+  }
+  system.reduction = reduceSystem(system);
+  return system;
+}
+
+}  // namespace iastudio

@@ -1,0 +1,50 @@
+// Goals from sizes, as Cubit derives them (curve_goals.h).
+
+#include "iastudio/curve_goals.h"
+
+#include <algorithm>
+
+namespace iastudio {
+
+ById<CurveGoal> curveGoals(const Model& model, const Settings& settings) {
+  const double fallback = settings.size.value_or(defaultSize(model));
+  ById<CurveGoal> goals;
+  for (const Curve& c : model.curves()) {
+    CurveGoal g;
+    g.curve = c.id;
+    const CurveSettings* cs = nullptr;
+    if (auto it = settings.curves.find(c.id); it != settings.curves.end()) cs = &it->second;
+    // 0 means "not set yet" (every valid size is positive).
+    double size = cs && cs->size ? *cs->size : 0.0;
+    auto takeSmallest = [&size](const std::optional<double>& candidate) {
+      if (candidate && (size == 0 || *candidate < size)) size = *candidate;
+    };
+    if (size == 0)
+      for (Id s : c.surfaces)
+        if (auto it = settings.surfaces.find(s); it != settings.surfaces.end())
+          takeSmallest(it->second.size);
+    if (size == 0)
+      for (Id s : c.surfaces)
+        if (auto it = settings.volumes.find(model.surface(s).volume); it != settings.volumes.end())
+          takeSmallest(it->second.size);
+    g.size = size > 0 ? size : fallback;
+    g.goal = std::max(1.0, c.length / g.size);
+    if (cs && cs->intervals) {
+      g.goal = *cs->intervals;
+      g.size = 0;
+      g.firmness = cs->firmness.value_or(Firmness::Soft);
+    } else if (cs && cs->firmness) {
+      g.firmness = *cs->firmness;
+    }
+    if (cs && cs->lo) g.lo = *cs->lo;
+    if (cs && cs->hi) g.hi = *cs->hi;
+    if (g.firmness == Firmness::Hard) {
+      g.lo = static_cast<long>(g.goal);
+      g.hi = g.lo;
+    }
+    goals.push_back(g);
+  }
+  return goals;
+}
+
+}  // namespace iastudio

@@ -1,0 +1,142 @@
+#include "iastudio/reduction.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <optional>
+
+#include "iastudio/error.h"
+
+namespace iastudio {
+
+namespace {
+
+using Wide = __int128;
+
+struct WideRow {
+  std::vector<std::pair<int, Wide>> terms;  ///< sorted by variable, non-zero
+  Wide rhs = 0;
+  std::map<size_t, Wide> combination;  ///< original row index -> multiplier (when tracking)
+};
+
+Wide absWide(Wide v) { return v < 0 ? -v : v; }
+Wide gcdWide(Wide a, Wide b) {
+  a = absWide(a), b = absWide(b);
+  while (b != 0) {
+    const Wide t = a % b;
+    a = b, b = t;
+  }
+  return a;
+}
+
+void normalize(WideRow& r, bool track) {
+  Wide g = absWide(r.rhs);
+  for (const auto& t : r.terms) g = gcdWide(g, t.second);
+  if (track)
+    for (const auto& c : r.combination) g = gcdWide(g, c.second);
+  if (g > 1) {
+    for (auto& t : r.terms) t.second /= g;
+    r.rhs /= g;
+    if (track)
+      for (auto& c : r.combination) c.second /= g;
+  }
+  // Kept within 62 bits, so the next a * r - b * p stays far inside 128 bits.
+  const Wide limit = Wide(1) << 62;
+  bool tooLarge = absWide(r.rhs) > limit;
+  for (const auto& t : r.terms) tooLarge = tooLarge || absWide(t.second) > limit;
+  if (track)
+    for (const auto& c : r.combination) tooLarge = tooLarge || absWide(c.second) > limit;
+  if (tooLarge) throw Error("reduction: coefficients outgrew 64 bits");
+}
+
+/// r := a*r - b*p, with a = p's pivot coefficient and b = r's coefficient of the pivot.
+void eliminate(WideRow& r, const WideRow& p, Wide a, Wide b, bool track) {
+  std::vector<std::pair<int, Wide>> out;
+  size_t i = 0, j = 0;
+  while (i < r.terms.size() || j < p.terms.size()) {
+    if (j == p.terms.size() || (i < r.terms.size() && r.terms[i].first < p.terms[j].first)) {
+      out.push_back({r.terms[i].first, a * r.terms[i].second});
+      ++i;
+    } else if (i == r.terms.size() || p.terms[j].first < r.terms[i].first) {
+      out.push_back({p.terms[j].first, -b * p.terms[j].second});
+      ++j;
+    } else {
+      const Wide v = a * r.terms[i].second - b * p.terms[j].second;
+      if (v != 0) out.push_back({r.terms[i].first, v});
+      ++i, ++j;
+    }
+  }
+  r.terms = std::move(out);
+  r.rhs = a * r.rhs - b * p.rhs;
+  if (track) {
+    for (auto& c : r.combination) c.second *= a;
+    for (const auto& [row, m] : p.combination) r.combination[row] -= b * m;
+    for (auto it = r.combination.begin(); it != r.combination.end();)
+      it = it->second == 0 ? r.combination.erase(it) : std::next(it);
+  }
+  normalize(r, track);
+}
+
+struct Outcome {
+  std::vector<size_t> independent, redundant;
+  std::optional<WideRow> conflict;
+};
+
+Outcome run(const std::vector<SparseRow>& rows, bool track) {
+  Outcome outcome;
+  std::map<int, WideRow> pivots;  // pivot variable -> row (its first variable)
+  for (size_t index = 0; index < rows.size(); ++index) {
+    WideRow r;
+    for (const auto& [v, a] : rows[index].terms) r.terms.push_back({v, a});
+    r.rhs = rows[index].rhs;
+    if (track) r.combination[index] = 1;
+    for (size_t k = 0; k < r.terms.size();) {
+      auto it = pivots.find(r.terms[k].first);
+      if (it == pivots.end()) {
+        ++k;
+        continue;
+      }
+      const Wide b = r.terms[k].second;
+      const Wide a = it->second.terms.front().second;
+      const int pivot = r.terms[k].first;
+      eliminate(r, it->second, a, b, track);
+      // Variables below the pivot are unchanged; continue from the first one above it.
+      k = static_cast<size_t>(std::lower_bound(r.terms.begin(), r.terms.end(), pivot,
+                                               [](const auto& t, int v) { return t.first < v; }) -
+                              r.terms.begin());
+    }
+    if (r.terms.empty()) {
+      if (r.rhs == 0) {
+        outcome.redundant.push_back(index);
+        continue;
+      }
+      outcome.conflict = r;
+      return outcome;
+    }
+    outcome.independent.push_back(index);
+    pivots.emplace(r.terms.front().first, std::move(r));
+  }
+  return outcome;
+}
+
+}  // namespace
+
+Reduction reduceEqualities(const std::vector<SparseRow>& rows) {
+  Reduction result;
+  result.equalityRows = static_cast<int>(rows.size());
+  Outcome outcome = run(rows, false);
+  if (outcome.conflict) outcome = run(rows, true);  // again, remembering combinations
+  for (size_t i : outcome.independent) result.independent.push_back(rows[i].id);
+  for (size_t i : outcome.redundant) result.redundant.push_back(rows[i].id);
+  if (outcome.conflict) {
+    // The combination reads 0 = rhs with rhs != 0.
+    result.conflictValue = static_cast<long>(outcome.conflict->rhs);
+    for (const auto& [index, m] : outcome.conflict->combination) {
+      result.conflict.push_back(rows[index].id);
+      result.conflictText += rows[index].text + "\n";
+    }
+  }
+  return result;
+}
+
+}  // namespace iastudio

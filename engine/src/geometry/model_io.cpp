@@ -1,0 +1,212 @@
+// STEP and BREP reading (plain or gzipped) and STEP writing, with messages that name the file
+// and the reason for every failure the user can cause.
+
+#include <zlib.h>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Reader.hxx>
+#include <STEPControl_Writer.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+
+#include <unistd.h>
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "geometry/geometry_kernel.h"
+#include "iastudio/error.h"
+#include "iastudio/examples.h"
+#include "iastudio/model_io.h"
+
+namespace iastudio {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+enum class Format { Step, Brep };
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Whole file content; gzip data is inflated (zlib reads plain files through unchanged).
+std::string readContent(const std::string& path) {
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file) throw ImportError(path, "cannot open the file for reading");
+  std::string content;
+  char buffer[1 << 16];
+  for (;;) {
+    const int n = gzread(file, buffer, sizeof buffer);
+    if (n < 0) {
+      int code = 0;
+      const std::string why = gzerror(file, &code);
+      gzclose(file);
+      throw ImportError(path, "corrupt gzip data (" + why + ")");
+    }
+    if (n == 0) break;
+    content.append(buffer, static_cast<size_t>(n));
+  }
+  const int closed = gzclose(file);
+  if (closed == Z_BUF_ERROR) throw ImportError(path, "truncated gzip data");
+  if (closed != Z_OK) throw ImportError(path, "corrupt gzip data");
+  return content;
+}
+
+Format formatOf(const std::string& path, const std::string& content) {
+  std::string name = lower(fs::path(path).filename().string());
+  if (endsWith(name, ".gz")) name.resize(name.size() - 3);
+  if (endsWith(name, ".step") || endsWith(name, ".stp")) return Format::Step;
+  if (endsWith(name, ".brep") || endsWith(name, ".brp")) return Format::Brep;
+  // Unknown extension: recognise the content, else refuse.
+  if (content.find("ISO-10303-21") != std::string::npos) return Format::Step;
+  if (content.find("CASCADE Topology") != std::string::npos) return Format::Brep;
+  throw ImportError(path,
+                    "unsupported format (expected STEP .step/.stp or BREP .brep/.brp, "
+                    "optionally gzipped)");
+}
+
+/// A private temporary copy for the kernel readers, which only read from paths.
+class TempFile {
+ public:
+  TempFile(const std::string& content, const std::string& suffix) {
+    std::string pattern = (fs::temp_directory_path() / ("iastudio-XXXXXX" + suffix)).string();
+    std::vector<char> name(pattern.begin(), pattern.end());
+    name.push_back('\0');
+    const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
+    if (fd < 0)
+      throw Error("cannot create a temporary file in " + fs::temp_directory_path().string());
+    path_ = name.data();
+    const char* data = content.data();
+    size_t left = content.size();
+    while (left > 0) {
+      const ssize_t written = ::write(fd, data, left);
+      if (written <= 0) {
+        ::close(fd);
+        std::remove(path_.c_str());
+        throw Error("cannot write the temporary file " + path_);
+      }
+      data += written;
+      left -= static_cast<size_t>(written);
+    }
+    ::close(fd);
+  }
+  ~TempFile() { std::remove(path_.c_str()); }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+void checkStepText(const std::string& path, const std::string& content) {
+  const size_t start = content.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || content.compare(start, 13, "ISO-10303-21;") != 0)
+    throw ImportError(path, "not a STEP file (it does not start with ISO-10303-21;)");
+  const size_t tail = content.size() > 4096 ? content.size() - 4096 : 0;
+  if (content.find("END-ISO-10303-21;", tail) == std::string::npos)
+    throw ImportError(path, "truncated STEP file (no END-ISO-10303-21; at its end)");
+  if (content.find("DATA;") == std::string::npos)
+    throw ImportError(path, "not a STEP file (no DATA section)");
+}
+
+TopoDS_Shape readStep(const std::string& path, const std::string& kernelPath) {
+  STEPControl_Reader reader;
+  if (reader.ReadFile(kernelPath.c_str()) != IFSelect_RetDone)
+    throw ImportError(path, "the STEP reader could not parse the file");
+  if (reader.TransferRoots() == 0 || reader.NbShapes() == 0)
+    throw ImportError(path, "the STEP file holds no shape");
+  return reader.OneShape();
+}
+
+TopoDS_Shape readBrep(const std::string& path, const std::string& kernelPath) {
+  TopoDS_Shape shape;
+  BRep_Builder builder;
+  if (!BRepTools::Read(shape, kernelPath.c_str(), builder) || shape.IsNull())
+    throw ImportError(path, "not a readable BREP file");
+  return shape;
+}
+
+}  // namespace
+
+Model importModel(const std::string& path) {
+  silenceKernelMessages();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ImportError(path, "file does not exist");
+  if (!fs::is_regular_file(path, ec)) throw ImportError(path, "not a regular file");
+  if (fs::file_size(path, ec) == 0) throw ImportError(path, "file is empty");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw ImportError(path, "cannot open the file for reading (permission denied?)");
+  }
+  const std::string content = readContent(path);
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ImportError(path, "file is empty");
+  const Format format = formatOf(path, content);
+  if (format == Format::Step) checkStepText(path, content);
+
+  TopoDS_Shape shape;
+  try {
+    const TempFile copy(content, format == Format::Step ? ".step" : ".brep");
+    shape = format == Format::Step ? readStep(path, copy.path()) : readBrep(path, copy.path());
+  } catch (const Standard_Failure& failure) {
+    throw ImportError(
+        path, std::string("the geometry kernel failed to read it: ") + failure.GetMessageString());
+  }
+  TopTools_IndexedMapOfShape solids, faces;
+  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+  if (solids.Extent() == 0) {
+    TopExp::MapShapes(shape, TopAbs_FACE, faces);
+    throw ImportError(path, "the file holds no solid (" + std::to_string(faces.Extent()) +
+                                " free surfaces); interval assignment needs volumes");
+  }
+  return ModelBuilder::build(shape, path);
+}
+
+Model loadModel(const std::string& spec) {
+  const std::string prefix = "example:";
+  if (spec.rfind(prefix, 0) == 0) return buildExample(spec.substr(prefix.size()));
+  return importModel(spec);
+}
+
+void writeStep(const Model& model, const std::string& path) {
+  silenceKernelMessages();
+  if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
+  try {
+    STEPControl_Writer writer;
+    Interface_Static::SetCVal("write.step.schema", "AP214IS");
+    if (writer.Transfer(model.kernel()->shape, STEPControl_AsIs) != IFSelect_RetDone)
+      throw Error("cannot write " + path + ": the STEP writer refused the shape");
+    if (writer.Write(path.c_str()) != IFSelect_RetDone)
+      throw Error("cannot write " + path + ": the file could not be written");
+  } catch (const Standard_Failure& failure) {
+    throw Error("cannot write " + path + ": " + failure.GetMessageString());
+  }
+}
+
+void writeBrep(const Model& model, const std::string& path) {
+  if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
+  try {
+    if (!BRepTools::Write(model.kernel()->shape, path.c_str()))
+      throw Error("cannot write " + path + ": the file could not be written");
+  } catch (const Standard_Failure& failure) {
+    throw Error("cannot write " + path + ": " + failure.GetMessageString());
+  }
+}
+
+}  // namespace iastudio

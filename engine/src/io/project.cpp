@@ -1,0 +1,106 @@
+#include "iastudio/project.h"
+
+#include <zlib.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "iastudio/error.h"
+#include "iastudio/model_io.h"
+
+namespace iastudio {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace {
+constexpr const char* kFormat = "iastudio-project/1";
+constexpr const char* kFormatPrefix = "iastudio-project/";
+}  // namespace
+
+std::string contentHash(const std::string& spec) {
+  if (spec.rfind("example:", 0) == 0) return "example";
+  std::ifstream in(spec, std::ios::binary);
+  if (!in) throw InputError(spec + ": cannot read the model file");
+  uLong crc = crc32(0L, Z_NULL, 0);
+  size_t bytes = 0;
+  char buffer[1 << 16];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    const std::streamsize n = in.gcount();
+    if (n <= 0) break;
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(buffer), static_cast<uInt>(n));
+    bytes += static_cast<size_t>(n);
+  }
+  char text[64];
+  std::snprintf(text, sizeof text, "crc32:%08lx:%zu", crc, bytes);
+  return text;
+}
+
+std::string projectToJson(const Project& p) {
+  json doc;
+  doc["format"] = kFormat;
+  doc["model"] = {{"spec", p.modelSpec}, {"hash", p.modelHash}};
+  doc["settings"] = json::parse(settingsToJson(p.settings));
+  if (!p.solution.empty()) doc["solution"] = p.solution;
+  return doc.dump(2) + "\n";
+}
+
+Project readProject(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the project file");
+  std::ostringstream content;
+  content << in.rdbuf();
+  json doc;
+  try {
+    doc = json::parse(content.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": not a project file (not valid JSON: " + e.what() + ")");
+  }
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
+    throw InputError(path + ": not a project file (no \"format\")");
+  const std::string format = doc["format"].get<std::string>();
+  if (format != kFormat) {
+    if (format.rfind(kFormatPrefix, 0) == 0)
+      throw InputError(path + ": written by a newer IA Studio (" + format + "; this one reads " +
+                       kFormat + ")");
+    throw InputError(path + ": not a project file (format \"" + format + "\")");
+  }
+  if (!doc.contains("model") || !doc["model"].is_object() || !doc["model"].contains("spec") ||
+      !doc["model"]["spec"].is_string() || !doc["model"].contains("hash") ||
+      !doc["model"]["hash"].is_string())
+    throw InputError(path + ": model: expected {\"spec\": ..., \"hash\": ...}");
+  Project p;
+  p.modelSpec = doc["model"]["spec"].get<std::string>();
+  p.modelHash = doc["model"]["hash"].get<std::string>();
+  if (doc.contains("settings"))
+    p.settings = parseSettingsJson(doc["settings"].dump(), path + " (settings)");
+  if (doc.contains("solution")) {
+    const json& x = doc["solution"];
+    if (!x.is_array()) throw InputError(path + ": solution: expected an array of interval counts");
+    for (size_t i = 0; i < x.size(); ++i) {
+      if (!x[i].is_number_integer() || x[i].get<long>() < 0)
+        throw InputError(path + ": solution[" + std::to_string(i) +
+                         "]: expected a whole number >= 0");
+      p.solution.push_back(x[i].get<long>());
+    }
+  }
+  return p;
+}
+
+Model loadProjectModel(const Project& p) {
+  if (p.modelSpec.rfind("example:", 0) != 0) {
+    if (!fs::exists(p.modelSpec))
+      throw InputError(p.modelSpec + ": the project's model file is missing");
+    const std::string now = contentHash(p.modelSpec);
+    if (now != p.modelHash)
+      throw InputError(p.modelSpec + ": changed since the project was saved (" + p.modelHash +
+                       " then, " + now + " now); open the model itself to start again from it");
+  }
+  return loadModel(p.modelSpec);
+}
+
+}  // namespace iastudio

@@ -1,0 +1,84 @@
+#include "solve/ilp.h"
+
+#include <lpsolve/lp_lib.h>
+
+#include <cmath>
+#include <mutex>
+
+namespace iastudio {
+
+namespace {
+// make_lp re-initialises lp_solve's global BLAS function pointers each time (it tries
+// dlopen("libmyBLAS.so"), fails, and points them at its own routines again): components solved
+// in parallel create their models one at a time. The pointers only ever get the same values, so
+// solves already running are not disturbed.
+std::mutex creation;
+
+double finite(double v, lprec* lp) {
+  if (std::isinf(v)) return v > 0 ? get_infinite(lp) : -get_infinite(lp);
+  return v;
+}
+}  // namespace
+
+IlpResult solveIlp(const IlpModel& m, double timeLimitSeconds) {
+  IlpResult result;
+  const int n = static_cast<int>(m.lo.size());
+  lprec* lp = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(creation);
+    lp = make_lp(0, n);
+  }
+  if (!lp) return result;
+  set_verbose(lp, NEUTRAL);
+  set_add_rowmode(lp, TRUE);
+  std::vector<double> values;
+  std::vector<int> columns;
+  for (const IlpRow& row : m.rows) {
+    values.clear();
+    columns.clear();
+    for (const auto& [c, a] : row.terms) values.push_back(a), columns.push_back(c + 1);
+    const int count = static_cast<int>(values.size());
+    if (row.lo == row.hi) {
+      add_constraintex(lp, count, values.data(), columns.data(), EQ, row.lo);
+      continue;
+    }
+    if (!std::isinf(row.lo)) add_constraintex(lp, count, values.data(), columns.data(), GE, row.lo);
+    if (!std::isinf(row.hi)) add_constraintex(lp, count, values.data(), columns.data(), LE, row.hi);
+  }
+  set_add_rowmode(lp, FALSE);
+  for (int j = 0; j < n; ++j) {
+    // Crossed bounds are not reported by lp_solve (platform notes): refuse them here.
+    if (m.lo[static_cast<size_t>(j)] > m.hi[static_cast<size_t>(j)]) {
+      delete_lp(lp);
+      result.status = IlpStatus::Infeasible;
+      return result;
+    }
+    set_bounds(lp, j + 1, finite(m.lo[static_cast<size_t>(j)], lp),
+               finite(m.hi[static_cast<size_t>(j)], lp));
+    if (m.integer[static_cast<size_t>(j)]) set_int(lp, j + 1, TRUE);
+  }
+  values.clear();
+  columns.clear();
+  for (const auto& [c, a] : m.objective) values.push_back(a), columns.push_back(c + 1);
+  set_obj_fnex(lp, static_cast<int>(values.size()), values.data(), columns.data());
+  set_minim(lp);
+  set_timeout(lp, std::max(1L, static_cast<long>(std::ceil(timeLimitSeconds))));
+  const int status = solve(lp);
+  if (status == OPTIMAL || status == PRESOLVED) {
+    result.status = IlpStatus::Optimal;
+  } else if (status == INFEASIBLE) {
+    result.status = IlpStatus::Infeasible;
+  } else if (status == SUBOPTIMAL || status == TIMEOUT) {
+    result.status = IlpStatus::TimeLimit;
+  }
+  if (result.status == IlpStatus::Optimal ||
+      (result.status == IlpStatus::TimeLimit && status == SUBOPTIMAL)) {
+    result.x.assign(static_cast<size_t>(n), 0);
+    get_variables(lp, result.x.data());
+    result.objective = get_objective(lp);
+  }
+  delete_lp(lp);
+  return result;
+}
+
+}  // namespace iastudio

@@ -1,0 +1,43 @@
+#include "iastudio/model_solve.h"
+
+#include <set>
+
+#include "iastudio/model_problem.h"
+
+namespace iastudio {
+
+ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
+                         double timeLimitSeconds, SolveCache* cache) {
+  ModelSolution solution;
+  Problem problem = problemFromSystem(model, system);
+  SolveOptions options;
+  options.timeLimitSeconds = timeLimitSeconds;
+  options.cache = cache;
+  solution.result = solveProblem(problem, options);
+  for (int round = 0; round < 20 && !solution.result.x.empty(); ++round) {
+    bool added = false;
+    for (const SurfaceAnalysis& a : system.surfaces) {
+      if (auto row = findSubmapOverlap(model, a, solution.result.x)) {
+        ProblemRow extra;
+        for (const Term& t : row->terms) extra.terms.push_back({columnOf(t.curve), t.coefficient});
+        extra.sense = Sense::GreaterEqual;
+        extra.rhs = row->rhs;
+        extra.name = row->text;
+        problem.rows.push_back(extra);
+        added = true;
+        ++solution.overlapRowsAdded;
+      }
+    }
+    if (!added) break;
+    solution.result = solveProblem(problem, options);
+  }
+  std::set<Id> conflict;
+  for (int r : solution.result.conflictRows)
+    for (const auto& [c, a] : problem.rows[static_cast<size_t>(r)].terms)
+      conflict.insert(curveOfColumn(c));
+  for (int j : solution.result.conflictVariables) conflict.insert(curveOfColumn(j));
+  solution.conflictCurves.assign(conflict.begin(), conflict.end());
+  return solution;
+}
+
+}  // namespace iastudio

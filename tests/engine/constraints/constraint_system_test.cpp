@@ -1,0 +1,130 @@
+// A model's whole system: surface rows tying curves (the paper's Figure 6), user rows and loop
+// minimums, refused settings, and the reduction tracing contradictory fixed counts.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "iastudio/constraint_system.h"
+#include "iastudio/error.h"
+#include "iastudio/examples.h"
+#include "support/row_sets.h"
+#include "support/test_solids.h"
+
+using namespace iastudio;
+using namespace iastudio::test;
+
+// The paper's Figure 6 / eq. 5 on our blind-hole-block: the equalities of two curves that the
+// surface constraints create, as classes of curves tied together.
+TEST(SurfaceConstraints, BlindHoleBlockTiesCurvesAsInFigure6) {
+  const Model m = buildExample("blind-hole-block");
+  const ConstraintSystem s = build(m);
+  std::vector<Id> parent(m.curves().size() + 1);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<Id(Id)> find = [&](Id x) {
+    return parent[x] == x ? x : parent[x] = find(parent[x]);
+  };
+  for (const ConstraintRow& r : s.rows)
+    if (r.sense == Sense::Equal && r.terms.size() == 2 &&
+        r.terms[0].coefficient == -r.terms[1].coefficient)
+      parent[find(r.terms[0].curve)] = find(r.terms[1].curve);
+  std::map<Id, std::set<Id>> classes;
+  for (const Curve& c : m.curves()) classes[find(c.id)].insert(c.id);
+  auto classOf = [&](Vec3 p) { return classes[find(curveAt(m, p))]; };
+  auto set = [&](std::vector<Vec3> points) {
+    std::set<Id> ids;
+    for (Vec3 p : points) ids.insert(curveAt(m, p));
+    return ids;
+  };
+  // Paper: I13 = I14 = I18 = I20 (the upper outer verticals).
+  EXPECT_EQ(classOf({0, 0, 2.25}), set({{0, 0, 2.25}, {4, 0, 2.25}, {4, 4, 2.25}, {0, 4, 2.25}}));
+  // Paper: I1 = I2 = I7 = I10 (the lower outer verticals).
+  EXPECT_EQ(classOf({0, 0, 0.75}), set({{0, 0, 0.75}, {4, 0, 0.75}, {4, 4, 0.75}, {0, 4, 0.75}}));
+  // Paper: I26 = I27 (the two vertical curves of the hole wall).
+  EXPECT_EQ(classOf({2.8, 2, 2.25}), set({{2.8, 2, 2.25}, {1.2, 2, 2.25}}));
+  // Paper: I15 = I16, I3 = I4, ... (horizontal edges of each wall). Here the upper and lower
+  // walls share their middle edge and the mapped bottom ties opposite sides, so the pairs join
+  // into one class per direction.
+  EXPECT_EQ(classOf({2, 0, 3}),
+            set({{2, 0, 3}, {2, 0, 1.5}, {2, 0, 0}, {2, 4, 3}, {2, 4, 1.5}, {2, 4, 0}}));
+  EXPECT_EQ(classOf({0, 2, 3}),
+            set({{0, 2, 3}, {0, 2, 1.5}, {0, 2, 0}, {4, 2, 3}, {4, 2, 1.5}, {4, 2, 0}}));
+  // Each half of the hole: its top arc equals its bottom arc.
+  EXPECT_EQ(classOf({2, 2.8, 3}), set({{2, 2.8, 3}, {2, 2.8, 1.5}}));
+  // Nothing couples the hole's depth (I26) to the outer walls: that is the volume row's job.
+  EXPECT_NE(find(curveAt(m, {2.8, 2, 2.25})), find(curveAt(m, {0, 0, 2.25})));
+}
+
+TEST(SurfaceConstraints, LoopMinimumAndUserConstraintsAddRows) {
+  const Model m = buildExample("l-block");
+  Settings settings;
+  settings.surfaces[1].loopMin = 10;
+  settings.constraints = {"c2 + c3 >= c4 + c5 + 4", "2*curve 7 = curve 9 - 1"};
+  const ConstraintSystem s = build(m, settings);
+  const ConstraintRow& user1 = s.rows[s.rows.size() - 2];
+  EXPECT_EQ(user1.origin.kind, RowKind::User);
+  EXPECT_EQ(user1.text, "user constraint 1: curve 2 + curve 3 >= curve 4 + curve 5 + 4");
+  EXPECT_EQ(user1.sense, Sense::GreaterEqual);
+  EXPECT_EQ(user1.rhs, 4);
+  const ConstraintRow& user2 = s.rows.back();
+  EXPECT_EQ(user2.text, "user constraint 2: 2 curve 7 + 1 = curve 9");
+  bool loopMin = false;
+  for (const ConstraintRow& r : s.rows)
+    if (r.origin.kind == RowKind::LoopMin && r.origin.entity == 1)
+      loopMin = r.rhs == 10 && r.terms.size() == 4;
+  EXPECT_TRUE(loopMin);
+}
+
+TEST(SurfaceConstraints, BadSettingsAreRefusedNamingTheEntity) {
+  const Model m = buildExample("through-hole-block");
+  Id top = 0, wall = 0;
+  for (const Surface& f : m.surfaces()) {
+    if (f.planar && f.planeNormal.z > 0.5) top = f.id;
+    if (f.geometry == "cylinder") wall = f.id;
+  }
+  Settings s;
+  s.surfaces[top].scheme = Scheme::Map;
+  EXPECT_EQ(buildFailure(m, s),
+            "surface " + std::to_string(top) + ": 2 loops, cannot map (map needs one loop)");
+  s = {};
+  s.surfaces[top].scheme = Scheme::Submap;
+  EXPECT_NE(buildFailure(m, s).find("inner loop"), std::string::npos);
+  EXPECT_NE(buildFailure(m, s).find("turns sum to 0 degrees, not -360: cannot submap"),
+            std::string::npos);
+  s = {};
+  s.surfaces[wall].scheme = Scheme::TriPrimitive;
+  EXPECT_EQ(buildFailure(m, s), "surface " + std::to_string(wall) +
+                                    ": 4 corners, triprimitive needs three corners and sides only");
+  s = {};
+  s.size = std::nan("");
+  EXPECT_EQ(buildFailure(m, s), "default size: size must be a positive number (got nan)");
+  s = {};
+  s.surfaces[3].size = 0;
+  EXPECT_EQ(buildFailure(m, s), "surface 3: size must be a positive number (got 0)");
+  s = {};
+  s.curves[5].size = -2;
+  EXPECT_EQ(buildFailure(m, s), "curve 5: size must be a positive number (got -2)");
+  s = {};
+  s.curves[7].lo = 5;
+  s.curves[7].hi = 3;
+  EXPECT_EQ(buildFailure(m, s), "curve 7: lower bound 5 exceeds upper bound 3");
+  s = {};
+  s.curves[7].intervals = 2;
+  s.curves[7].firmness = Firmness::Hard;
+  s.curves[7].lo = 3;
+  EXPECT_EQ(buildFailure(m, s), "curve 7: fixed at 2, outside its bounds [3, inf]");
+  s = {};
+  s.constraints = {"c2 + c99 = 4"};
+  EXPECT_EQ(buildFailure(m, s),
+            "user constraint 1 'c2 + c99 = 4': curve 99 does not exist (the model "
+            "has 15 curves) at position 6");
+  s = {};
+  s.constraints = {"c2 + c3 >> 4"};
+  EXPECT_NE(buildFailure(m, s).find("expected =, <= or >="), std::string::npos);
+  s = {};
+  s.curves[40].intervals = 3;
+  EXPECT_EQ(buildFailure(m, s), "curve 40 does not exist (the model has 15 curves)");
+}

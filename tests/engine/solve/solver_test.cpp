@@ -1,0 +1,209 @@
+// The solver against hand-checked fixtures and against brute-force enumeration of the exact
+// lexicographic optimum on 500 seeded random problems with at most 8 variables.
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+#include "iastudio/constraint_system.h"
+#include "iastudio/examples.h"
+#include "iastudio/model_problem.h"
+#include "iastudio/problem.h"
+#include "iastudio/solver.h"
+
+using namespace iastudio;
+
+namespace {
+
+ProblemVariable var(long lo, std::optional<long> hi, std::optional<double> goal) {
+  ProblemVariable v;
+  v.lo = lo;
+  v.hi = hi;
+  v.goal = goal;
+  return v;
+}
+
+ProblemRow row(std::vector<std::pair<int, long>> terms, Sense sense, long rhs) {
+  ProblemRow r;
+  r.terms = std::move(terms);
+  r.sense = sense;
+  r.rhs = rhs;
+  r.name = "row";
+  return r;
+}
+
+/// The lexicographic optimum by enumeration of every point in the bounds (all finite).
+std::optional<std::vector<double>> bruteForce(const Problem& p) {
+  const size_t n = p.variables.size();
+  std::vector<long> x(n);
+  std::optional<std::vector<double>> best;
+  std::function<void(size_t)> walk = [&](size_t j) {
+    if (j == n) {
+      if (!checkSolution(p, x).none()) return;
+      const auto f = ratioVector(p, x);
+      if (!best || compareRatioVectors(f, *best) < 0) best = f;
+      return;
+    }
+    for (long v = *p.variables[j].lo; v <= *p.variables[j].hi; ++v) {
+      x[j] = v;
+      walk(j + 1);
+    }
+  };
+  walk(0);
+  return best;
+}
+
+}  // namespace
+
+TEST(Solver, TheIdealPointWinsWhenTheRowsAllowIt) {
+  Problem p;
+  p.variables = {var(1, std::nullopt, 4.0), var(1, std::nullopt, 4.0), var(1, std::nullopt, 7.0)};
+  p.rows = {row({{0, 1}, {1, -1}}, Sense::Equal, 0)};
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(r.x, (std::vector<long>{4, 4, 7}));
+  EXPECT_EQ(r.ratios, (std::vector<double>{1, 1, 1}));
+}
+
+TEST(Solver, TheLexicographicAndTheSumObjectivesDisagree) {
+  // a + b = 10 (goals 3, 3) and c = a (goal 8). The lexicographic optimum a = 5 has ratios
+  // (5/3, 5/3, 8/5), sum 4.93; the smallest sum of ratios is at a = 7: (7/3, 1, 8/7), sum 4.48, but
+  // a worst ratio of 7/3. High fidelity takes the first: no curve strays far from its goal.
+  Problem p;
+  p.variables = {var(1, 20, 3.0), var(1, 20, 3.0), var(1, 20, 8.0)};
+  p.rows = {row({{0, 1}, {1, 1}}, Sense::Equal, 10), row({{0, 1}, {2, -1}}, Sense::Equal, 0)};
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(r.x, (std::vector<long>{5, 5, 5}));
+  double bestSum = 1e300;
+  long bestA = 0;
+  for (long a = 1; a <= 9; ++a) {
+    const std::vector<double> f = ratioVector(p, {a, 10 - a, a});
+    const double sum = f[0] + f[1] + f[2];
+    if (sum < bestSum) bestSum = sum, bestA = a;
+  }
+  EXPECT_EQ(bestA, 7);
+  EXPECT_GT(ratioVector(p, {7, 3, 7}).front(), r.ratios.front());
+  const auto brute = bruteForce(p);
+  ASSERT_TRUE(brute.has_value());
+  EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0);
+}
+
+TEST(Solver, ParityRowsNeedEvenSumsOfAtLeastFour) {
+  Problem p;
+  p.variables = {var(1, std::nullopt, 1.0), var(1, std::nullopt, 1.0), var(1, std::nullopt, 1.0)};
+  p.rows = {row({{0, 1}, {1, 1}, {2, 1}}, Sense::Even, 0)};
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_TRUE(checkSolution(p, r.x).none());
+  EXPECT_EQ(r.x[0] + r.x[1] + r.x[2], 4);  // one curve goes to 2: ratios (2, 1, 1)
+  EXPECT_EQ(r.ratios, (std::vector<double>{2, 1, 1}));
+}
+
+TEST(Solver, BoundsAreRespectedEvenAgainstTheGoal) {
+  Problem p;
+  p.variables = {var(5, 9, 2.0), var(1, 3, 10.0)};
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(r.x, (std::vector<long>{5, 3}));
+}
+
+TEST(Solver, InfeasibleProblemsAreExplainedByAnIrreducibleSet) {
+  Problem p;
+  p.variables = {var(1, std::nullopt, 2.0), var(1, std::nullopt, 2.0), var(1, std::nullopt, 2.0),
+                 var(1, 1, std::nullopt)};
+  p.rows = {row({{0, 1}, {1, -1}}, Sense::Equal, 0), row({{1, 1}, {2, -1}}, Sense::Equal, 0),
+            row({{0, 1}, {2, -1}}, Sense::Equal, 1), row({{3, 1}}, Sense::LessEqual, 5)};
+  p.rows[0].name = "a = b", p.rows[1].name = "b = c", p.rows[2].name = "a = c + 1",
+  p.rows[3].name = "d <= 5";
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Infeasible);
+  EXPECT_EQ(r.conflictRows, (std::vector<int>{0, 1, 2}));  // the harmless row is not named
+  EXPECT_EQ(r.explanation, "a = b\nb = c\na = c + 1\n");
+}
+
+TEST(Solver, RowsThatRefuteThemselvesOrCombineIntoZeroEqualsKAreNamedAtOnce) {
+  // 2 a + 2 b = 3 has no integer point (gcd 2 does not divide 3): the row alone.
+  Problem odd;
+  odd.variables = {var(1, 9, 2.0), var(1, 9, 2.0)};
+  odd.rows = {row({{0, 2}, {1, 2}}, Sense::Equal, 3)};
+  odd.rows[0].name = "2a + 2b = 3";
+  SolveResult r = solveProblem(odd);
+  ASSERT_EQ(r.status, SolveStatus::Infeasible);
+  EXPECT_EQ(r.explanation, "2a + 2b = 3\n");
+  // a + b = 2 and a + b + c = 5 give c = 3, but c is fixed at 2; d = a is not involved.
+  Problem fixed;
+  fixed.variables = {var(1, 9, 1.0), var(1, 9, 1.0), var(2, 2, std::nullopt), var(1, 9, 1.0)};
+  fixed.variables[2].name = "c";
+  fixed.rows = {row({{0, 1}, {1, 1}}, Sense::Equal, 2), row({{0, 1}, {3, -1}}, Sense::Equal, 0),
+                row({{0, 1}, {1, 1}, {2, 1}}, Sense::Equal, 5)};
+  fixed.rows[0].name = "a + b = 2", fixed.rows[1].name = "d = a",
+  fixed.rows[2].name = "a + b + c = 5";
+  r = solveProblem(fixed);
+  ASSERT_EQ(r.status, SolveStatus::Infeasible);
+  EXPECT_EQ(r.explanation, "a + b = 2\na + b + c = 5\nc bounds [2, 2]\n");
+}
+
+TEST(Solver, AgreesWithBruteForceOn500RandomProblems) {
+  std::mt19937 rng(5150);
+  auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  int feasible = 0, infeasible = 0, multiLevel = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Problem p;
+    const int n = uniform(1, 8);
+    const long top = n <= 5 ? 7 : 4;
+    for (int j = 0; j < n; ++j) {
+      const bool hasGoal = uniform(0, 5) > 0;
+      p.variables.push_back(
+          var(1, top, hasGoal ? std::optional<double>(uniform(2, 16) / 4.0) : std::nullopt));
+    }
+    const int rows = uniform(0, 3);
+    for (int r = 0; r < rows; ++r) {
+      std::vector<std::pair<int, long>> terms;
+      for (int j = 0; j < n; ++j)
+        if (uniform(0, 2) == 0) terms.push_back({j, uniform(0, 1) ? 1 : -1});
+      if (terms.empty()) terms.push_back({uniform(0, n - 1), 1});
+      const int sense = uniform(0, 3);
+      const long rhs = uniform(-2, 3);
+      p.rows.push_back(
+          row(terms, static_cast<Sense>(sense), sense == 3 ? uniform(-1, 1) * 2 : rhs));
+    }
+    const auto brute = bruteForce(p);
+    const SolveResult r = solveProblem(p);
+    if (!brute) {
+      ++infeasible;
+      EXPECT_EQ(r.status, SolveStatus::Infeasible);
+      continue;
+    }
+    ++feasible;
+    ASSERT_EQ(r.status, SolveStatus::Optimal);
+    EXPECT_TRUE(checkSolution(p, r.x).none());
+    EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0);
+    if (brute->size() > 1 && (*brute)[0] > (*brute)[1]) ++multiLevel;
+  }
+  EXPECT_GT(feasible, 250);
+  EXPECT_GT(infeasible, 20);
+  EXPECT_GT(multiLevel, 50);
+  std::cout << feasible << " feasible (" << multiLevel << " with distinct top ratios), "
+            << infeasible << " infeasible\n";
+}
+
+TEST(Solver, EveryExampleSolvesOptimallyWithEveryRowHeld) {
+  for (const char* name : {"through-hole-block", "blind-hole-block", "cam-shaft", "plate-holes-16",
+                           "fig10-target-hole", "fig11-a", "fig11-b", "fig11-c", "l-block"}) {
+    SCOPED_TRACE(name);
+    const Model m = buildExample(name);
+    Settings settings;
+    for (const SweepSpec& d : intendedSweeps(m)) settings.sweeps[d.volume] = d;
+    const ConstraintSystem system = buildConstraintSystem(m, settings);
+    const SolveResult r = solveProblem(problemFromSystem(m, system));
+    ASSERT_EQ(r.status, SolveStatus::Optimal);
+    for (const ConstraintRow& row : system.rows) EXPECT_TRUE(row.satisfiedBy(r.x)) << row.text;
+    for (const SurfaceAnalysis& a : system.surfaces)
+      EXPECT_FALSE(findSubmapOverlap(m, a, r.x).has_value());
+    // Every curve within a factor 1.5 of its goal on these well-proportioned parts.
+    EXPECT_LT(r.ratios.front(), 1.5);
+  }
+}
