@@ -10,7 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(IASTUDIO_WERROR "Treat warnings as errors" ON)
+# Warnings are errors in CI (.ci/run); off by default so a newer compiler does not stop a user.
+option(IASTUDIO_WERROR "Treat warnings as errors" OFF)
 option(IASTUDIO_BUILD_TESTS "Build the test suites" ON)
 option(IASTUDIO_BUILD_GUI "Build the Qt GUI" ON)
 

@@ -40,7 +40,8 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc)
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+# CI sets IASTUDIO_WERROR=ON (.ci/run); a user's build only warns.
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DIASTUDIO_WERROR="${IASTUDIO_WERROR:-OFF}"
 cmake --build "$build" --parallel "$jobs"
 
 if [ "$mode" = gui ]; then

@@ -1,6 +1,7 @@
 // Editing in the GUI: schemes and vertex types, curve goals and bounds, sweep designation,
 // settings files, loop minimums and user rows, and the live re-solve that follows every edit.
 #include "gui_fixture.h"
+#include "model_scene.h"
 
 using namespace iastudio;
 using namespace iastudio::ui;

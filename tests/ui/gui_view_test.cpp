@@ -2,6 +2,7 @@
 // select surfaces and curves, tree/view/properties kept in sync, mouse rotation, and a bad file
 // reported without losing the open model.
 #include "gui_fixture.h"
+#include "model_scene.h"
 
 using namespace iastudio;
 using namespace iastudio::ui;

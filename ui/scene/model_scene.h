@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "iastudio/topology.h"
+#include "picked_entity.h"
 #include "scene_style.h"
 #include "surface_overlay.h"
 #include "sweep_overlay.h"
@@ -21,12 +22,6 @@ class vtkCellPicker;
 class vtkProp;
 
 namespace iastudio::ui {
-
-/// What a pick hit.
-struct PickedEntity {
-  EntityKind kind = EntityKind::Surface;
-  Id id = 0;
-};
 
 class ModelScene {
  public:

@@ -17,7 +17,7 @@ class QUndoView;
 #include "iastudio/project.h"
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
-#include "model_scene.h"
+#include "picked_entity.h"
 
 namespace iastudio::ui {
 

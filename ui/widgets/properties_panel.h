@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "iastudio/topology.h"
-#include "model_scene.h"
+#include "picked_entity.h"
 
 namespace iastudio::ui {
 

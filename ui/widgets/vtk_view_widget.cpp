@@ -13,6 +13,7 @@
 #include <QWheelEvent>
 
 #include "framebuffer_blit.h"
+#include "model_scene.h"
 
 namespace iastudio::ui {
 

@@ -9,13 +9,17 @@
 
 #include "camera_view.h"
 #include "iastudio/topology.h"
-#include "model_scene.h"
+#include "picked_entity.h"
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
 
 namespace iastudio::ui {
+
+class ModelScene;  // VTK behind it: only vtk_view_widget.cpp sees its definition
+struct SurfaceOverlay;
+struct SweepOverlay;
 
 class VtkViewWidget : public QOpenGLWidget {
   Q_OBJECT
