@@ -19,6 +19,7 @@
 #include "iastudio/problem.h"
 #include "iastudio/problem_json.h"
 #include "iastudio/project.h"
+#include "iastudio/solve_report.h"
 #include "iastudio/solver.h"
 #include "iastudio/sweep.h"
 #include "image_compare.h"
@@ -217,13 +218,8 @@ const ConstraintRow& rowNamed(const ConstraintSystem& system, const std::string&
 }
 
 nlohmann::ordered_json problemSummary(const Problem& problem, const SolveResult& r) {
-  nlohmann::ordered_json out;
-  out["status"] = solveStatusName(r.status);
-  out["seconds"] = r.seconds;
-  out["components"] = r.components;
+  nlohmann::ordered_json out = nlohmann::ordered_json::parse(solveReportJson(r));
   out["x"] = r.x;
-  out["max_f"] =
-      r.ratios.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.ratios.front());
   out["lex_top"] = std::vector<double>(
       r.ratios.begin(), r.ratios.begin() + std::min<long>(10, static_cast<long>(r.ratios.size())));
   double sum = 0;

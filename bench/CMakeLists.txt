@@ -1,8 +1,18 @@
 # Benchmarks: separate programs, run by hand; their results live beside them as Markdown.
+find_package(CLI11 CONFIG REQUIRED)
+
+# Seeded problem generators, shared by the solver benchmark and the tests.
+add_library(iastudio_generators STATIC generators/problem_generators.cpp)
+target_include_directories(iastudio_generators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(iastudio_generators PUBLIC iastudio_engine)
+iastudio_warnings(iastudio_generators)
+
 add_executable(iastudio-bench-sweep bench_sweep.cpp)
 target_link_libraries(iastudio-bench-sweep PRIVATE iastudio_engine)
 iastudio_warnings(iastudio-bench-sweep)
 
-add_executable(iastudio-bench-cubit bench_cubit.cpp)
-target_link_libraries(iastudio-bench-cubit PRIVATE iastudio_engine)
-iastudio_warnings(iastudio-bench-cubit)
+add_executable(iastudio-bench-solver bench_solver.cpp)
+target_link_libraries(iastudio-bench-solver PRIVATE iastudio_generators CLI11::CLI11)
+target_compile_definitions(iastudio-bench-solver PRIVATE
+  IASTUDIO_BENCH_PROBLEMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/problems")
+iastudio_warnings(iastudio-bench-solver)

@@ -40,10 +40,21 @@ add_library(iastudio_engine STATIC
   src/constraints/reduction.cpp
   src/constraints/settings.cpp
   src/constraints/user_constraint.cpp
+  src/solve/component_solver.cpp
+  src/solve/domain_propagation.cpp
+  src/solve/equality_elimination.cpp
+  src/solve/feasibility_dive.cpp
+  src/solve/goal_ratios.cpp
   src/solve/ilp.cpp
+  src/solve/infeasibility.cpp
+  src/solve/level_bound.cpp
+  src/solve/lexicographic_search.cpp
+  src/solve/lp_feasibility.cpp
   src/solve/model_problem.cpp
   src/solve/model_solve.cpp
+  src/solve/neighbourhood_search.cpp
   src/solve/parity_join.cpp
+  src/solve/presolve.cpp
   src/solve/problem.cpp
   src/solve/refutation.cpp
   src/solve/solve_cache.cpp
@@ -54,6 +65,7 @@ add_library(iastudio_engine STATIC
   src/io/model_json.cpp
   src/io/problem_json.cpp
   src/io/project.cpp
+  src/io/solve_report.cpp
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

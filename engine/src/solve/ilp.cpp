@@ -18,9 +18,14 @@ double finite(double v, lprec* lp) {
   if (std::isinf(v)) return v > 0 ? get_infinite(lp) : -get_infinite(lp);
   return v;
 }
+
+/// lp_solve asks this often during a solve; non-zero stops it.
+int __WINAPI abortWhenDue(lprec*, void* handle) {
+  return static_cast<const SearchLimits*>(handle)->stop() ? 1 : 0;
+}
 }  // namespace
 
-IlpResult solveIlp(const IlpModel& m, double timeLimitSeconds) {
+IlpResult solveIlp(const IlpModel& m, const SearchLimits& limits) {
   IlpResult result;
   const int n = static_cast<int>(m.lo.size());
   lprec* lp = nullptr;
@@ -62,13 +67,13 @@ IlpResult solveIlp(const IlpModel& m, double timeLimitSeconds) {
   for (const auto& [c, a] : m.objective) values.push_back(a), columns.push_back(c + 1);
   set_obj_fnex(lp, static_cast<int>(values.size()), values.data(), columns.data());
   set_minim(lp);
-  set_timeout(lp, std::max(1L, static_cast<long>(std::ceil(timeLimitSeconds))));
+  put_abortfunc(lp, abortWhenDue, const_cast<SearchLimits*>(&limits));
   const int status = solve(lp);
   if (status == OPTIMAL || status == PRESOLVED) {
     result.status = IlpStatus::Optimal;
   } else if (status == INFEASIBLE) {
     result.status = IlpStatus::Infeasible;
-  } else if (status == SUBOPTIMAL || status == TIMEOUT) {
+  } else if (status == SUBOPTIMAL || status == TIMEOUT || status == USERABORT) {
     result.status = IlpStatus::TimeLimit;
   }
   if (result.status == IlpStatus::Optimal ||

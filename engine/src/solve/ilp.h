@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "solve/search_limits.h"
+
 namespace iastudio {
 
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
@@ -36,8 +38,9 @@ struct IlpResult {
   double objective = 0;
 };
 
-/// Solves on a fresh lp_solve model each time (re-solving one model misreports, see platform
-/// notes).
-[[nodiscard]] IlpResult solveIlp(const IlpModel& model, double timeLimitSeconds);
+/// Solves on a fresh lp_solve model each time (re-solving one model misreports,
+/// docs/platform.md). The limits' deadline and interrupt stop it through lp_solve's abort
+/// callback (its own timeout is in whole seconds); stopped, it reports TimeLimit.
+[[nodiscard]] IlpResult solveIlp(const IlpModel& model, const SearchLimits& limits);
 
 }  // namespace iastudio

@@ -1,23 +1,21 @@
-// The lexicographic interval-assignment solver (see solver.h for the method).
+// The solver's facade: presolve, components with time shares on a few threads, the cache, the
+// independent check of the answer and the explanation of infeasible parts (solver.h).
 
 #include "iastudio/solver.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <future>
 #include <map>
+#include <mutex>
 #include <numeric>
-#include <optional>
-#include <set>
 #include <sstream>
-#include <string>
 
-#include "common/deletion_filter.h"
 #include "common/union_find.h"
-#include "solve/ilp.h"
-#include "solve/parity_join.h"
-#include "solve/refutation.h"
+#include "solve/component_solver.h"
+#include "solve/goal_ratios.h"
+#include "solve/infeasibility.h"
+#include "solve/presolve.h"
 
 namespace iastudio {
 
@@ -29,548 +27,424 @@ std::string solveStatusName(SolveStatus s) {
       return "feasible-not-proved-optimal";
     case SolveStatus::Infeasible:
       return "infeasible";
-    case SolveStatus::TimeLimit:
-      return "time-limit";
+    case SolveStatus::NoSolutionInTime:
+      return "no-solution-in-time";
     case SolveStatus::Error:
       return "error";
   }
   return "?";
 }
 
+std::string PresolveReport::text() const {
+  PresolveSizes s;
+  s.variables = variables, s.rows = rows, s.classes = classes, s.rowsLeft = rowsLeft;
+  s.merged = merged, s.fixed = fixed, s.slacks = slacks, s.singletonRows = rowsToBounds;
+  s.duplicateRows = duplicateRows, s.satisfiedRows = satisfiedRows;
+  return describe(s);
+}
+
 namespace {
 
-using Clock = std::chrono::steady_clock;
-constexpr double kTolerance = 1e-12;
-constexpr double kLargestFinite = 1e300;  // a ratio bound that only excludes x <= 0
-// Row terms below which a second thread costs more (tens of microseconds) than it saves.
+// The documented input range: no sum of products can come near 64 bits, let alone 128.
+constexpr long kLargestCoefficient = 1L << 31;
+constexpr long kLargestValue = 1L << 40;
+// Row terms below which a second thread costs more than it saves.
 constexpr size_t kParallelWork = 2000;
 
-struct Box {
-  double lo, hi;  // integers or infinities
-  [[nodiscard]] bool empty() const { return lo > hi; }
-};
-
-/// {x : f(x) <= t}.
-Box atMost(double g, double t) {
-  return {std::ceil(g / t * (1 - kTolerance)), std::floor(g * t * (1 + kTolerance))};
+std::string outOfRange(const Problem& p) {
+  for (size_t j = 0; j < p.variables.size(); ++j) {
+    const ProblemVariable& v = p.variables[j];
+    for (const auto& b : {v.lo, v.hi})
+      if (b && (*b > kLargestValue || *b < -kLargestValue))
+        return v.name + ": bound " + std::to_string(*b) + " outside +-2^40";
+    if (v.goal && !(std::isfinite(*v.goal) && *v.goal > 0))
+      return v.name + ": goal must be a positive number";
+  }
+  for (const ProblemRow& r : p.rows) {
+    if (r.rhs > kLargestValue || r.rhs < -kLargestValue)
+      return r.name + ": right-hand side " + std::to_string(r.rhs) + " outside +-2^40";
+    for (const auto& [j, a] : r.terms) {
+      if (j < 0 || j >= static_cast<int>(p.variables.size()))
+        return r.name + ": column " + std::to_string(j) + " does not exist";
+      if (a > kLargestCoefficient || a < -kLargestCoefficient)
+        return r.name + ": coefficient " + std::to_string(a) + " outside +-2^31";
+    }
+  }
+  return "";
 }
-/// {x : f(x) < t}.
-Box below(double g, double t) {
-  return {std::floor(g / t * (1 + kTolerance)) + 1, std::ceil(g * t * (1 - kTolerance)) - 1};
-}
-Box intersect(Box a, Box b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 
-struct Count {
-  double t;
-  bool atLeast;  // counts f >= t (else f > t)
-  int most;
-};
-
-/// Everything a component's answer depends on, exactly (doubles by their bits): its variables'
-/// bounds and goals and its rows, in local numbering. Names do not matter.
-std::string componentKey(const Problem& p, const std::vector<int>& vars,
-                         const std::vector<int>& rows) {
-  std::map<int, int> local;
-  for (size_t k = 0; k < vars.size(); ++k) local[vars[k]] = static_cast<int>(k);
+/// Everything a component's answer depends on, exactly (doubles by their bits).
+std::string componentKey(const SearchProblem& c) {
   std::ostringstream key;
   key << std::hexfloat;
-  for (int j : vars) {
-    const ProblemVariable& v = p.variables[static_cast<size_t>(j)];
-    key << 'v' << (v.lo ? std::to_string(*v.lo) : "-") << ','
-        << (v.hi ? std::to_string(*v.hi) : "-") << ',';
-    if (v.goal) key << *v.goal;
+  for (const SearchVariable& v : c.vars) {
+    key << 'v' << v.lo << ',' << v.hi << ',' << v.parity;
+    for (const GoalMember& g : v.goals) key << ',' << g.goal << '*' << g.scale << '+' << g.offset;
     key << ';';
   }
-  for (int r : rows) {
-    const ProblemRow& row = p.rows[static_cast<size_t>(r)];
-    key << 'r' << static_cast<int>(row.sense) << ',' << row.rhs;
-    for (const auto& [j, a] : row.terms) key << ',' << local.at(j) << '*' << a;
+  for (const SearchRow& r : c.rows) {
+    key << 'r' << r.lo << ',' << r.hi << ',' << r.even << r.residue;
+    for (const auto& [k, a] : r.terms) key << ',' << k << '*' << a;
     key << ';';
   }
   return key.str();
 }
 
-/// One independent part of the problem.
-class ComponentSolver {
+std::string columnsName(const Problem& p, const std::vector<int>& columns) {
+  std::string text;
+  for (size_t i = 0; i < columns.size() && i < 4; ++i)
+    text += (i ? ", " : "") + p.variables[static_cast<size_t>(columns[i])].name;
+  if (columns.size() > 4) text += ", ...";
+  return text + " (" + std::to_string(columns.size()) + " variables)";
+}
+
+/// One connected part of the problem (through its rows), presolved on its own: a contradiction
+/// found by presolve stays local, and the cache keeps the other parts.
+struct Piece {
+  Problem problem;           // its columns and rows, renumbered
+  std::vector<int> columns;  // problem column of each local column
+  std::vector<int> rows;     // problem row of each local row
+  Presolved pre;
+  bool infeasible = false;  // proved, by presolve or by a part's search
+};
+
+/// A component after presolve: the unit of search.
+struct Part {
+  size_t piece = 0;
+  std::vector<int> vars, rows;  // indices into the piece's presolved problem
+  SearchProblem local;
+  std::vector<int> columns;  // problem columns
+  size_t size = 0;
+  std::string key;
+  ComponentOutcome outcome;
+  ComponentReport report;
+  bool done = false;
+};
+
+class Solver {
  public:
-  ComponentSolver(const Problem& p, std::vector<int> vars, std::vector<int> rows,
-                  Clock::time_point deadline, bool parityJoin)
-      : p_(p),
-        vars_(std::move(vars)),
-        rows_(std::move(rows)),
-        deadline_(deadline),
-        parityJoin_(parityJoin) {
-    for (size_t k = 0; k < vars_.size(); ++k) local_[vars_[k]] = static_cast<int>(k);
-    for (size_t k = 0; k < vars_.size(); ++k)
-      if (p_.variables[static_cast<size_t>(vars_[k])].goal) goals_.push_back(static_cast<int>(k));
+  Solver(const Problem& p, const SolveOptions& o) : p_(p), o_(o), start_(SolveClock::now()) {
+    double seconds = o.timeLimitSeconds;
+    if (!(seconds >= 0)) seconds = 0;  // NaN and negatives: no time at all
+    seconds = std::min(seconds, 1e7);  // beyond 115 days is "no limit" in practice
+    deadline_ = start_ + std::chrono::duration_cast<SolveClock::duration>(
+                             std::chrono::duration<double>(seconds));
   }
 
-  SolveStatus status = SolveStatus::Error;
-  std::vector<long> x;  // local
-  bool solvedByJoin = false;
-  bool skipped = false;  ///< not solved: another component is infeasible (no cache)
-
-  /// Row terms: the work a component is.
-  [[nodiscard]] size_t size() const {
-    size_t terms = 0;
-    for (int r : rows_) terms += p_.rows[static_cast<size_t>(r)].terms.size();
-    return terms;
-  }
-  std::vector<int> conflictRows, conflictVariables;
-
-  void run() {
-    if (refuted(true)) return;
-    if (parityJoin_) {
-      ParityJoinResult joined = solveParityJoin(p_, vars_, rows_, deadline_);
-      if (joined.status == ParityJoinStatus::Optimal) {
-        x = std::move(joined.x);
-        status = SolveStatus::Optimal;
-        solvedByJoin = true;
-        return;
-      }
-      if (joined.status == ParityJoinStatus::Infeasible) {
-        status = SolveStatus::Infeasible;
-        solvedByJoin = true;
-        conflictRows = std::move(joined.conflictRows);
-        conflictVariables = std::move(joined.conflictVariables);
-        return;
-      }
-      if (joined.status == ParityJoinStatus::Stopped) {  // the general method goes on from it
-        x = std::move(joined.x);
-        status =
-            goals_.empty() ? SolveStatus::Optimal : SolveStatus::Feasible;  // any point will do
-        if (!goals_.empty()) levels();
-        return;
-      }
+  SolveResult run() {
+    if (const std::string bad = outOfRange(p_); !bad.empty()) {
+      result_.status = SolveStatus::Error;
+      result_.explanation = bad + "\n";
+      return finish();
     }
-    if (tryIdealPoint()) return;
-    auto first = feasiblePoint(std::nullopt, {}, rows_);
-    if (!first) {
-      if (timedOut_) {
-        status = SolveStatus::TimeLimit;
-        return;
+    cut();
+    for (size_t i = 0; i < pieces_.size(); ++i) {
+      Piece& piece = pieces_[i];
+      piece.pre = presolve(piece.problem);
+      add(piece.pre.sizes);
+      if (piece.pre.infeasible) {
+        piece.infeasible = true;
+        if (!o_.cache) break;  // the answer is "infeasible" whatever the other pieces hold
+        continue;
       }
-      status = SolveStatus::Infeasible;
-      explain();
-      return;
+      split(i);
     }
-    x = *first;
-    status = SolveStatus::Feasible;
-    if (goals_.empty()) {
-      status = SolveStatus::Optimal;
-      return;
-    }
-    levels();
-  }
-
-  /// A quick exact refutation (refutation.h) of this component, when there is one.
-  bool refuted(bool withElimination) {
-    auto conflict =
-        withElimination ? equalityConflict(p_, vars_, rows_) : singleRowConflict(p_, rows_);
-    if (!conflict) return false;
-    status = SolveStatus::Infeasible;
-    conflictRows = std::move(conflict->rows);
-    conflictVariables = std::move(conflict->variables);
-    return true;
+    solveParts();
+    assemble();
+    return finish();
   }
 
  private:
-  double goal(int k) const {
-    return *p_.variables[static_cast<size_t>(vars_[static_cast<size_t>(k)])].goal;
-  }
-  Box bounds(int k) const {
-    const ProblemVariable& v = p_.variables[static_cast<size_t>(vars_[static_cast<size_t>(k)])];
-    return {v.lo ? static_cast<double>(*v.lo) : -kUnbounded,
-            v.hi ? static_cast<double>(*v.hi) : kUnbounded};
-  }
-  bool late() const { return Clock::now() > deadline_; }
-  double secondsLeft() const {
-    return std::max(0.5, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+  /// The problem's connected pieces through its rows (a row without terms is a piece alone).
+  void cut() {
+    UnionFind byRows(p_.variables.size());
+    for (const ProblemRow& r : p_.rows)
+      for (size_t t = 1; t < r.terms.size(); ++t)
+        byRows.join(static_cast<size_t>(r.terms[0].first), static_cast<size_t>(r.terms[t].first));
+    std::map<size_t, size_t> pieceOf;
+    std::vector<int> localColumn(p_.variables.size(), -1);
+    for (size_t j = 0; j < p_.variables.size(); ++j) {
+      const size_t root = byRows.find(j);
+      if (!pieceOf.count(root)) pieceOf[root] = pieces_.size(), pieces_.emplace_back();
+      Piece& piece = pieces_[pieceOf[root]];
+      localColumn[j] = static_cast<int>(piece.columns.size());
+      piece.columns.push_back(static_cast<int>(j));
+      piece.problem.variables.push_back(p_.variables[j]);
+    }
+    for (size_t r = 0; r < p_.rows.size(); ++r) {
+      const ProblemRow& row = p_.rows[r];
+      size_t index;
+      if (row.terms.empty()) {
+        index = pieces_.size();
+        pieces_.emplace_back();
+      } else {
+        index = pieceOf[byRows.find(static_cast<size_t>(row.terms.front().first))];
+      }
+      Piece& piece = pieces_[index];
+      ProblemRow local = row;
+      for (auto& term : local.terms) term.first = localColumn[static_cast<size_t>(term.first)];
+      piece.problem.rows.push_back(std::move(local));
+      piece.rows.push_back(static_cast<int>(r));
+    }
   }
 
-  /// The base program: x (integer, bounds), the rows (even rows with their k >= 2), the cap.
-  IlpModel base(std::optional<double> cap, const std::vector<int>& rows, bool relaxBounds = false,
-                const std::set<int>& relaxed = {}) const {
-    IlpModel m;
-    for (size_t k = 0; k < vars_.size(); ++k) {
-      Box b = bounds(static_cast<int>(k));
-      if (relaxBounds && relaxed.count(static_cast<int>(k))) b = {-kUnbounded, kUnbounded};
-      const ProblemVariable& v = p_.variables[static_cast<size_t>(vars_[k])];
-      if (cap && v.goal) b = intersect(b, atMost(*v.goal, *cap));
-      m.addColumn(b.lo, b.hi, true);
+  void add(const PresolveSizes& s) {
+    PresolveReport& r = result_.presolve;
+    r.variables += s.variables, r.rows += s.rows, r.classes += s.classes, r.rowsLeft += s.rowsLeft;
+    r.merged += s.merged, r.fixed += s.fixed, r.slacks += s.slacks,
+        r.rowsToBounds += s.singletonRows;
+    r.duplicateRows += s.duplicateRows, r.satisfiedRows += s.satisfiedRows;
+  }
+
+  /// The piece's presolved problem, cut into components by its rows.
+  void split(size_t index) {
+    const Piece& piece = pieces_[index];
+    const SearchProblem& sp = piece.pre.problem;
+    UnionFind byRows(sp.vars.size());
+    for (const SearchRow& r : sp.rows)
+      for (size_t t = 1; t < r.terms.size(); ++t)
+        byRows.join(static_cast<size_t>(r.terms[0].first), static_cast<size_t>(r.terms[t].first));
+    const size_t first = parts_.size();
+    std::map<size_t, size_t> partOf;
+    for (size_t k = 0; k < sp.vars.size(); ++k) {
+      const size_t root = byRows.find(k);
+      if (!partOf.count(root)) partOf[root] = parts_.size(), parts_.emplace_back();
+      parts_[partOf[root]].vars.push_back(static_cast<int>(k));
     }
-    for (int r : rows) {
-      const ProblemRow& row = p_.rows[static_cast<size_t>(r)];
-      IlpRow out;
-      for (const auto& [c, a] : row.terms)
-        out.terms.push_back({local_.at(c), static_cast<double>(a)});
-      const double rhs = static_cast<double>(row.rhs);
-      switch (row.sense) {
-        case Sense::Equal:
-          out.lo = out.hi = rhs;
-          break;
-        case Sense::LessEqual:
-          out.hi = rhs;
-          break;
-        case Sense::GreaterEqual:
-          out.lo = rhs;
-          break;
-        case Sense::Even: {
-          const int k = m.addColumn(2, kUnbounded, true);  // sum - rhs = 2k, k >= 2
-          out.terms.push_back({k, -2});
-          out.lo = out.hi = rhs;
-          break;
+    for (size_t r = 0; r < sp.rows.size(); ++r)
+      parts_[partOf[byRows.find(static_cast<size_t>(sp.rows[r].terms.front().first))]]
+          .rows.push_back(static_cast<int>(r));
+    std::vector<int> localOf(sp.vars.size(), -1);
+    for (size_t i = first; i < parts_.size(); ++i) {
+      Part& part = parts_[i];
+      part.piece = index;
+      std::vector<int> problemRows;
+      for (size_t v = 0; v < part.vars.size(); ++v) {
+        const int k = part.vars[v];
+        localOf[static_cast<size_t>(k)] = static_cast<int>(v);
+        part.local.vars.push_back(sp.vars[static_cast<size_t>(k)]);
+        for (int col : piece.pre.varColumns[static_cast<size_t>(k)])
+          part.columns.push_back(piece.columns[static_cast<size_t>(col)]);
+      }
+      for (int r : part.rows) {
+        SearchRow row = sp.rows[static_cast<size_t>(r)];
+        for (auto& [k, a] : row.terms) k = localOf[static_cast<size_t>(k)];
+        part.size += row.terms.size();
+        part.local.rows.push_back(std::move(row));
+        for (int origin : piece.pre.rowOrigins[static_cast<size_t>(r)])
+          problemRows.push_back(piece.rows[static_cast<size_t>(origin)]);
+      }
+      part.size += part.vars.size();
+      std::sort(part.columns.begin(), part.columns.end());
+      std::sort(problemRows.begin(), problemRows.end());
+      problemRows.erase(std::unique(problemRows.begin(), problemRows.end()), problemRows.end());
+      part.report.classes = static_cast<int>(part.local.vars.size());
+      part.report.rowsLeft = static_cast<int>(part.local.rows.size());
+      part.report.variables = static_cast<int>(part.columns.size());
+      part.report.rows = static_cast<int>(problemRows.size());
+      part.report.name = columnsName(p_, part.columns);
+      if (o_.cache) part.key = componentKey(part.local);
+    }
+  }
+
+  void solveParts() {
+    result_.components = static_cast<int>(parts_.size());
+    std::vector<size_t> order;
+    for (size_t i = 0; i < parts_.size(); ++i) {
+      Part& part = parts_[i];
+      if (o_.cache)
+        if (auto x = o_.cache->find(part.key); x && x->size() == part.local.vars.size()) {
+          part.outcome = {SolveStatus::Optimal, std::move(*x), 1, "reused", false};
+          part.report.reused = true;
+          part.done = true;
+          ++result_.componentsReused;
+          continue;
         }
-      }
-      m.rows.push_back(out);
+      order.push_back(i);
+      remaining_ += part.size;
+      work_ += part.size;
     }
-    return m;
-  }
-
-  /// Adds "#{goal j : f_j (>= | >) t} <= most" with binaries; returns the binaries' columns.
-  std::vector<int> addCount(IlpModel& m, const Count& c, double cap) const {
-    std::vector<int> binaries;
-    IlpRow sum;
-    int forced = 0;
-    for (int k : goals_) {
-      const double g = goal(k);
-      const Box capBox = intersect(bounds(k), atMost(g, cap));
-      const Box keep =
-          intersect(capBox, c.atLeast ? below(g, c.t) : atMost(g, c.t));  // not counted
-      if (keep.empty()) {
-        ++forced;
-        continue;
-      }
-      if (keep.lo <= capBox.lo && keep.hi >= capBox.hi) continue;  // never counted
-      const int y = m.addColumn(0, 1, true);
-      binaries.push_back(y);
-      sum.terms.push_back({y, 1});
-      // y = 0 keeps x in `keep`; y = 1 lets it use the whole cap box.
-      if (keep.lo > capBox.lo)
-        m.rows.push_back({{{k, 1}, {y, keep.lo - capBox.lo}}, keep.lo, kUnbounded});
-      if (keep.hi < capBox.hi)
-        m.rows.push_back({{{k, 1}, {y, -(capBox.hi - keep.hi)}}, -kUnbounded, keep.hi});
-    }
-    sum.hi = c.most - forced;
-    if (sum.terms.empty()) {
-      if (forced > c.most) m.rows.push_back({{}, 1, 1});  // 0 = 1: infeasible
-    } else {
-      m.rows.push_back(sum);
-    }
-    return binaries;
-  }
-
-  std::optional<std::vector<long>> read(const IlpResult& r) const {
-    if (r.status != IlpStatus::Optimal) return std::nullopt;
-    std::vector<long> out(vars_.size());
-    for (size_t k = 0; k < vars_.size(); ++k) out[k] = std::lround(r.x[k]);
-    return out;
-  }
-
-  std::optional<std::vector<long>> feasiblePoint(std::optional<double> cap,
-                                                 const std::vector<Count>& counts,
-                                                 const std::vector<int>& rows) {
-    IlpModel m = base(cap, rows);
-    for (const Count& c : counts) addCount(m, c, *cap);
-    const IlpResult r = solveIlp(m, secondsLeft());
-    if (r.status == IlpStatus::TimeLimit) timedOut_ = true;
-    return read(r);
-  }
-
-  bool tryIdealPoint() {
-    std::vector<long> ideal(vars_.size(), 0);
-    IlpModel m = base(std::nullopt, rows_);
-    for (int k : goals_) {
-      const double g = goal(k);
-      const Box b = bounds(k);
-      long best = 0;
-      double bestF = kUnbounded;
-      for (double candidate : {std::floor(g), std::ceil(g), b.lo, b.hi}) {
-        if (std::isinf(candidate)) continue;
-        const long v =
-            static_cast<long>(std::clamp(candidate, std::max(b.lo, -1e15), std::min(b.hi, 1e15)));
-        const double f = goalRatio(g, v);
-        if (f < bestF - kTolerance || (std::abs(f - bestF) <= kTolerance && v < best))
-          best = v, bestF = f;
-      }
-      ideal[static_cast<size_t>(k)] = best;
-      m.lo[static_cast<size_t>(k)] = m.hi[static_cast<size_t>(k)] = static_cast<double>(best);
-    }
-    const auto point = read(solveIlp(m, secondsLeft()));
-    if (!point) return false;
-    x = *point;
-    status = SolveStatus::Optimal;
-    return true;
-  }
-
-  /// The goal variables' ratios at a point, decreasing.
-  std::vector<double> sortedRatios(const std::vector<long>& point) const {
-    std::vector<double> f;
-    for (int k : goals_) f.push_back(goalRatio(goal(k), point[static_cast<size_t>(k)]));
-    std::sort(f.begin(), f.end(), std::greater<>());
-    return f;
-  }
-
-  /// Each goal variable's best ratio on its own, decreasing: entry i bounds entry i of any point's
-  /// sorted ratios from below.
-  std::vector<double> individualMinima() const {
-    std::vector<double> m;
-    for (int k : goals_) {
-      const double g = goal(k);
-      const Box b = bounds(k);
-      double best = kUnbounded;
-      for (double c : {std::floor(g), std::ceil(g), b.lo, b.hi})
-        if (!std::isinf(c) && c >= b.lo && c <= b.hi)
-          best = std::min(best, goalRatio(g, static_cast<long>(c)));
-      m.push_back(best);
-    }
-    std::sort(m.begin(), m.end(), std::greater<>());
-    return m;
-  }
-
-  void levels() {
-    const std::vector<double> minima = individualMinima();
-    double cap = sortedRatios(x).front();
-    std::vector<Count> counts;
-    size_t determined = 0;
-    while (determined < goals_.size()) {
-      if (late()) return;  // x stays the best point found: feasible
-      // Feasible with the level at t: every f <= t (first level), or at most `determined` above t.
-      auto test = [&](double t) {
-        if (counts.empty()) return feasiblePoint(t, {}, rows_);
-        std::vector<Count> with = counts;
-        with.push_back({t, false, static_cast<int>(determined)});
-        return feasiblePoint(cap, with, rows_);
-      };
-      // Start from the current point (feasible at its own level) and close in from both sides:
-      // a feasible test lowers the level to the value its point actually has, an infeasible one
-      // raises the lower bound; the level is proved when nothing just below it is feasible.
-      std::vector<long> best = x;
-      double level = sortedRatios(best)[determined];
-      double lower = minima[determined];
-      for (;;) {
-        // An infinite level (a goal variable at x <= 0) first asks whether every ratio can be
-        // finite: f <= 1e300 means x >= 1.
-        const double justBelow = std::isinf(level) ? kLargestFinite : level * (1 - 1e-9);
-        if (justBelow < lower * (1 - 1e-9)) break;  // the level meets its lower bound
-        double t = lower > 0 ? std::sqrt(lower * level) : level / 2;
-        if (t >= justBelow || level / std::max(lower, 1e-300) < 1 + 1e-6) t = justBelow;
-        auto point = test(t);
-        if (timedOut_) return;
-        if (point) {
-          best = *point;
-          level = sortedRatios(best)[determined];
-        } else {
-          if (t == justBelow) break;
-          lower = t;
-        }
-      }
-      const double v = level;
-      if (counts.empty())
-        cap = v;
-      else
-        counts.push_back({v, false, static_cast<int>(determined)});
-      // The fewest variables at this value.
-      IlpModel m = base(cap, rows_);
-      for (const Count& c : counts) addCount(m, c, cap);
-      const std::vector<int> ys = addCount(m, {v, true, static_cast<int>(goals_.size())}, cap);
-      for (int y : ys) m.objective.push_back({y, 1});
-      const auto point = read(solveIlp(m, secondsLeft()));
-      if (!point) {
-        x = best;
-        return;  // time limit: keep the best so far
-      }
-      x = *point;
-      size_t atLevel = 0;
-      for (double f : sortedRatios(x)) atLevel += f >= v * (1 - 1e-9);
-      counts.push_back({v, true, static_cast<int>(atLevel)});
-      determined = std::max(atLevel, determined + 1);
-    }
-    status = SolveStatus::Optimal;
-  }
-
-  /// An irreducible infeasible set: the rows (deletion_filter.h), then the bounds they need.
-  void explain() {
-    auto infeasibleWith = [&](const std::vector<int>& rows, const std::set<int>& relaxed) {
-      return !read(solveIlp(base(std::nullopt, rows, true, relaxed), secondsLeft()));
+    const bool stopEarly = !o_.cache && std::any_of(pieces_.begin(), pieces_.end(),
+                                                    [](const Piece& p) { return p.infeasible; });
+    if (stopEarly) return;
+    // Small parts first: they finish in microseconds and leave their share to the large ones.
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return parts_[a].size < parts_[b].size; });
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+      for (size_t i; (i = next++) < order.size();) solvePart(parts_[order[i]]);
     };
-    const auto keepGoing = [&] { return !late(); };
-    // Last rows first: the earliest (surface) rows, usually the plainest, are the ones kept.
-    conflictRows = deletionFilter<int>(
-        rows_, [&](const std::vector<int>& rows) { return infeasibleWith(rows, {}); }, keepGoing);
-    // Only variables of the kept rows can take part; their bounds are tested first to last.
-    std::set<int> inRows;
-    for (int r : conflictRows)
-      for (const auto& term : p_.rows[static_cast<size_t>(r)].terms)
-        inRows.insert(local_.at(term.first));
-    const std::vector<int> bounded(inRows.rbegin(), inRows.rend());
-    const std::vector<int> needed = deletionFilter<int>(
-        bounded,
-        [&](const std::vector<int>& keep) {
-          std::set<int> relaxed;
-          for (size_t k = 0; k < vars_.size(); ++k) relaxed.insert(static_cast<int>(k));
-          for (int k : keep) relaxed.erase(k);
-          return infeasibleWith(conflictRows, relaxed);
-        },
-        keepGoing);
-    for (auto k = needed.rbegin(); k != needed.rend(); ++k)
-      conflictVariables.push_back(vars_[static_cast<size_t>(*k)]);
+    const size_t helpers =
+        work_ < kParallelWork
+            ? 1
+            : std::min<size_t>(static_cast<size_t>(std::max(1, o_.threads)), order.size());
+    std::vector<std::future<void>> threads;
+    for (size_t t = 1; t < helpers; ++t) threads.push_back(std::async(std::launch::async, worker));
+    worker();
+    for (auto& t : threads) t.get();
+  }
+
+  void solvePart(Part& part) {
+    const auto began = SolveClock::now();
+    SearchLimits limits;
+    limits.interrupt = o_.interrupt;
+    {
+      // A share of the time left by size; a part's unused share passes on to the later ones.
+      const std::lock_guard lock(mutex_);
+      const double share =
+          remaining_ ? static_cast<double>(part.size) / static_cast<double>(remaining_) : 1;
+      remaining_ -= part.size;
+      limits.deadline =
+          began + std::chrono::duration_cast<SolveClock::duration>((deadline_ - began) * share);
+      if (infeasibleSeen_ && !o_.cache) {
+        part.report.method = "not solved: another part is infeasible";
+        part.report.status = SolveStatus::Infeasible;
+        return;
+      }
+    }
+    ComponentOptions options;
+    options.parityJoin = o_.parityJoin;
+    part.outcome = solveComponent(part.local, limits, options);
+    part.done = true;
+    part.report.seconds = std::chrono::duration<double>(SolveClock::now() - began).count();
+    if (part.outcome.status == SolveStatus::Infeasible) {
+      const std::lock_guard lock(mutex_);
+      infeasibleSeen_ = true;
+    }
+    if (o_.cache && part.outcome.status == SolveStatus::Optimal)
+      o_.cache->store(part.key, part.outcome.x);
+  }
+
+  void assemble() {
+    std::vector<std::vector<long>> classValues(pieces_.size());
+    for (size_t i = 0; i < pieces_.size(); ++i)
+      classValues[i].assign(pieces_[i].pre.problem.vars.size(), 0);
+    bool anyLate = false, anyFeasible = false;
+    std::vector<const Part*> late;
+    for (const Part& part : parts_) {
+      ComponentReport report = part.report;
+      if (part.done) {
+        report.status = part.outcome.status;
+        report.method = part.report.reused ? "reused" : part.outcome.method;
+        report.provedLowerBound = part.outcome.provedLowerBound;
+        result_.componentsJoined += part.outcome.joined;
+      }
+      if (!part.done && report.method.empty()) {
+        report.status = SolveStatus::Infeasible;
+        report.method = "not solved: another part is infeasible";
+      }
+      switch (report.status) {
+        case SolveStatus::Optimal:
+        case SolveStatus::Feasible:
+          anyFeasible = anyFeasible || report.status == SolveStatus::Feasible;
+          for (size_t i = 0; i < part.vars.size(); ++i)
+            classValues[part.piece][static_cast<size_t>(part.vars[i])] = part.outcome.x[i];
+          report.maxF = 1;
+          for (size_t i = 0; i < part.local.vars.size(); ++i)
+            report.maxF = std::max(report.maxF, maxRatio(part.local.vars[i], part.outcome.x[i]));
+          break;
+        case SolveStatus::Infeasible:
+          if (part.done) pieces_[part.piece].infeasible = true;
+          break;
+        default:
+          anyLate = true;
+          late.push_back(&part);
+          break;
+      }
+      result_.provedLowerBound = std::max(result_.provedLowerBound, report.provedLowerBound);
+      result_.componentReports.push_back(std::move(report));
+    }
+    result_.interrupted = o_.interrupt && o_.interrupt->load();
+    bool anyInfeasible = false;
+    for (Piece& piece : pieces_)
+      if (piece.infeasible) {
+        anyInfeasible = true;
+        explain(piece);
+        if (!o_.cache) break;
+      }
+    if (anyInfeasible) {
+      result_.status = SolveStatus::Infeasible;
+      return;
+    }
+    if (anyLate) {
+      result_.status = SolveStatus::NoSolutionInTime;
+      for (const Part* part : late)
+        result_.explanation += "no point found in time for the part of " + part->report.name +
+                               ", " + std::to_string(part->report.rows) + " rows\n";
+      return;
+    }
+    std::vector<long> x(p_.variables.size(), 0);
+    for (size_t i = 0; i < pieces_.size(); ++i) {
+      const Piece& piece = pieces_[i];
+      const std::vector<long> local = columnValues(piece.problem, piece.pre, classValues[i]);
+      for (size_t c = 0; c < local.size(); ++c) x[static_cast<size_t>(piece.columns[c])] = local[c];
+    }
+    const Violations v = checkSolution(p_, x);
+    if (!v.none()) {
+      // Never returned as an answer: the check is the last word.
+      result_.status = SolveStatus::Error;
+      result_.explanation =
+          "internal check failed: the answer breaks " + std::to_string(v.rows.size()) +
+          " rows and " + std::to_string(v.variables.size()) + " bounds" +
+          (v.rows.empty() ? "" : ", first " + p_.rows[static_cast<size_t>(v.rows[0])].name) + "\n";
+      return;
+    }
+    result_.x = std::move(x);
+    result_.status = anyFeasible ? SolveStatus::Feasible : SolveStatus::Optimal;
+  }
+
+  /// An irreducible conflict of an infeasible piece, in the problem's numbering.
+  void explain(const Piece& piece) {
+    SearchLimits limits;
+    limits.deadline = deadline_;
+    limits.interrupt = o_.interrupt;
+    std::vector<int> columns(piece.columns.size()), rows(piece.rows.size());
+    std::iota(columns.begin(), columns.end(), 0);
+    std::iota(rows.begin(), rows.end(), 0);
+    const Conflict c = explainInfeasibility(piece.problem, columns, rows, limits);
+    for (int r : c.rows) result_.conflictRows.push_back(piece.rows[static_cast<size_t>(r)]);
+    for (int j : c.variables)
+      result_.conflictVariables.push_back(piece.columns[static_cast<size_t>(j)]);
+  }
+
+  SolveResult finish() {
+    if (result_.status == SolveStatus::Infeasible) {
+      std::sort(result_.conflictRows.begin(), result_.conflictRows.end());
+      result_.conflictRows.erase(
+          std::unique(result_.conflictRows.begin(), result_.conflictRows.end()),
+          result_.conflictRows.end());
+      std::sort(result_.conflictVariables.begin(), result_.conflictVariables.end());
+      result_.conflictVariables.erase(
+          std::unique(result_.conflictVariables.begin(), result_.conflictVariables.end()),
+          result_.conflictVariables.end());
+      for (int r : result_.conflictRows)
+        result_.explanation += p_.rows[static_cast<size_t>(r)].name + "\n";
+      for (int j : result_.conflictVariables) {
+        const ProblemVariable& v = p_.variables[static_cast<size_t>(j)];
+        result_.explanation += v.name + " bounds [" + (v.lo ? std::to_string(*v.lo) : "-inf") +
+                               ", " + (v.hi ? std::to_string(*v.hi) : "inf") + "]\n";
+      }
+    }
+    if (!result_.x.empty()) result_.ratios = ratioVector(p_, result_.x);
+    result_.seconds = std::chrono::duration<double>(SolveClock::now() - start_).count();
+    return std::move(result_);
   }
 
   const Problem& p_;
-  std::vector<int> vars_, rows_;
-  Clock::time_point deadline_;
-  std::map<int, int> local_;
-  std::vector<int> goals_;
-  bool parityJoin_;
-  bool timedOut_ = false;
+  const SolveOptions& o_;
+  SolveClock::time_point start_, deadline_;
+  SolveResult result_;
+  std::vector<Piece> pieces_;
+  std::vector<Part> parts_;
+  std::mutex mutex_;
+  size_t remaining_ = 0, work_ = 0;
+  bool infeasibleSeen_ = false;
 };
 
 }  // namespace
 
-SolveResult solveProblem(const Problem& p, const SolveOptions& options) {
-  const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(options.timeLimitSeconds));
-  SolveResult result;
-  const size_t n = p.variables.size();
-  // Components through shared rows.
-  UnionFind byRows(n);
-  for (const ProblemRow& r : p.rows)
-    for (size_t t = 1; t < r.terms.size(); ++t)
-      byRows.join(static_cast<size_t>(r.terms[t].first), static_cast<size_t>(r.terms[0].first));
-  std::map<size_t, std::pair<std::vector<int>, std::vector<int>>> parts;
-  for (size_t j = 0; j < n; ++j) parts[byRows.find(j)].first.push_back(static_cast<int>(j));
-  std::vector<int> emptyRows;
-  for (size_t r = 0; r < p.rows.size(); ++r) {
-    if (p.rows[r].terms.empty()) {
-      emptyRows.push_back(static_cast<int>(r));
-      continue;
-    }
-    parts[byRows.find(static_cast<size_t>(p.rows[r].terms[0].first))].second.push_back(
-        static_cast<int>(r));
-  }
-  // A row without terms reads 0 (sense) rhs.
-  for (int r : emptyRows) {
-    const ProblemRow& row = p.rows[static_cast<size_t>(r)];
-    if (!senseHolds(row.sense, 0, row.rhs)) result.conflictRows.push_back(r);
-  }
-  std::vector<std::unique_ptr<ComponentSolver>> solvers;
-  std::vector<std::string> keys;
-  std::vector<size_t> toSolve;
-  for (auto& [root, part] : parts) {
-    solvers.push_back(std::make_unique<ComponentSolver>(p, part.first, part.second, deadline,
-                                                        options.parityJoin));
-    if (!options.cache) {
-      toSolve.push_back(solvers.size() - 1);
-      continue;
-    }
-    keys.push_back(componentKey(p, part.first, part.second));
-    if (auto x = options.cache->find(keys.back())) {
-      solvers.back()->status = SolveStatus::Optimal;
-      solvers.back()->x = std::move(*x);
-      ++result.componentsReused;
-    } else {
-      toSolve.push_back(solvers.size() - 1);
-    }
-  }
-  result.components = static_cast<int>(solvers.size());
-  // A row that refutes itself makes the whole problem infeasible: nothing else is solved, unless
-  // a cache keeps the other components for the next edit.
-  std::vector<size_t> unrefuted;
-  for (size_t i : toSolve)
-    if (!solvers[i]->refuted(false)) unrefuted.push_back(i);
-  if (unrefuted.size() < toSolve.size()) {
-    if (!options.cache)
-      for (size_t i : unrefuted) solvers[i]->skipped = true;
-    toSolve = options.cache ? unrefuted : std::vector<size_t>{};
-  }
-  // Solve the components on a few threads, when there is enough work to share.
-  size_t work = 0;
-  for (size_t i : toSolve) work += solvers[i]->size();
-  std::atomic<size_t> next{0};
-  // Once a component is infeasible so is the problem: without a cache the ones not started yet
-  // are skipped; with one (interactive editing) they are solved and kept for the next edit.
-  std::atomic<bool> infeasible{false};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < toSolve.size();) {
-      ComponentSolver& s = *solvers[toSolve[i]];
-      if (infeasible) {
-        s.skipped = true;
-        continue;
-      }
-      s.run();
-      if (s.status == SolveStatus::Infeasible && !options.cache) infeasible = true;
-    }
-  };
-  std::vector<std::future<void>> threads;
-  const auto helpers =
-      work < kParallelWork
-          ? 1
-          : std::min<size_t>(static_cast<size_t>(std::max(1, options.threads)), toSolve.size());
-  for (size_t t = 1; t < helpers; ++t) threads.push_back(std::async(std::launch::async, worker));
-  worker();
-  for (auto& t : threads) t.get();
-  if (options.cache)
-    for (size_t i : toSolve)
-      if (solvers[i]->status == SolveStatus::Optimal) options.cache->store(keys[i], solvers[i]->x);
-
-  result.x.assign(n, 0);
-  SolveStatus status = result.conflictRows.empty() ? SolveStatus::Optimal : SolveStatus::Infeasible;
-  auto worse = [](SolveStatus a, SolveStatus b) {
-    auto rank = [](SolveStatus s) {
-      switch (s) {
-        case SolveStatus::Optimal:
-          return 0;
-        case SolveStatus::Feasible:
-          return 1;
-        case SolveStatus::TimeLimit:
-          return 2;
-        case SolveStatus::Infeasible:
-          return 3;
-        case SolveStatus::Error:
-          return 4;
-      }
-      return 4;
-    };
-    return rank(a) >= rank(b) ? a : b;
-  };
-  size_t index = 0;
-  for (auto& [root, part] : parts) {
-    ComponentSolver& s = *solvers[index++];
-    if (s.skipped) continue;
-    status = worse(status, s.status);
-    result.componentsJoined += s.solvedByJoin;
-    if (s.status == SolveStatus::Infeasible) {
-      result.conflictRows.insert(result.conflictRows.end(), s.conflictRows.begin(),
-                                 s.conflictRows.end());
-      result.conflictVariables.insert(result.conflictVariables.end(), s.conflictVariables.begin(),
-                                      s.conflictVariables.end());
-    }
-    for (size_t k = 0; k < part.first.size() && k < s.x.size(); ++k)
-      result.x[static_cast<size_t>(part.first[k])] = s.x[k];
-  }
-  if (status == SolveStatus::TimeLimit &&
-      std::any_of(solvers.begin(), solvers.end(),
-                  [](const auto& s) { return s->status == SolveStatus::Feasible; }))
-    status = SolveStatus::Feasible;
-  result.status = status;
-  if (status == SolveStatus::Infeasible) {
-    result.x.clear();
-    std::sort(result.conflictRows.begin(), result.conflictRows.end());
-    std::sort(result.conflictVariables.begin(), result.conflictVariables.end());
-    for (int r : result.conflictRows)
-      result.explanation += p.rows[static_cast<size_t>(r)].name + "\n";
-    for (int j : result.conflictVariables) {
-      const ProblemVariable& v = p.variables[static_cast<size_t>(j)];
-      result.explanation += v.name + " bounds [" + (v.lo ? std::to_string(*v.lo) : "-inf") + ", " +
-                            (v.hi ? std::to_string(*v.hi) : "inf") + "]\n";
-    }
-  } else if (!result.x.empty()) {
-    result.ratios = ratioVector(p, result.x);
-  }
-  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return result;
+SolveResult solveProblem(const Problem& problem, const SolveOptions& options) {
+  return Solver(problem, options).run();
 }
 
 }  // namespace iastudio

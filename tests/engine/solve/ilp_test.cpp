@@ -12,7 +12,7 @@ TEST(Ilp, IntegerOptimumOfASmallProgram) {
   const int x = m.addColumn(0, 10, true), y = m.addColumn(0, 10, true);
   m.rows.push_back({{{x, 2}, {y, 2}}, -kUnbounded, 7});
   m.objective = {{x, -1}, {y, -1}};
-  const IlpResult r = solveIlp(m, 10);
+  const IlpResult r = solveIlp(m, SearchLimits{});
   ASSERT_EQ(r.status, IlpStatus::Optimal);
   EXPECT_DOUBLE_EQ(r.objective, -3);
   EXPECT_DOUBLE_EQ(r.x[0] + r.x[1], 3);
@@ -23,14 +23,14 @@ TEST(Ilp, ParityWithoutAnIntegerPointIsInfeasible) {
   IlpModel m;
   const int x = m.addColumn(-5, 5, true);
   m.rows.push_back({{{x, 2}}, 3, 3});
-  EXPECT_EQ(solveIlp(m, 10).status, IlpStatus::Infeasible);
+  EXPECT_EQ(solveIlp(m, SearchLimits{}).status, IlpStatus::Infeasible);
 }
 
 TEST(Ilp, CrossedBoundsAreInfeasibleNotIgnored) {
   // lp_solve refuses set_bounds with lo > hi silently; the wrapper reports it.
   IlpModel m;
   m.addColumn(3, 2, true);
-  EXPECT_EQ(solveIlp(m, 10).status, IlpStatus::Infeasible);
+  EXPECT_EQ(solveIlp(m, SearchLimits{}).status, IlpStatus::Infeasible);
 }
 
 TEST(Ilp, ResolvingTheSameModelGivesTheSameAnswer) {
@@ -41,7 +41,7 @@ TEST(Ilp, ResolvingTheSameModelGivesTheSameAnswer) {
   m.rows.push_back({{{x, 1}, {y, 1}}, 6, kUnbounded});
   m.objective = {{x, 1}};
   for (int round = 0; round < 3; ++round) {
-    const IlpResult r = solveIlp(m, 10);
+    const IlpResult r = solveIlp(m, SearchLimits{});
     ASSERT_EQ(r.status, IlpStatus::Optimal);
     EXPECT_DOUBLE_EQ(r.x[0], 3);
   }

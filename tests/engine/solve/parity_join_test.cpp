@@ -101,8 +101,9 @@ TEST(ParityJoin, ABindingMinimumSumIsRestoredByBranching) {
 }
 
 TEST(ParityJoin, ParityWithoutASolutionIsRefutedAndExplainedWithoutBranchAndBound) {
-  // x is even by row 0 and odd by row 1: no T-join exists, which proves it; the deletion filter
-  // runs on joins too (lp_solve would branch until its time limit on such a refutation).
+  // x is even by row 0 and odd by row 1: presolve reads each row as x's parity (its slack made a
+  // range) and the two parities contradict, which proves it; the deletion filter's oracle is the
+  // same exact machinery (lp_solve would branch until its time limit on such a refutation).
   Problem p;
   p.variables = {var(1, 9, 2.0), var(1, 9, {}), var(1, 9, {})};
   p.rows = {row({{0, -1}, {1, 2}}, Sense::Equal, 0), row({{0, -1}, {2, 2}}, Sense::Equal, 1)};
@@ -110,7 +111,7 @@ TEST(ParityJoin, ParityWithoutASolutionIsRefutedAndExplainedWithoutBranchAndBoun
   const SolveResult r = solveProblem(p);
   ASSERT_EQ(r.status, SolveStatus::Infeasible);
   EXPECT_EQ(r.explanation, "x even\nx odd\n");
-  EXPECT_EQ(r.componentsJoined, 1);
+  EXPECT_LT(r.seconds, 1.0);  // not a time limit: a proof
 }
 
 TEST(ParityJoin, AgreesWithBruteForceAndTheGeneralMethodOn500RandomParityProblems) {
@@ -161,13 +162,21 @@ TEST(ParityJoin, AgreesWithBruteForceAndTheGeneralMethodOn500RandomParityProblem
       continue;
     }
     const SolveResult general = solveProblem(p, generalMethodOnly());
+    SCOPED_TRACE(problemToJson(p));
     ASSERT_EQ(r.status, SolveStatus::Optimal);
     ASSERT_EQ(general.status, SolveStatus::Optimal);
     EXPECT_TRUE(checkSolution(p, r.x).none());
     EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0);
     EXPECT_EQ(compareRatioVectors(general.ratios, *brute), 0);
     ++feasible;
-    joined += r.componentsJoined == r.components;
+    // Every part is decided exactly without the general search: by presolve alone, the ideal
+    // point or the join.
+    bool exactly = true;
+    for (const ComponentReport& c : r.componentReports)
+      exactly = exactly && (c.method == "parity join" || c.method == "ideal point" ||
+                            c.method == "each variable alone");
+    EXPECT_TRUE(exactly);
+    joined += r.componentsJoined > 0;
     // Problems whose optimum is not the parity-only optimum needed the range branching.
     Problem parityOnly = p;
     for (ProblemVariable& v : parityOnly.variables)
@@ -179,7 +188,7 @@ TEST(ParityJoin, AgreesWithBruteForceAndTheGeneralMethodOn500RandomParityProblem
         relaxed.status == SolveStatus::Optimal && compareRatioVectors(relaxed.ratios, r.ratios) < 0;
   }
   EXPECT_GT(feasible, 250);
-  EXPECT_EQ(joined, feasible);  // every component here is parity-only
+  EXPECT_GT(joined, 80);  // the others' ideal point keeps the rows
   EXPECT_GT(infeasible, 100);
   EXPECT_GT(rangesBind, 20);
   std::cout << joined << " solved as T-joins, " << rangesBind << " with a binding minimum sum, "
@@ -194,7 +203,11 @@ TEST(ParityJoin, CubitPavedProblemsAreOptimalAndNoWorseThanIIA) {
     const Problem p = readProblemFile(iastudio::test::cubitProblem(name));
     const SolveResult r = solveProblem(p);
     ASSERT_EQ(r.status, SolveStatus::Optimal);
-    EXPECT_GE(r.componentsJoined, 1);
+    // pave1's whole goals are its optimum (the ideal point); the others need the join.
+    for (const ComponentReport& c : r.componentReports)
+      EXPECT_TRUE(c.method == "parity join" || c.method == "ideal point" ||
+                  c.method == "each variable alone")
+          << c.method;
     EXPECT_TRUE(checkSolution(p, r.x).none());
     EXPECT_LE(compareRatioVectors(r.ratios, ratioVector(p, iastudio::test::iiaSolution(name))), 0);
   }

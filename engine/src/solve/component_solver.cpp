@@ -1,0 +1,210 @@
+#include "solve/component_solver.h"
+
+#include <algorithm>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "solve/equality_elimination.h"
+#include "solve/feasibility_dive.h"
+#include "solve/goal_ratios.h"
+#include "solve/level_bound.h"
+#include "solve/lexicographic_search.h"
+#include "solve/lp_feasibility.h"
+#include "solve/neighbourhood_search.h"
+#include "solve/parity_join.h"
+
+namespace iastudio {
+
+namespace {
+
+/// IASTUDIO_SOLVER_TRACE=1 prints each step of each component with its time (to stderr).
+class Trace {
+ public:
+  explicit Trace(const SearchProblem& p) : on_(std::getenv("IASTUDIO_SOLVER_TRACE") != nullptr) {
+    if (on_)
+      std::fprintf(stderr, "component: %zu variables, %zu rows\n", p.vars.size(), p.rows.size());
+  }
+  void step(const char* what, double largest = 0) {
+    if (!on_) return;
+    const auto now = SolveClock::now();
+    std::fprintf(stderr, "  %-34s %9.4f s  largest ratio %g\n", what,
+                 std::chrono::duration<double>(now - last_).count(), largest);
+    last_ = now;
+  }
+
+ private:
+  bool on_;
+  SolveClock::time_point last_ = SolveClock::now();
+};
+
+// Components up to this many variables go to the exact search first.
+constexpr size_t kExactVariables = 60;
+constexpr long kExactNodes = 200'000;
+// After the neighbourhood search, components up to this size get the exact search again.
+constexpr size_t kProofVariables = 150;
+constexpr long kProofNodes = 20000;
+// The dive's budget of nodes, per variable.
+constexpr long kDiveNodesPerVariable = 1;
+// Bisection steps on the largest ratio by capped dives (the last tries just under the best).
+constexpr int kCapSteps = 14;
+
+std::vector<long> idealPoint(const SearchProblem& p) {
+  std::vector<long> x;
+  for (const SearchVariable& v : p.vars) x.push_back(bestValue(v, v.lo, v.hi, v.parity));
+  return x;
+}
+
+double largestRatio(const SearchProblem& p, const std::vector<long>& x) {
+  double f = 1;
+  for (size_t k = 0; k < p.vars.size(); ++k) f = std::max(f, maxRatio(p.vars[k], x[k]));
+  return f;
+}
+
+ComponentOutcome optimal(const SearchProblem& p, std::vector<long> x, std::string method) {
+  ComponentOutcome out;
+  out.status = SolveStatus::Optimal;
+  out.provedLowerBound = largestRatio(p, x);
+  out.x = std::move(x);
+  out.method = std::move(method);
+  return out;
+}
+
+ComponentOutcome infeasible(std::string method) {
+  ComponentOutcome out;
+  out.status = SolveStatus::Infeasible;
+  out.method = std::move(method);
+  return out;
+}
+
+}  // namespace
+
+ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limits,
+                                const ComponentOptions& options) {
+  std::vector<long> ideal = idealPoint(p);
+  if (p.rows.empty()) return optimal(p, std::move(ideal), "each variable alone");
+  if (satisfies(p, ideal)) return optimal(p, std::move(ideal), "ideal point");
+
+  std::optional<std::vector<long>> point;
+  std::string method;
+  if (options.parityJoin && parityJoinApplies(p)) {
+    ParityJoinResult joined = solveParityJoin(p, limits);
+    if (joined.status == ParityJoinStatus::Optimal) {
+      ComponentOutcome out = optimal(p, std::move(joined.x), "parity join");
+      out.joined = true;
+      return out;
+    }
+    if (joined.status == ParityJoinStatus::Infeasible) {
+      ComponentOutcome out = infeasible("parity join");
+      out.joined = true;
+      return out;
+    }
+    if (joined.status == ParityJoinStatus::Stopped)
+      point = std::move(joined.x), method = "parity join";
+  }
+  // A first point. Dives first, each variable starting at its best value (a parity row's
+  // helper at the value its row then asks): uncapped, then with every ratio capped (finite
+  // domains let propagation bound each row from both sides). Where dives thrash, lp_solve's
+  // continuous relaxation, rounded, is a better place to start them from (mapped rows are near
+  // totally unimodular). An exhausted uncapped dive is a proof of infeasibility.
+  Trace trace(p);
+  const Eliminated reduced = eliminateEqualities(p);
+  if (reduced.infeasible) return infeasible("elimination");
+  trace.step("elimination");
+  const LevelBound floor = provedLevelBound(p, INFINITY, limits);
+  SearchLimits dive = limits;
+  dive.nodes = kDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 1000;
+  const std::vector<long> idealHints = extendPoint(p, ideal);
+  auto tryDive = [&](double cap, const std::vector<long>& hints, const char* how) {
+    if (point || limits.stop()) return false;
+    // Each try gets a fifth of the time left, so a thrashing dive leaves room for the next.
+    SearchLimits attempt = dive;
+    attempt.deadline =
+        std::min(limits.deadline, SolveClock::now() + (limits.deadline - SolveClock::now()) / 5);
+    const SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
+    if (r.best) point = r.best, method = how;
+    return std::isinf(cap) && r.status == SearchStatus::Infeasible;
+  };
+  if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
+  trace.step("dive", point ? largestRatio(p, *point) : 0);
+  if (!point && !limits.stop()) {
+    const std::vector<long> lp = lpRelaxationHints(p, limits);
+    trace.step("LP relaxation");
+    if (!lp.empty()) tryDive(INFINITY, extendPoint(p, lp), "dive from the LP relaxation");
+    trace.step("dive from the LP", point ? largestRatio(p, *point) : 0);
+  }
+  tryDive(std::max(8.0, 8 * floor.value), idealHints, "capped dive");
+  trace.step("capped dive", point ? largestRatio(p, *point) : 0);
+  if (p.vars.size() <= kExactVariables) {
+    SearchLimits exact = limits;
+    exact.nodes = kExactNodes;
+    const SearchResult r = lexicographicSearch(p, exact, point ? &*point : nullptr);
+    if (r.status == SearchStatus::Optimal) return optimal(p, *r.best, "exact search");
+    if (r.status == SearchStatus::Infeasible) return infeasible("exact search");
+    if (r.best) point = r.best, method = "exact search (stopped)";
+    trace.step("exact search (stopped)", point ? largestRatio(p, *point) : 0);
+  }
+  if (!point && !limits.stop()) {
+    LpPoint lp = lpSolvePoint(p, limits);
+    if (lp.provedInfeasible) return infeasible("lp_solve");
+    if (lp.x) point = std::move(lp.x), method = "lp_solve";
+  }
+  ComponentOutcome out;
+  if (!point) {
+    out.status = SolveStatus::NoSolutionInTime;
+    out.method = method.empty() ? "no point found" : method;
+    return out;
+  }
+  // The first level by bisection: capped dives find points under a cap, propagation (and dives
+  // that exhaust their tree) refute caps.
+  double largest = largestRatio(p, *point);
+  LevelBound bound = provedLevelBound(p, largest, limits);
+  if (!bound.firstLevelProved) {
+    // Each dive starts from the best point so far and gets a tenth of the time left; two dives
+    // in a row that neither find a point nor refute the cap end the bisection, leaving the
+    // rest of the time to the neighbourhood search.
+    double lo = bound.value, hi = largest;
+    int unsettled = 0;
+    for (int i = 0; i < kCapSteps && hi > lo * (1 + 1e-3) && unsettled < 2 && !limits.stop(); ++i) {
+      const double cap = i + 1 == kCapSteps ? hi * (1 - 1e-9) : std::sqrt(lo * hi);
+      SearchLimits attempt = dive;
+      attempt.deadline =
+          std::min(limits.deadline, SolveClock::now() + (limits.deadline - SolveClock::now()) / 10);
+      const std::vector<long> hints = extendPoint(p, *point);
+      const SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
+      if (r.best) {
+        point = r.best;
+        hi = largestRatio(p, *point);
+        method = method.empty() ? "capped dives" : method + " + capped dives";
+        unsettled = 0;
+      } else {
+        if (r.status == SearchStatus::Infeasible) bound.value = std::max(bound.value, cap);
+        unsettled = r.status == SearchStatus::Infeasible ? 0 : unsettled + 1;
+        lo = cap;
+      }
+    }
+    largest = largestRatio(p, *point);
+    if (bound.value >= largest * (1 - 1e-9)) bound.firstLevelProved = true, bound.value = largest;
+  }
+  trace.step("capped-dive bisection", largest);
+  improveByNeighbourhoods(p, *point, limits);
+  method += " + neighbourhoods";
+  trace.step("neighbourhoods", largestRatio(p, *point));
+  if (p.vars.size() <= kProofVariables && !limits.stop()) {
+    SearchLimits proof = limits;
+    proof.nodes = kProofNodes;
+    const SearchResult r = lexicographicSearch(p, proof, &*point);
+    if (r.best) point = r.best;
+    trace.step("exact proof", largestRatio(p, *point));
+    if (r.status == SearchStatus::Optimal)
+      return optimal(p, std::move(*point), method + " + exact proof");
+  }
+  out.status = SolveStatus::Feasible;
+  out.provedLowerBound = bound.value;
+  out.x = std::move(*point);
+  out.method = method + (bound.firstLevelProved ? " (largest ratio proved)" : "");
+  return out;
+}
+
+}  // namespace iastudio

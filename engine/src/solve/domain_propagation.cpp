@@ -1,0 +1,200 @@
+#include "solve/domain_propagation.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "solve/goal_ratios.h"
+
+namespace iastudio {
+
+namespace {
+
+// Tightenings of one variable in one propagation beyond which its bounds are creeping: on integer
+// domains that means a cycle of rows pushing a bound step by step, which on the problems here
+// only happens on the way to a contradiction.
+constexpr int kCreep = 40;
+constexpr long kWide = 1L << 24;
+
+bool infinite(long bound) { return bound <= -kNoBound || bound >= kNoBound; }
+
+/// floor(a / b) and ceil(a / b) for b != 0, on 128 bits.
+__int128 floorDiv(__int128 a, __int128 b) {
+  const __int128 q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+__int128 ceilDiv(__int128 a, __int128 b) { return -floorDiv(-a, b); }
+
+long clampBound(__int128 v) {
+  if (v <= -kNoBound) return -kNoBound;
+  if (v >= kNoBound) return kNoBound;
+  return static_cast<long>(v);
+}
+
+}  // namespace
+
+Propagator::Propagator(const SearchProblem& problem)
+    : p_(problem),
+      rows_(problem.rows.size()),
+      rowsOf_(problem.vars.size()),
+      stepLimit_(64 * (problem.vars.size() + problem.rows.size()) + 1000),
+      tightenings_(problem.vars.size(), 0) {
+  for (const SearchVariable& v : problem.vars) {
+    const auto [lo, hi] = withParity(v.lo, v.hi, v.parity);
+    domains_.push_back({lo, hi, v.parity});
+  }
+  for (size_t r = 0; r < problem.rows.size(); ++r)
+    for (const auto& [v, a] : problem.rows[r].terms) {
+      rowsOf_[static_cast<size_t>(v)].push_back({static_cast<int>(r), a});
+      account(static_cast<int>(r), a, domains_[static_cast<size_t>(v)], +1);
+    }
+}
+
+void Propagator::account(int row, long a, const Domain& d, int sign) {
+  RowState& s = rows_[static_cast<size_t>(row)];
+  const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
+  if (infinite(forMin))
+    s.minInfinite += sign;
+  else
+    s.minFinite += sign * static_cast<__int128>(a) * forMin;
+  if (infinite(forMax))
+    s.maxInfinite += sign;
+  else
+    s.maxFinite += sign * static_cast<__int128>(a) * forMax;
+  if (a % 2 != 0) {
+    if (d.lo == d.hi)
+      s.fixedOddParity ^= static_cast<int>(d.lo & 1L);  // XOR adds and removes alike
+    else
+      s.openOdd += sign;
+  }
+}
+
+void Propagator::apply(int v, Domain next, bool record) {
+  Domain& d = domains_[static_cast<size_t>(v)];
+  if (record) trail_.push_back({v, d});
+  for (const auto& [row, a] : rowsOf_[static_cast<size_t>(v)]) {
+    account(row, a, d, -1);
+    account(row, a, next, +1);
+    if (record && !rows_[static_cast<size_t>(row)].queued) {
+      rows_[static_cast<size_t>(row)].queued = true;
+      queue_.push_back(row);
+    }
+  }
+  d = next;
+}
+
+bool Propagator::restrict(int v, long lo, long hi, int parity) {
+  const Domain& d = domains_[static_cast<size_t>(v)];
+  Domain next = d;
+  if (parity >= 0) {
+    if (d.parity >= 0 && d.parity != parity) return false;
+    next.parity = parity;
+  }
+  next.lo = std::max(d.lo, lo), next.hi = std::min(d.hi, hi);
+  std::tie(next.lo, next.hi) = withParity(next.lo, next.hi, next.parity);
+  if (next.lo > next.hi) return false;
+  if (next.lo == d.lo && next.hi == d.hi && next.parity == d.parity) return true;
+  ++steps_;
+  int& count = tightenings_[static_cast<size_t>(v)];
+  if (count++ == 0) touched_.push_back(v);
+  // The same domain tightened again and again in one propagation while still wider than any
+  // real count: creeping.
+  if (count > kCreep && next.hi - next.lo > kWide) creeping_ = true;
+  apply(v, next, true);
+  return true;
+}
+
+void Propagator::queueAll() {
+  for (size_t r = 0; r < rows_.size(); ++r)
+    if (!rows_[r].queued) rows_[r].queued = true, queue_.push_back(static_cast<int>(r));
+}
+
+bool Propagator::propagate() {
+  const size_t limit = steps_ + stepLimit_;
+  stalled_ = false;
+  conflictRow_ = -1;
+  auto reset = [&] {
+    for (int r : queue_) rows_[static_cast<size_t>(r)].queued = false;
+    queue_.clear();
+    for (int v : touched_) tightenings_[static_cast<size_t>(v)] = 0;
+    touched_.clear();
+    creeping_ = false;
+  };
+  while (!queue_.empty()) {
+    const int row = queue_.back();
+    queue_.pop_back();
+    rows_[static_cast<size_t>(row)].queued = false;
+    if (!propagateRow(row)) {
+      conflictRow_ = row;
+      reset();
+      return false;
+    }
+    if (steps_ > limit || creeping_) {  // stopped short: proves nothing, harms nothing
+      stalled_ = true;
+      reset();
+      return true;
+    }
+  }
+  reset();
+  return true;
+}
+
+bool Propagator::propagateRow(int row) {
+  const SearchRow& r = p_.rows[static_cast<size_t>(row)];
+  const RowState& s = rows_[static_cast<size_t>(row)];
+  if (s.minInfinite == 0 && s.minFinite > r.hi) return false;
+  if (s.maxInfinite == 0 && s.maxFinite < r.lo) return false;
+  if (r.even && s.openOdd == 0) {
+    // Only even-coefficient terms are open: the sum's parity is known.
+    if (s.fixedOddParity != r.residue) return false;
+  }
+  const bool upperUsable = r.hi < kOpenRow && s.minInfinite <= 1;
+  const bool lowerUsable = r.lo > -kOpenRow && s.maxInfinite <= 1;
+  if (upperUsable || lowerUsable) {
+    for (const auto& [v, a] : r.terms) {
+      const Domain& d = domains_[static_cast<size_t>(v)];
+      const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
+      long newLo = -kNoBound, newHi = kNoBound;
+      // a x <= hi - (min of the others)
+      if (upperUsable && (s.minInfinite == 0 || infinite(forMin))) {
+        const __int128 others =
+            s.minFinite - (infinite(forMin) ? 0 : static_cast<__int128>(a) * forMin);
+        const __int128 room = static_cast<__int128>(r.hi) - others;
+        if (a > 0)
+          newHi = clampBound(floorDiv(room, a));
+        else
+          newLo = clampBound(ceilDiv(room, a));
+      }
+      // a x >= lo - (max of the others)
+      if (lowerUsable && (s.maxInfinite == 0 || infinite(forMax))) {
+        const __int128 others =
+            s.maxFinite - (infinite(forMax) ? 0 : static_cast<__int128>(a) * forMax);
+        const __int128 need = static_cast<__int128>(r.lo) - others;
+        if (a > 0)
+          newLo = std::max(newLo, clampBound(ceilDiv(need, a)));
+        else
+          newHi = std::min(newHi, clampBound(floorDiv(need, a)));
+      }
+      if ((newLo > d.lo || newHi < d.hi) && !restrict(v, newLo, newHi)) return false;
+    }
+  }
+  if (r.even && s.openOdd == 1) {
+    for (const auto& [v, a] : r.terms) {
+      if (a % 2 == 0 || fixed(v)) continue;
+      if (!restrict(v, -kNoBound, kNoBound, r.residue ^ s.fixedOddParity)) return false;
+      break;
+    }
+  }
+  return true;
+}
+
+void Propagator::undo(size_t mark) {
+  while (trail_.size() > mark) {
+    const Entry e = trail_.back();
+    trail_.pop_back();
+    apply(e.var, e.old, false);
+  }
+  for (int r : queue_) rows_[static_cast<size_t>(r)].queued = false;
+  queue_.clear();
+}
+
+}  // namespace iastudio

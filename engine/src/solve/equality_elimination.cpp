@@ -1,0 +1,140 @@
+#include "solve/equality_elimination.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace iastudio {
+
+namespace {
+
+// Coefficients past this stop the elimination (the rest stays as it is).
+constexpr long kLargestCoefficient = 1L << 20;
+// Rows this long are not pivoted on (they would fill every row they touch).
+constexpr size_t kLongestPivotRow = 16;
+
+struct Row {
+  std::map<int, long> terms;
+  __int128 lo, hi;
+  bool even;
+  int residue;
+};
+
+bool open(__int128 b) { return b <= -kOpenRow || b >= kOpenRow; }
+
+__int128 floorDiv(__int128 a, __int128 b) {
+  const __int128 q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+}  // namespace
+
+Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows) {
+  Eliminated out;
+  out.problem.vars = p.vars;
+  out.originalVariables = p.vars.size();
+  std::vector<Row> rows;
+  for (const SearchRow& r : p.rows) {
+    Row w{{}, r.lo, r.hi, r.even, r.residue};
+    for (const auto& [k, a] : r.terms) w.terms[k] += a;
+    if (w.even) {
+      // sum - 2 k = residue, with the row's range on k.
+      SearchVariable k;
+      const __int128 res = w.residue;
+      k.lo = open(w.lo) ? -kNoBound : static_cast<long>(-floorDiv(res - w.lo, 2));
+      k.hi = open(w.hi) ? kNoBound : static_cast<long>(floorDiv(w.hi - res, 2));
+      const int index = static_cast<int>(out.problem.vars.size());
+      out.problem.vars.push_back(k);
+      w.terms[index] = -2;
+      w.lo = w.hi = res;
+      w.even = false;
+      w.residue = 0;
+    }
+    rows.push_back(std::move(w));
+  }
+  const std::vector<Row> original = rows;
+  out.dependent.assign(out.problem.vars.size(), 0);
+  std::vector<std::set<int>> rowsOf(out.problem.vars.size());
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (const auto& [k, a] : rows[r].terms)
+      rowsOf[static_cast<size_t>(k)].insert(static_cast<int>(r));
+  // Equalities, shortest first: short rows make sparse pivots.
+  std::vector<int> order;
+  for (size_t r = 0; r < rows.size(); ++r)
+    if (!rows[r].even && !open(rows[r].lo) && rows[r].lo == rows[r].hi)
+      order.push_back(static_cast<int>(r));
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return rows[static_cast<size_t>(a)].terms.size() < rows[static_cast<size_t>(b)].terms.size();
+  });
+  bool growing = true;
+  for (int r : order) {
+    Row& pivotRow = rows[static_cast<size_t>(r)];
+    if (!growing || pivotRow.terms.size() > kLongestPivotRow) continue;
+    int pivot = -1;
+    size_t fewest = 0;
+    for (const auto& [k, a] : pivotRow.terms) {
+      if ((a != 1 && a != -1) || out.dependent[static_cast<size_t>(k)]) continue;
+      const size_t uses = rowsOf[static_cast<size_t>(k)].size();
+      if (pivot < 0 || uses < fewest) pivot = k, fewest = uses;
+    }
+    if (pivot < 0) continue;
+    const long s = pivotRow.terms.at(pivot);
+    const __int128 b = pivotRow.lo;
+    out.dependent[static_cast<size_t>(pivot)] = 1;
+    const std::set<int> others = rowsOf[static_cast<size_t>(pivot)];
+    for (int o : others) {
+      if (o == r) continue;
+      Row& row = rows[static_cast<size_t>(o)];
+      const long c = row.terms.at(pivot);
+      // row -= c s pivotRow
+      const long m = c * s;
+      for (const auto& [k, a] : pivotRow.terms) {
+        long& t = row.terms[k];
+        t -= m * a;
+        if (t > kLargestCoefficient || t < -kLargestCoefficient) growing = false;
+        if (t == 0) {
+          row.terms.erase(k);
+          rowsOf[static_cast<size_t>(k)].erase(o);
+        } else {
+          rowsOf[static_cast<size_t>(k)].insert(o);
+        }
+      }
+      const __int128 shift = static_cast<__int128>(m) * b;
+      if (!open(row.lo)) row.lo -= shift;
+      if (!open(row.hi)) row.hi -= shift;
+      if (row.even) row.residue ^= static_cast<int>(shift & 1);
+    }
+  }
+  // The rows as they were stay too, as redundant copies: bound propagation reads bounds off a row
+  // directly, and elimination can spread one row's direct bound over two unbounded variables
+  // (a parity row's helper against another's), where propagation no longer finds it.
+  if (keepOriginalRows) rows.insert(rows.end(), original.begin(), original.end());
+  for (const Row& w : rows) {
+    if (w.terms.empty()) {  // what the elimination left of a row: it holds or it never can
+      const bool holds =
+          (open(w.lo) || w.lo <= 0) && (open(w.hi) || w.hi >= 0) && (!w.even || w.residue == 0);
+      out.infeasible = out.infeasible || !holds;
+      continue;
+    }
+    SearchRow r;
+    for (const auto& [k, a] : w.terms) r.terms.push_back({k, a});
+    r.lo = open(w.lo) ? -kOpenRow : static_cast<long>(w.lo);
+    r.hi = open(w.hi) ? kOpenRow : static_cast<long>(w.hi);
+    r.even = w.even, r.residue = w.residue;
+    out.problem.rows.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<long> extendPoint(const SearchProblem& p, const std::vector<long>& x) {
+  std::vector<long> out = x;
+  for (const SearchRow& r : p.rows) {
+    if (!r.even) continue;
+    __int128 sum = 0;
+    for (const auto& [k, a] : r.terms) sum += static_cast<__int128>(a) * x[static_cast<size_t>(k)];
+    out.push_back(static_cast<long>(floorDiv(sum - r.residue, 2)));
+  }
+  return out;
+}
+
+}  // namespace iastudio

@@ -1,0 +1,28 @@
+#pragma once
+// Private: a first integer point of a large component, fast. Depth-first search with bound
+// propagation (domain_propagation.h) over the variables in a fixed breadth-first order of the
+// row graph (so the rows near a choice fill up and propagation settles their last variables),
+// each variable first at its best value for its goals, then the sides below and above. Each
+// variable costs one pass over its rows, so a search that never backtracks is linear; the
+// backtrack budget bounds the rest. A search that exhausts its tree proves there is no point.
+
+#include <utility>
+
+#include "solve/equality_elimination.h"
+#include "solve/lexicographic_search.h"
+
+namespace iastudio {
+
+/// Status Optimal here means "a point was found" (best holds it); Infeasible is a proof.
+[[nodiscard]] SearchResult feasibilityDive(const SearchProblem& problem,
+                                           const SearchLimits& limits);
+
+/// The same on a problem whose equalities are eliminated already, with every ratio capped at
+/// `cap` (infinity: no cap): the dive for a point whose largest ratio is at most `cap`.
+/// With `hints` (a value per variable of the problem, e.g. a rounded LP point), each variable
+/// first tries the value nearest its hint instead of its best value for its goals.
+[[nodiscard]] SearchResult feasibilityDive(const Eliminated& problem, double cap,
+                                           const SearchLimits& limits,
+                                           const std::vector<long>* hints = nullptr);
+
+}  // namespace iastudio

@@ -1,0 +1,511 @@
+#include "solve/presolve.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+namespace iastudio {
+
+namespace {
+
+using Wide = __int128;
+constexpr Wide kOpen = static_cast<Wide>(1) << 100;  // an open row side, in presolve's arithmetic
+constexpr long kLargestOffset = 1L << 40;            // merges past this are left as rows
+
+bool open(Wide b) { return b <= -kOpen || b >= kOpen; }
+bool unbounded(long b) { return b <= -kNoBound || b >= kNoBound; }
+
+Wide floorDiv(Wide a, Wide b) {
+  const Wide q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+Wide ceilDiv(Wide a, Wide b) { return -floorDiv(-a, b); }
+long toBound(Wide v) {
+  if (v <= -kNoBound) return -kNoBound;
+  if (v >= kNoBound) return kNoBound;
+  return static_cast<long>(v);
+}
+long gcdLong(long a, long b) { return std::gcd(a < 0 ? -a : a, b < 0 ? -b : b); }
+
+struct ClassData {
+  long lo = -kNoBound, hi = kNoBound;
+  int parity = -1;
+  std::vector<int> columns;
+  bool alive = true;
+  [[nodiscard]] bool isFixed() const { return lo == hi; }
+};
+
+struct Link {
+  int cls;
+  int scale;
+  long offset;
+};
+
+struct WorkRow {
+  std::map<int, long> terms;  // class -> coefficient
+  Wide lo = -kOpen, hi = kOpen;
+  bool even = false;
+  int residue = 0;
+  std::vector<int> origins;
+  bool alive = true;
+  bool slackTaken = false;
+};
+
+class Presolver {
+ public:
+  explicit Presolver(const Problem& p) : p_(p) {}
+
+  Presolved run() {
+    const size_t n = p_.variables.size();
+    out_.sizes.variables = n;
+    out_.sizes.rows = p_.rows.size();
+    out_.columns.resize(n);
+    classes_.resize(n);
+    links_.resize(n);
+    rowsOf_.resize(n);
+    uses_.assign(n, 0);
+    for (size_t j = 0; j < n; ++j) {
+      const ProblemVariable& v = p_.variables[j];
+      classes_[j].lo = v.lo ? std::max(*v.lo, -kNoBound) : -kNoBound;
+      classes_[j].hi = v.hi ? std::min(*v.hi, kNoBound) : kNoBound;
+      classes_[j].columns = {static_cast<int>(j)};
+      links_[j] = {static_cast<int>(j), 1, 0};
+      if (classes_[j].lo > classes_[j].hi) return fail({});
+    }
+    for (size_t r = 0; r < p_.rows.size(); ++r) {
+      const ProblemRow& row = p_.rows[r];
+      WorkRow w;
+      for (const auto& [j, a] : row.terms) {
+        w.terms[j] += a;
+        ++uses_[static_cast<size_t>(j)];
+      }
+      for (auto it = w.terms.begin(); it != w.terms.end();)
+        it = it->second == 0 ? w.terms.erase(it) : std::next(it);
+      switch (row.sense) {
+        case Sense::Equal:
+          w.lo = w.hi = row.rhs;
+          break;
+        case Sense::LessEqual:
+          w.hi = row.rhs;
+          break;
+        case Sense::GreaterEqual:
+          w.lo = row.rhs;
+          break;
+        case Sense::Even:
+          w.lo = static_cast<Wide>(row.rhs) + 4;
+          w.even = true;
+          w.residue = static_cast<int>(((row.rhs % 2) + 2) % 2);
+          break;
+      }
+      w.origins = {static_cast<int>(r)};
+      for (const auto& [cls, a] : w.terms)
+        rowsOf_[static_cast<size_t>(cls)].insert(static_cast<int>(r));
+      rows_.push_back(std::move(w));
+      queue(static_cast<int>(r));
+    }
+    while (!pending_.empty() && !out_.infeasible) {
+      const int r = pending_.front();
+      pending_.pop_front();
+      queued_[static_cast<size_t>(r)] = 0;
+      examine(r);
+    }
+    if (out_.infeasible) return std::move(out_);
+    return finish();
+  }
+
+ private:
+  Presolved fail(std::vector<int> rows) {
+    out_.infeasible = true;
+    out_.contradictionRows = std::move(rows);
+    return std::move(out_);
+  }
+  void failRow(int r) {
+    out_.infeasible = true;
+    out_.contradictionRows = rows_[static_cast<size_t>(r)].origins;
+  }
+
+  void queue(int r) {
+    if (queued_.size() <= static_cast<size_t>(r)) queued_.resize(rows_.size() + 1, 0);
+    if (queued_[static_cast<size_t>(r)]) return;
+    queued_[static_cast<size_t>(r)] = 1;
+    pending_.push_back(r);
+  }
+  void queueRowsOf(int cls) {
+    for (int r : rowsOf_[static_cast<size_t>(cls)]) queue(r);
+  }
+
+  void kill(int r) {
+    WorkRow& w = rows_[static_cast<size_t>(r)];
+    w.alive = false;
+    for (const auto& [cls, a] : w.terms) rowsOf_[static_cast<size_t>(cls)].erase(r);
+  }
+
+  /// Intersects a class's domain; false (and infeasible) when it empties.
+  bool restrictClass(int cls, long lo, long hi, int parity, int becauseRow) {
+    ClassData& c = classes_[static_cast<size_t>(cls)];
+    if (parity >= 0) {
+      if (c.parity >= 0 && c.parity != parity) {
+        failRow(becauseRow);
+        return false;
+      }
+      c.parity = parity;
+    }
+    long newLo = std::max(c.lo, lo), newHi = std::min(c.hi, hi);
+    if (c.parity >= 0) {
+      if (!unbounded(newLo) && (newLo & 1L) != c.parity) ++newLo;
+      if (!unbounded(newHi) && (newHi & 1L) != c.parity) --newHi;
+    }
+    if (newLo > newHi) {
+      failRow(becauseRow);
+      return false;
+    }
+    if (newLo != c.lo || newHi != c.hi || parity >= 0) {
+      c.lo = newLo, c.hi = newHi;
+      queueRowsOf(cls);
+    }
+    return true;
+  }
+
+  void substituteFixed(WorkRow& w, int r) {
+    for (auto it = w.terms.begin(); it != w.terms.end();) {
+      const ClassData& c = classes_[static_cast<size_t>(it->first)];
+      if (!c.isFixed()) {
+        ++it;
+        continue;
+      }
+      const Wide shift = static_cast<Wide>(it->second) * c.lo;
+      if (!open(w.lo)) w.lo -= shift;
+      if (!open(w.hi)) w.hi -= shift;
+      if (w.even) w.residue ^= static_cast<int>(shift & 1);
+      rowsOf_[static_cast<size_t>(it->first)].erase(r);
+      it = w.terms.erase(it);
+    }
+  }
+
+  /// Divides by the coefficients' gcd and signs the first coefficient positive; false when that
+  /// proves the row impossible.
+  bool canonical(WorkRow& w) {
+    long g = 0;
+    for (const auto& [cls, a] : w.terms) g = gcdLong(g, a);
+    if (g > 1 && w.even && g % 2 == 0) {
+      if (w.residue != 0) return false;  // an even sum is never odd
+      w.even = false;
+    }
+    if (g > 1) {
+      for (auto& [cls, a] : w.terms) a /= g;
+      if (!open(w.lo)) w.lo = ceilDiv(w.lo, g);
+      if (!open(w.hi)) w.hi = floorDiv(w.hi, g);
+    }
+    if (!w.terms.empty() && w.terms.begin()->second < 0) {
+      for (auto& [cls, a] : w.terms) a = -a;
+      const Wide lo = w.lo;
+      w.lo = open(w.hi) ? -kOpen : -w.hi;
+      w.hi = open(lo) ? kOpen : -lo;
+    }
+    if (w.even) {
+      if (!open(w.lo) && static_cast<int>(w.lo & 1) != w.residue) ++w.lo;
+      if (!open(w.hi) && static_cast<int>(w.hi & 1) != w.residue) --w.hi;
+    }
+    return open(w.lo) || open(w.hi) || w.lo <= w.hi;
+  }
+
+  std::pair<Wide, Wide> activity(const WorkRow& w) const {
+    Wide lo = 0, hi = 0;
+    for (const auto& [cls, a] : w.terms) {
+      const ClassData& c = classes_[static_cast<size_t>(cls)];
+      const long forLo = a > 0 ? c.lo : c.hi, forHi = a > 0 ? c.hi : c.lo;
+      if (unbounded(forLo) || open(lo))
+        lo = -kOpen;
+      else
+        lo += static_cast<Wide>(a) * forLo;
+      if (unbounded(forHi) || open(hi))
+        hi = kOpen;
+      else
+        hi += static_cast<Wide>(a) * forHi;
+    }
+    return {lo, hi};
+  }
+
+  void examine(int r) {
+    WorkRow& w = rows_[static_cast<size_t>(r)];
+    if (!w.alive) return;
+    substituteFixed(w, r);
+    if (!canonical(w)) return failRow(r);
+    if (w.terms.empty()) {
+      const bool holds =
+          (open(w.lo) || w.lo <= 0) && (open(w.hi) || w.hi >= 0) && (!w.even || w.residue == 0);
+      if (!holds) return failRow(r);
+      kill(r);
+      ++out_.sizes.satisfiedRows;
+      return;
+    }
+    const auto [minAct, maxAct] = activity(w);
+    if ((!open(w.lo) && !open(maxAct) && maxAct < w.lo) ||
+        (!open(w.hi) && !open(minAct) && minAct > w.hi))
+      return failRow(r);
+    if (!w.even && (open(w.lo) || (!open(minAct) && minAct >= w.lo)) &&
+        (open(w.hi) || (!open(maxAct) && maxAct <= w.hi))) {
+      kill(r);
+      ++out_.sizes.satisfiedRows;
+      return;
+    }
+    if (w.terms.size() == 1) return singleton(r);
+    if (w.terms.size() == 2 && !w.even && !open(w.lo) && w.lo == w.hi && merge(r)) return;
+    if (eliminateSlack(r)) return;
+    mergeDuplicate(r);
+  }
+
+  void singleton(int r) {
+    WorkRow& w = rows_[static_cast<size_t>(r)];
+    const auto [cls, a] = *w.terms.begin();  // canonical: a > 0, and a == 1 unless even
+    Wide lo = w.lo, hi = w.hi;
+    const long newLo = open(lo) ? -kNoBound : toBound(ceilDiv(lo, a));
+    const long newHi = open(hi) ? kNoBound : toBound(floorDiv(hi, a));
+    // An even row over one odd coefficient is that variable's parity.
+    const int parity = w.even ? (a % 2 != 0 ? w.residue : -1) : -1;
+    kill(r);
+    ++out_.sizes.singletonRows;
+    restrictClass(cls, newLo, newHi, parity, r);
+  }
+
+  /// x_a + x_b = c or x_a - x_b = c (after the gcd): one class.
+  bool merge(int r) {
+    WorkRow& w = rows_[static_cast<size_t>(r)];
+    auto it = w.terms.begin();
+    const auto [x, a] = *it++;
+    const auto [y, b] = *it;
+    if ((a != 1 && a != -1) || (b != 1 && b != -1)) return false;
+    const Wide c = w.lo;
+    // y = b (c - a x) = -ab x + bc
+    int s = static_cast<int>(-a * b);
+    Wide t = b * c;
+    int from = y, into = x;
+    if (classes_[static_cast<size_t>(y)].columns.size() >
+        classes_[static_cast<size_t>(x)].columns.size()) {
+      // x = s (y - t) = s y - s t: merge x into y instead.
+      from = x, into = y;
+      t = -s * t;
+    }
+    if (t > kLargestOffset || t < -kLargestOffset) return false;
+    kill(r);
+    ++out_.sizes.merged;
+    mergeInto(from, into, s, static_cast<long>(t), r);
+    return true;
+  }
+
+  /// Class `from` becomes scale * `into` + offset.
+  void mergeInto(int from, int into, int scale, long offset, int becauseRow) {
+    ClassData& f = classes_[static_cast<size_t>(from)];
+    f.alive = false;
+    for (int col : f.columns) {
+      Link& l = links_[static_cast<size_t>(col)];
+      l = {into, l.scale * scale, l.scale * offset + l.offset};
+      classes_[static_cast<size_t>(into)].columns.push_back(col);
+    }
+    f.columns.clear();
+    const std::set<int> rows = rowsOf_[static_cast<size_t>(from)];
+    for (int r : rows) {
+      WorkRow& w = rows_[static_cast<size_t>(r)];
+      const long a = w.terms.at(from);
+      w.terms.erase(from);
+      const Wide shift = static_cast<Wide>(a) * offset;
+      if (!open(w.lo)) w.lo -= shift;
+      if (!open(w.hi)) w.hi -= shift;
+      if (w.even) w.residue ^= static_cast<int>(shift & 1);
+      long& merged = w.terms[into];
+      merged += a * scale;
+      if (merged == 0) {
+        w.terms.erase(into);
+        rowsOf_[static_cast<size_t>(into)].erase(r);
+      } else {
+        rowsOf_[static_cast<size_t>(into)].insert(r);
+      }
+      queue(r);
+    }
+    rowsOf_[static_cast<size_t>(from)].clear();
+    // from in [lo, hi] and its parity, as constraints on `into`.
+    long lo = -kNoBound, hi = kNoBound;
+    if (!unbounded(f.lo)) (scale > 0 ? lo : hi) = scale * (f.lo - offset);
+    if (!unbounded(f.hi)) (scale > 0 ? hi : lo) = scale * (f.hi - offset);
+    const int parity = f.parity >= 0 ? static_cast<int>(((f.parity - offset) % 2 + 2) % 2) : -1;
+    restrictClass(into, lo, hi, parity, becauseRow);
+  }
+
+  bool eliminateSlack(int r) {
+    WorkRow& w = rows_[static_cast<size_t>(r)];
+    if (w.even || w.slackTaken) return false;
+    for (const auto& [cls, a] : w.terms) {
+      const ClassData& c = classes_[static_cast<size_t>(cls)];
+      if (c.columns.size() != 1 || c.parity >= 0 || (a != 1 && a != -1 && a != 2 && a != -2))
+        continue;
+      const int col = c.columns.front();
+      const Link& l = links_[static_cast<size_t>(col)];
+      if (l.scale != 1 || l.offset != 0 || p_.variables[static_cast<size_t>(col)].goal ||
+          uses_[static_cast<size_t>(col)] != 1 || rowsOf_[static_cast<size_t>(cls)].size() != 1)
+        continue;
+      const bool parity = a == 2 || a == -2;
+      if (parity && (open(w.lo) || w.lo != w.hi)) continue;
+      // rest + a s in [lo, hi] with s in [c.lo, c.hi]: rest in [lo - max(a s), hi - min(a s)].
+      const long sLo = c.lo, sHi = c.hi;
+      const bool minOpen = a > 0 ? unbounded(sLo) : unbounded(sHi);
+      const bool maxOpen = a > 0 ? unbounded(sHi) : unbounded(sLo);
+      const Wide minAs = minOpen ? 0 : static_cast<Wide>(a) * (a > 0 ? sLo : sHi);
+      const Wide maxAs = maxOpen ? 0 : static_cast<Wide>(a) * (a > 0 ? sHi : sLo);
+      const Wide lo = w.lo, hi = w.hi;
+      w.lo = open(lo) || maxOpen ? -kOpen : lo - maxAs;
+      w.hi = open(hi) || minOpen ? kOpen : hi - minAs;
+      if (parity) {
+        w.even = true;
+        w.residue = static_cast<int>(((lo % 2) + 2) % 2);
+      }
+      w.slackTaken = true;
+      ColumnSource& source = out_.columns[static_cast<size_t>(col)];
+      source.kind = ColumnSource::Kind::Slack;
+      source.row = w.origins.front();
+      for (int origin : w.origins)
+        for (const auto& [j, coefficient] : p_.rows[static_cast<size_t>(origin)].terms)
+          if (j == col) source.row = origin;
+      classes_[static_cast<size_t>(cls)].alive = false;
+      rowsOf_[static_cast<size_t>(cls)].clear();
+      w.terms.erase(cls);
+      ++out_.sizes.slacks;
+      queue(r);
+      return true;
+    }
+    return false;
+  }
+
+  void mergeDuplicate(int r) {
+    WorkRow& w = rows_[static_cast<size_t>(r)];
+    std::ostringstream key;
+    key << w.even << ':' << w.residue;
+    for (const auto& [cls, a] : w.terms) key << ';' << cls << '*' << a;
+    const auto [it, inserted] = byKey_.emplace(key.str(), r);
+    if (inserted || it->second == r) return;
+    WorkRow& other = rows_[static_cast<size_t>(it->second)];
+    if (!other.alive || other.terms != w.terms || other.even != w.even ||
+        other.residue != w.residue) {
+      it->second = r;  // the older row changed since: this one takes the key
+      return;
+    }
+    other.lo = std::max(other.lo, w.lo);
+    other.hi = std::min(other.hi, w.hi);
+    other.origins.insert(other.origins.end(), w.origins.begin(), w.origins.end());
+    kill(r);
+    ++out_.sizes.duplicateRows;
+    queue(it->second);
+  }
+
+  Presolved finish() {
+    std::vector<int> varOf(classes_.size(), -1);
+    for (size_t k = 0; k < classes_.size(); ++k) {
+      const ClassData& c = classes_[k];
+      if (!c.alive || c.isFixed()) continue;
+      varOf[k] = static_cast<int>(out_.problem.vars.size());
+      SearchVariable v;
+      v.lo = c.lo, v.hi = c.hi, v.parity = c.parity;
+      for (int col : c.columns)
+        if (const auto& g = p_.variables[static_cast<size_t>(col)].goal)
+          v.goals.push_back({*g, links_[static_cast<size_t>(col)].scale,
+                             links_[static_cast<size_t>(col)].offset});
+      out_.problem.vars.push_back(std::move(v));
+      out_.varColumns.push_back(c.columns);
+    }
+    for (const WorkRow& w : rows_) {
+      if (!w.alive) continue;
+      SearchRow row;
+      for (const auto& [cls, a] : w.terms)
+        row.terms.push_back({varOf[static_cast<size_t>(cls)], a});
+      row.lo = open(w.lo) ? -kOpenRow : static_cast<long>(std::max<Wide>(w.lo, -kOpenRow + 1));
+      row.hi = open(w.hi) ? kOpenRow : static_cast<long>(std::min<Wide>(w.hi, kOpenRow - 1));
+      row.even = w.even, row.residue = w.residue;
+      out_.problem.rows.push_back(std::move(row));
+      out_.rowOrigins.push_back(w.origins);
+    }
+    for (size_t j = 0; j < links_.size(); ++j) {
+      ColumnSource& s = out_.columns[j];
+      if (s.kind == ColumnSource::Kind::Slack) continue;
+      const Link& l = links_[j];
+      const ClassData& c = classes_[static_cast<size_t>(l.cls)];
+      if (c.isFixed()) {
+        s.kind = ColumnSource::Kind::Fixed;
+        s.value = l.scale * c.lo + l.offset;
+        ++out_.sizes.fixed;
+      } else {
+        s.kind = ColumnSource::Kind::Class;
+        s.var = varOf[static_cast<size_t>(l.cls)];
+        s.scale = l.scale, s.offset = l.offset;
+      }
+    }
+    out_.sizes.classes = out_.problem.vars.size();
+    out_.sizes.rowsLeft = out_.problem.rows.size();
+    return std::move(out_);
+  }
+
+  const Problem& p_;
+  Presolved out_;
+  std::vector<ClassData> classes_;
+  std::vector<Link> links_;
+  std::vector<std::set<int>> rowsOf_;
+  std::vector<int> uses_;
+  std::vector<WorkRow> rows_;
+  std::deque<int> pending_;
+  std::vector<char> queued_;
+  std::unordered_map<std::string, int> byKey_;
+};
+
+}  // namespace
+
+Presolved presolve(const Problem& problem) { return Presolver(problem).run(); }
+
+std::vector<long> columnValues(const Problem& p, const Presolved& pre,
+                               const std::vector<long>& classValues) {
+  std::vector<long> x(p.variables.size(), 0);
+  for (size_t j = 0; j < x.size(); ++j) {
+    const ColumnSource& s = pre.columns[j];
+    if (s.kind == ColumnSource::Kind::Fixed) x[j] = s.value;
+    if (s.kind == ColumnSource::Kind::Class)
+      x[j] = s.scale * classValues[static_cast<size_t>(s.var)] + s.offset;
+  }
+  // Slacks from their rows: the value that keeps the row, within the slack's bounds, nearest 0.
+  for (size_t j = 0; j < x.size(); ++j) {
+    const ColumnSource& s = pre.columns[j];
+    if (s.kind != ColumnSource::Kind::Slack) continue;
+    const ProblemRow& row = p.rows[static_cast<size_t>(s.row)];
+    Wide rest = 0;
+    long a = 0;
+    for (const auto& [col, coefficient] : row.terms)
+      col == static_cast<int>(j)
+          ? a = coefficient
+          : rest += static_cast<Wide>(coefficient) * x[static_cast<size_t>(col)];
+    const ProblemVariable& v = p.variables[j];
+    Wide lo = v.lo ? *v.lo : -kOpen, hi = v.hi ? *v.hi : kOpen;
+    const Wide room = static_cast<Wide>(row.rhs) - rest;  // a s (sense) room
+    const bool upper = row.sense == Sense::Equal || row.sense == Sense::LessEqual;
+    const bool lower = row.sense == Sense::Equal || row.sense == Sense::GreaterEqual;
+    if (a > 0) {
+      if (upper) hi = std::min(hi, floorDiv(room, a));
+      if (lower) lo = std::max(lo, ceilDiv(room, a));
+    } else {
+      if (upper) lo = std::max(lo, ceilDiv(room, a));
+      if (lower) hi = std::min(hi, floorDiv(room, a));
+    }
+    x[j] = static_cast<long>(std::clamp<Wide>(0, lo, std::max(lo, hi)));
+  }
+  return x;
+}
+
+std::string describe(const PresolveSizes& s) {
+  std::ostringstream out;
+  out << s.variables << " variables, " << s.rows << " rows -> " << s.classes << " variables, "
+      << s.rowsLeft << " rows (" << s.merged << " merged, " << s.fixed << " fixed, " << s.slacks
+      << " slacks, " << s.singletonRows << " rows to bounds, " << s.duplicateRows
+      << " duplicate and " << s.satisfiedRows << " satisfied rows dropped)";
+  return out.str();
+}
+
+}  // namespace iastudio

@@ -1,0 +1,50 @@
+#pragma once
+// Private: the solver's working form of a problem after presolve (presolve.h). Each variable
+// stands for one or more of the problem's columns (an equality class, x_column = scale * X +
+// offset), so it may carry several goals; each row is a range with an optional parity:
+//   lo <= sum(coefficient * X) <= hi, and with `even` also sum = residue (mod 2).
+// An ia-problem "=" row is lo = hi, "<=" and ">=" one open side, "even" [rhs + 4, inf) with
+// residue rhs mod 2; a Cubit parity slack "sum - 2e = 0, e >= 2" becomes [4, inf), even.
+
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace iastudio {
+
+/// A domain bound this large means "no bound": no answer takes a value near it, and sums of
+/// bounded coefficients times it stay far inside 128 bits.
+constexpr long kNoBound = 1L << 50;
+/// A row bound this large means "open" on that side.
+constexpr long kOpenRow = std::numeric_limits<long>::max() / 2;
+
+/// One goal of a variable: the ratio of `goal` at the column value scale * X + offset.
+struct GoalMember {
+  double goal = 1;
+  int scale = 1;  ///< +1 or -1
+  long offset = 0;
+};
+
+struct SearchVariable {
+  long lo = -kNoBound, hi = kNoBound;
+  int parity = -1;  ///< -1 any, 0 even, 1 odd
+  std::vector<GoalMember> goals;
+};
+
+struct SearchRow {
+  std::vector<std::pair<int, long>> terms;  ///< (variable, coefficient), coefficient != 0
+  long lo = -kOpenRow, hi = kOpenRow;
+  bool even = false;  ///< sum = residue (mod 2) as well
+  int residue = 0;
+};
+
+struct SearchProblem {
+  std::vector<SearchVariable> vars;
+  std::vector<SearchRow> rows;
+};
+
+/// Whether x (one value per variable) keeps every row and domain.
+[[nodiscard]] bool satisfies(const SearchProblem& problem, const std::vector<long>& x);
+
+}  // namespace iastudio
