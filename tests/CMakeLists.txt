@@ -17,11 +17,17 @@ add_executable(iastudio_engine_tests
   engine/sweep/sweep_property_test.cpp
   engine/sweep/volume_sweep_test.cpp
   engine/constraints/reduction_test.cpp
+  engine/solve/domain_propagation_test.cpp
+  engine/solve/equality_elimination_test.cpp
+  engine/solve/goal_ratios_test.cpp
   engine/solve/ilp_test.cpp
+  engine/solve/lexicographic_search_test.cpp
   engine/solve/model_problem_test.cpp
   engine/solve/parity_join_test.cpp
+  engine/solve/presolve_test.cpp
   engine/solve/refutation_test.cpp
   engine/solve/solve_cache_test.cpp
+  engine/solve/solver_limits_test.cpp
   engine/solve/solver_test.cpp
   engine/io/constraint_json_test.cpp
   engine/io/export_test.cpp
@@ -40,7 +46,7 @@ target_include_directories(iastudio_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
                                                          ${CMAKE_SOURCE_DIR}/engine/src)
 # Tests may build odd fixtures (a lone face) with the kernel directly.
 target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine GTest::gtest_main
+target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine iastudio_generators GTest::gtest_main
   TKernel TKMath TKBRep TKTopAlgo TKPrim TKBO TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
 iastudio_warnings(iastudio_engine_tests)
 gtest_discover_tests(iastudio_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -52,11 +52,14 @@ Weight toWeight(const mp::cpp_int& v) {
   else
     return Weight(v);
 }
+template <class Weight>
+Weight toWeight(double v) {
+  return v;
+}
 
 /// The variables to move: a minimum-cost T-join, or nullopt when none exists.
-template <class Weight>
-std::optional<std::vector<char>> minimumJoin(const Graph& graph,
-                                             const std::vector<mp::cpp_int>& exactCost,
+template <class Weight, class Cost>
+std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vector<Cost>& exactCost,
                                              const std::vector<int>& terminals) {
   std::vector<Weight> cost(exactCost.size());
   for (size_t k = 0; k < cost.size(); ++k) cost[k] = toWeight<Weight>(exactCost[k]);
@@ -129,6 +132,7 @@ __int128 rowSum(const SearchRow& row, const std::vector<long>& x) {
 struct Relaxation {
   enum class Kind { Point, NoParity, TooLarge } kind = Kind::TooLarge;
   std::vector<long> x;
+  bool approximate = false;  ///< weights too large to be exact: a good point, not an optimum
 };
 
 /// The component with, per variable, the rows where its coefficient is odd.
@@ -215,9 +219,27 @@ class ParityComponent {
       if (terminals.size() * graph.size() > kMaxTreeEntries) return {};
       // Room for a matching's total (|T|/2 paths, none above `total`), LEMON's dual scale 4, sign.
       const size_t bits = mp::msb(total + 1) + 1 + mp::msb(mp::cpp_int(terminals.size())) + 8;
-      if (bits > 511) return {};
       std::optional<std::vector<char>> moves;
-      if (bits <= 63)
+      bool approximate = false;
+      if (bits > 511) {
+        // Too many distinct ratios for exact weights: weigh each ratio f by f^a instead, with a
+        // such that the largest is about a million (a p-norm, near the lexicographic order at
+        // the top of the vector). The point is good; it is not proved optimal.
+        approximate = true;
+        double largest = 1;
+        for (const Choice& c : choice)
+          for (double f : c.fOther) largest = std::max(largest, f);
+        const double a = std::max(2.0, std::log(1e6) / std::log(std::max(largest, 1.0001)));
+        std::vector<double> approx(n, 0);
+        for (size_t k = 0; k < n; ++k) {
+          const Choice& c = choice[k];
+          if (!c.canMove) continue;
+          for (double f : c.fOther) approx[k] += std::pow(f, a);
+          for (double f : c.fBest) approx[k] -= std::pow(f, a);
+          approx[k] = std::max(0.0, approx[k]);
+        }
+        moves = minimumJoin<double>(graph, approx, terminals);
+      } else if (bits <= 63)
         moves = minimumJoin<long long>(graph, cost, terminals);
       else if (bits <= 127)
         moves = minimumJoin<mp::int128_t>(graph, cost, terminals);
@@ -225,11 +247,12 @@ class ParityComponent {
         moves = minimumJoin<mp::int256_t>(graph, cost, terminals);
       else
         moves = minimumJoin<mp::int512_t>(graph, cost, terminals);
-      if (!moves) return {Relaxation::Kind::NoParity, {}};
+      if (!moves) return {Relaxation::Kind::NoParity, {}, false};  // structure alone: a proof
       for (size_t k = 0; k < n; ++k)
         if ((*moves)[k]) x[k] = choice[k].other;
+      return {Relaxation::Kind::Point, std::move(x), approximate};
     }
-    return {Relaxation::Kind::Point, std::move(x)};
+    return {Relaxation::Kind::Point, std::move(x), false};
   }
 
   /// A row whose sum leaves its range at x, or -1.
@@ -279,13 +302,14 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
   for (const SearchVariable& v : p.vars) rootLo.push_back(v.lo), rootHi.push_back(v.hi);
   std::priority_queue<Node, std::vector<Node>, WorseNode> open;
   std::optional<Node> incumbent;
-  bool tooLarge = false;
+  bool tooLarge = false, approximate = false;
   auto consider = [&](Node node) {
     std::vector<long> lo = rootLo, hi = rootHi;
     for (const auto& [k, l, h] : node.bounds)
       lo[static_cast<size_t>(k)] = l, hi[static_cast<size_t>(k)] = h;
     Relaxation relaxed = c.relax(lo, hi);
     if (relaxed.kind == Relaxation::Kind::TooLarge) tooLarge = true;
+    approximate = approximate || relaxed.approximate;
     if (relaxed.kind != Relaxation::Kind::Point) return;
     node.x = std::move(relaxed.x);
     node.f = ratiosOf(p, node.x);
@@ -331,8 +355,10 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
     }
   }
   if (tooLarge) return finished(ParityJoinStatus::NotApplicable);
-  if (!incumbent) return finished(ParityJoinStatus::Infeasible);
-  return finished(ParityJoinStatus::Optimal, incumbent->x);
+  if (!incumbent)
+    return finished(approximate ? ParityJoinStatus::NoPoint : ParityJoinStatus::Infeasible);
+  return finished(approximate ? ParityJoinStatus::Stopped : ParityJoinStatus::Optimal,
+                  incumbent->x);
 }
 
 }  // namespace

@@ -484,9 +484,13 @@ std::vector<long> columnValues(const Problem& p, const Presolved& pre,
           : rest += static_cast<Wide>(coefficient) * x[static_cast<size_t>(col)];
     const ProblemVariable& v = p.variables[j];
     Wide lo = v.lo ? *v.lo : -kOpen, hi = v.hi ? *v.hi : kOpen;
-    const Wide room = static_cast<Wide>(row.rhs) - rest;  // a s (sense) room
+    // An even row only gives up a slack once its parity is settled by the other terms (all of
+    // its coefficients even), so what is left of it is the bound sum - rhs >= 4.
+    const Wide bound = static_cast<Wide>(row.rhs) + (row.sense == Sense::Even ? 4 : 0);
+    const Wide room = bound - rest;  // a s (sense) room
     const bool upper = row.sense == Sense::Equal || row.sense == Sense::LessEqual;
-    const bool lower = row.sense == Sense::Equal || row.sense == Sense::GreaterEqual;
+    const bool lower =
+        row.sense == Sense::Equal || row.sense == Sense::GreaterEqual || row.sense == Sense::Even;
     if (a > 0) {
       if (upper) hi = std::min(hi, floorDiv(room, a));
       if (lower) lo = std::max(lo, ceilDiv(room, a));

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <random>
 
@@ -10,6 +11,7 @@
 #include "iastudio/examples.h"
 #include "iastudio/model_problem.h"
 #include "iastudio/problem.h"
+#include "iastudio/problem_json.h"
 #include "iastudio/solver.h"
 
 using namespace iastudio;
@@ -206,4 +208,67 @@ TEST(Solver, EveryExampleSolvesOptimallyWithEveryRowHeld) {
     // Every curve within a factor 1.5 of its goal on these well-proportioned parts.
     EXPECT_LT(r.ratios.front(), 1.5);
   }
+}
+
+TEST(Solver, AgreesWithBruteForceOn500RandomMixedProblems) {
+  // Rows of every sense over 2 to 6 of at most 8 variables, coefficients +-1 and +-2, bounds of
+  // every shape, some variables fixed, some without goals; each infeasible one's conflict must
+  // itself have no point.
+  std::mt19937 rng(8128);
+  auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  int feasible = 0, infeasible = 0, fixedSeen = 0, evenRows = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Problem p;
+    const int n = uniform(2, 8);
+    for (int j = 0; j < n; ++j) {
+      const long lo = uniform(0, 2), hi = lo + uniform(n <= 5 ? 2 : 1, n <= 5 ? 6 : 3);
+      const bool fixed = uniform(0, 9) == 0;
+      fixedSeen += fixed;
+      const std::optional<double> g =
+          uniform(0, 6) > 0 ? std::optional<double>(uniform(2, 24) / 4.0) : std::nullopt;
+      p.variables.push_back(var(fixed ? lo + 1 : lo, fixed ? lo + 1 : hi, g));
+      p.variables.back().name = "x" + std::to_string(j);
+    }
+    const int rows = uniform(1, 4);
+    for (int r = 0; r < rows; ++r) {
+      std::vector<int> columns(static_cast<size_t>(n));
+      for (int j = 0; j < n; ++j) columns[static_cast<size_t>(j)] = j;
+      std::shuffle(columns.begin(), columns.end(), rng);
+      const int size = uniform(2, std::min(6, n));
+      columns.resize(static_cast<size_t>(size));
+      std::sort(columns.begin(), columns.end());
+      std::vector<std::pair<int, long>> terms;
+      for (int j : columns) {
+        const int c = uniform(0, 5);
+        terms.push_back({j, c == 0 ? 2 : c == 1 ? -2 : c <= 3 ? 1 : -1});
+      }
+      const auto sense = static_cast<Sense>(uniform(0, 3));
+      evenRows += sense == Sense::Even;
+      p.rows.push_back(row(terms, sense, uniform(-3, 4)));
+      p.rows.back().name = "row " + std::to_string(r);
+    }
+    const auto brute = bruteForce(p);
+    const SolveResult r = solveProblem(p);
+    if (!brute) {
+      ++infeasible;
+      ASSERT_EQ(r.status, SolveStatus::Infeasible);
+      ASSERT_FALSE(r.conflictRows.empty() && r.conflictVariables.empty());
+      Problem conflict = p;
+      conflict.rows.clear();
+      for (int c : r.conflictRows) conflict.rows.push_back(p.rows[static_cast<size_t>(c)]);
+      EXPECT_FALSE(bruteForce(conflict).has_value());
+      continue;
+    }
+    ++feasible;
+    ASSERT_EQ(r.status, SolveStatus::Optimal) << problemToJson(p);
+    EXPECT_TRUE(checkSolution(p, r.x).none());
+    EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0) << problemToJson(p);
+  }
+  EXPECT_GT(feasible, 120);
+  EXPECT_GT(infeasible, 50);
+  EXPECT_GT(fixedSeen, 100);
+  EXPECT_GT(evenRows, 200);
+  std::cout << feasible << " feasible, " << infeasible << " infeasible, " << fixedSeen
+            << " fixed variables, " << evenRows << " even rows\n";
 }

@@ -1,0 +1,72 @@
+// Bound propagation with a trail (solve/domain_propagation.h).
+
+#include "solve/domain_propagation.h"
+
+#include <gtest/gtest.h>
+
+using namespace iastudio;
+
+namespace {
+SearchVariable domain(long lo, long hi, int parity = -1) {
+  SearchVariable v;
+  v.lo = lo, v.hi = hi, v.parity = parity;
+  return v;
+}
+}  // namespace
+
+TEST(DomainPropagation, RowsTightenBoundsBothWaysAndUndoRestoresThem) {
+  // x + y = 10, x in [1, 8], y in [4, 20]: y in [4, 9], x in [1, 6].
+  SearchProblem p;
+  p.vars = {domain(1, 8), domain(4, 20)};
+  p.rows.push_back({{{0, 1}, {1, 1}}, 10, 10, false, 0});
+  Propagator prop(p);
+  prop.queueAll();
+  ASSERT_TRUE(prop.propagate());
+  EXPECT_EQ(prop.hi(0), 6);
+  EXPECT_EQ(prop.hi(1), 9);
+  const size_t mark = prop.mark();
+  ASSERT_TRUE(prop.restrict(0, 3, 3));
+  ASSERT_TRUE(prop.propagate());
+  EXPECT_TRUE(prop.fixed(1));
+  EXPECT_EQ(prop.lo(1), 7);
+  prop.undo(mark);
+  EXPECT_EQ(prop.lo(0), 1);
+  EXPECT_EQ(prop.hi(1), 9);
+}
+
+TEST(DomainPropagation, AParityRowFixesItsLastOddVariablesParity) {
+  // x + y + 2 z even: with x = 3, y must be odd.
+  SearchProblem p;
+  p.vars = {domain(1, 9), domain(1, 9), domain(1, 9)};
+  p.rows.push_back({{{0, 1}, {1, 1}, {2, 2}}, 4, kOpenRow, true, 0});
+  Propagator prop(p);
+  ASSERT_TRUE(prop.restrict(0, 3, 3));
+  ASSERT_TRUE(prop.propagate());
+  EXPECT_EQ(prop.parity(1), 1);
+  EXPECT_EQ(prop.lo(1), 1);
+  EXPECT_EQ(prop.hi(1), 9);
+  // y = 4 then contradicts it.
+  EXPECT_FALSE(prop.restrict(1, 4, 4));
+}
+
+TEST(DomainPropagation, AContradictionIsFoundAndNamesItsRow) {
+  SearchProblem p;
+  p.vars = {domain(1, 3), domain(1, 3)};
+  p.rows.push_back({{{0, 1}, {1, 1}}, 7, kOpenRow, false, 0});
+  Propagator prop(p);
+  prop.queueAll();
+  EXPECT_FALSE(prop.propagate());
+  EXPECT_EQ(prop.conflictRow(), 0);
+}
+
+TEST(DomainPropagation, CreepingBoundsStopAsStalledNotAsAProof) {
+  // x >= y + 1 and y >= x over unbounded domains: no point, but bounds only creep upward.
+  SearchProblem p;
+  p.vars = {domain(0, kNoBound), domain(0, kNoBound)};
+  p.rows.push_back({{{0, 1}, {1, -1}}, 1, kOpenRow, false, 0});
+  p.rows.push_back({{{1, 1}, {0, -1}}, 0, kOpenRow, false, 0});
+  Propagator prop(p);
+  prop.queueAll();
+  EXPECT_TRUE(prop.propagate());  // not refuted...
+  EXPECT_TRUE(prop.stalled());    // ...but stopped short
+}

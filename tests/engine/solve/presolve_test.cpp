@@ -1,0 +1,96 @@
+// Presolve: exact reductions, and the columns read back (solve/presolve.h).
+
+#include "solve/presolve.h"
+
+#include <gtest/gtest.h>
+
+using namespace iastudio;
+
+namespace {
+
+ProblemVariable var(std::optional<long> lo, std::optional<long> hi, std::optional<double> goal) {
+  ProblemVariable v;
+  v.lo = lo, v.hi = hi, v.goal = goal;
+  return v;
+}
+ProblemRow row(std::vector<std::pair<int, long>> terms, Sense sense, long rhs) {
+  ProblemRow r;
+  r.terms = std::move(terms), r.sense = sense, r.rhs = rhs;
+  return r;
+}
+
+}  // namespace
+
+TEST(Presolve, EqualitiesOfTwoColumnsBecomeOneClassWithEveryGoal) {
+  // a = b, b = c + 2, c + d = 10: one class {a, b, c, d} with four goals, no row left.
+  Problem p;
+  p.variables = {var(1, {}, 3.0), var(1, {}, 5.0), var(1, {}, 2.0), var(1, {}, 4.0)};
+  p.rows = {row({{0, 1}, {1, -1}}, Sense::Equal, 0), row({{1, 1}, {2, -1}}, Sense::Equal, 2),
+            row({{2, 1}, {3, 1}}, Sense::Equal, 10)};
+  const Presolved pre = presolve(p);
+  ASSERT_FALSE(pre.infeasible);
+  ASSERT_EQ(pre.problem.vars.size(), 1u);
+  EXPECT_TRUE(pre.problem.rows.empty());
+  EXPECT_EQ(pre.problem.vars[0].goals.size(), 4u);
+  EXPECT_EQ(pre.sizes.merged, 3u);
+  // Every class value maps to columns that keep the rows; d's bound (>= 1) bounds the class.
+  for (long value = pre.problem.vars[0].lo; value <= pre.problem.vars[0].hi && value < 20;
+       ++value) {
+    const std::vector<long> x = columnValues(p, pre, {value});
+    EXPECT_TRUE(checkSolution(p, x).none()) << value;
+  }
+}
+
+TEST(Presolve, ACubitParitySlackBecomesAParityRowAndIsReadBack) {
+  // -x0 - x1 - x2 + 2 e = 0 with e >= 2: x0 + x1 + x2 even and at least 4.
+  Problem p;
+  p.variables = {var(1, {}, 1.0), var(1, {}, 1.0), var(1, {}, 1.0), var(2, {}, {})};
+  p.rows = {row({{0, -1}, {1, -1}, {2, -1}, {3, 2}}, Sense::Equal, 0)};
+  const Presolved pre = presolve(p);
+  ASSERT_EQ(pre.problem.rows.size(), 1u);
+  const SearchRow& r = pre.problem.rows[0];
+  EXPECT_TRUE(r.even);
+  EXPECT_EQ(r.residue, 0);
+  EXPECT_EQ(r.lo, 4);
+  EXPECT_EQ(pre.sizes.slacks, 1u);
+  EXPECT_EQ(pre.columns[3].kind, ColumnSource::Kind::Slack);
+  const std::vector<long> x = columnValues(p, pre, {1, 1, 2});
+  EXPECT_EQ(x[3], 2);  // e read back from its row
+  EXPECT_TRUE(checkSolution(p, x).none());
+}
+
+TEST(Presolve, FixedValuesSingletonRowsAndDuplicatesFold) {
+  // c fixed to 3; "2 b >= 5" is b >= 3; a + c = b twice (a duplicate); a <= 9 satisfied by a's hi.
+  Problem p;
+  p.variables = {var(1, 5, 2.0), var(1, {}, 4.0), var(3, 3, 3.0)};
+  p.rows = {row({{0, 1}, {2, 1}, {1, -1}}, Sense::Equal, 0),
+            row({{0, 1}, {2, 1}, {1, -1}}, Sense::Equal, 0), row({{1, 2}}, Sense::GreaterEqual, 5),
+            row({{0, 1}}, Sense::LessEqual, 9)};
+  const Presolved pre = presolve(p);
+  ASSERT_FALSE(pre.infeasible);
+  EXPECT_EQ(pre.sizes.fixed, 1u);
+  EXPECT_GE(pre.sizes.singletonRows + pre.sizes.satisfiedRows + pre.sizes.duplicateRows, 2u);
+  // a + 3 = b merges a and b; b >= 3 and a <= 5 bound the class.
+  ASSERT_EQ(pre.problem.vars.size(), 1u);
+  for (long value = pre.problem.vars[0].lo; value <= pre.problem.vars[0].hi; ++value)
+    EXPECT_TRUE(checkSolution(p, columnValues(p, pre, {value})).none()) << value;
+}
+
+TEST(Presolve, ContradictionsAreProvedWithTheirRows) {
+  // x = y, y = x + 1.
+  Problem p;
+  p.variables = {var(1, {}, 2.0), var(1, {}, 2.0)};
+  p.rows = {row({{0, 1}, {1, -1}}, Sense::Equal, 0), row({{0, 1}, {1, -1}}, Sense::Equal, -1)};
+  const Presolved pre = presolve(p);
+  EXPECT_TRUE(pre.infeasible);
+  EXPECT_FALSE(pre.contradictionRows.empty());
+  // A row with no terms that cannot hold.
+  Problem q;
+  q.rows = {row({}, Sense::Equal, 1)};
+  EXPECT_TRUE(presolve(q).infeasible);
+  // An even row over one even coefficient with an odd residue.
+  Problem r;
+  r.variables = {var(1, {}, 2.0)};
+  r.rows = {row({{0, 2}}, Sense::Even, 1)};
+  EXPECT_TRUE(presolve(r).infeasible);
+}
