@@ -1,6 +1,7 @@
 #include "solve/component_solver.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,9 @@ constexpr size_t kProofVariables = 150;
 constexpr long kProofNodes = 20000;
 // The dive's budget of nodes, per variable.
 constexpr long kDiveNodesPerVariable = 1;
+// A first dive's time: fixed, plus per variable.
+constexpr double kDiveSeconds = 0.25;
+constexpr double kDiveSecondsPerVariable = 2.5e-4;
 // Bisection steps on the largest ratio by capped dives (the last tries just under the best).
 constexpr int kCapSteps = 14;
 
@@ -88,8 +92,10 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
 
   std::optional<std::vector<long>> point;
   std::string method;
+  Trace trace(p);
   if (options.parityJoin && parityJoinApplies(p)) {
     ParityJoinResult joined = solveParityJoin(p, limits);
+    trace.step("parity join", joined.x.empty() ? 0 : largestRatio(p, joined.x));
     if (joined.status == ParityJoinStatus::Optimal) {
       ComponentOutcome out = optimal(p, std::move(joined.x), "parity join");
       out.joined = true;
@@ -108,7 +114,6 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // domains let propagation bound each row from both sides). Where dives thrash, lp_solve's
   // continuous relaxation, rounded, is a better place to start them from (mapped rows are near
   // totally unimodular). An exhausted uncapped dive is a proof of infeasibility.
-  Trace trace(p);
   const Eliminated reduced = eliminateEqualities(p);
   if (reduced.infeasible) return infeasible("elimination");
   trace.step("elimination");
@@ -116,12 +121,20 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   SearchLimits dive = limits;
   dive.nodes = kDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 1000;
   const std::vector<long> idealHints = extendPoint(p, ideal);
-  auto tryDive = [&](double cap, const std::vector<long>& hints, const char* how) {
+  auto tryDive = [&](double cap, const std::vector<long>& hints, const char* how,
+                     bool allTimeLeft = false) {
     if (point || limits.stop()) return false;
-    // Each try gets a fifth of the time left, so a thrashing dive leaves room for the next.
+    // Each try gets a fifth of the time left, and no more than its size warrants (a dive that
+    // succeeds takes well under a millisecond per variable), so a thrashing dive leaves room
+    // for the next.
     SearchLimits attempt = dive;
+    const auto warranted = std::chrono::duration_cast<SolveClock::duration>(
+        std::chrono::duration<double>(kDiveSeconds + kDiveSecondsPerVariable * p.vars.size()));
     attempt.deadline =
-        std::min(limits.deadline, SolveClock::now() + (limits.deadline - SolveClock::now()) / 5);
+        allTimeLeft ? limits.deadline
+                    : std::min({limits.deadline,
+                                SolveClock::now() + (limits.deadline - SolveClock::now()) / 5,
+                                SolveClock::now() + warranted});
     const SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
     if (r.best) point = r.best, method = how;
     return std::isinf(cap) && r.status == SearchStatus::Infeasible;
@@ -150,6 +163,8 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (lp.provedInfeasible) return infeasible("lp_solve");
     if (lp.x) point = std::move(lp.x), method = "lp_solve";
   }
+  if (!point && !limits.stop() && tryDive(INFINITY, idealHints, "long dive", true))
+    return infeasible("feasibility dive");
   ComponentOutcome out;
   if (!point) {
     out.status = SolveStatus::NoSolutionInTime;

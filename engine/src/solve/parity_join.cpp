@@ -17,6 +17,7 @@
 #include <optional>
 #include <queue>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "iastudio/ratio.h"
@@ -28,10 +29,12 @@ namespace {
 
 namespace mp = boost::multiprecision;
 
-// The shortest-path trees kept for the matching: |T| x nodes entries (two ints each).
-constexpr size_t kMaxTreeEntries = 20'000'000;
+// The shortest-path trees kept for an exact matching: |T| x nodes entries (hashed, ~40 bytes).
+constexpr size_t kMaxTreeEntries = 4'000'000;
 // Branch-and-bound nodes on the rows' ranges before the caller's general method takes over.
 constexpr int kMaxNodes = 5000;
+// With approximate weights, the terminals each terminal may pair with at first.
+constexpr size_t kNearestTerminals = 24;
 
 /// A variable's best value and its best value of the other parity, with their ratios.
 struct Choice {
@@ -57,66 +60,154 @@ Weight toWeight(double v) {
   return v;
 }
 
-/// The variables to move: a minimum-cost T-join, or nullopt when none exists.
-template <class Weight, class Cost>
-std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vector<Cost>& exactCost,
-                                             const std::vector<int>& terminals) {
-  std::vector<Weight> cost(exactCost.size());
-  for (size_t k = 0; k < cost.size(); ++k) cost[k] = toWeight<Weight>(exactCost[k]);
-  const size_t t = terminals.size(), nodes = graph.size();
-  std::vector<int> terminalIndex(nodes, -1);
-  for (size_t i = 0; i < t; ++i)
-    terminalIndex[static_cast<size_t>(terminals[i])] = static_cast<int>(i);
-  // Dijkstra from every terminal (costs are >= 0), stopping once every terminal is settled.
-  std::vector<std::vector<int>> viaVariable(t, std::vector<int>(nodes, -1));
-  std::vector<std::vector<int>> viaNode(t, std::vector<int>(nodes, -1));
-  std::vector<std::vector<std::optional<Weight>>> between(t, std::vector<std::optional<Weight>>(t));
-  for (size_t i = 0; i < t; ++i) {
-    std::vector<std::optional<Weight>> dist(nodes);
-    std::vector<char> done(nodes, 0);
+/// Shortest paths from terminals over the rows' graph (costs >= 0), each tree kept.
+template <class Weight>
+class TerminalTrees {
+ public:
+  TerminalTrees(const Graph& graph, const std::vector<Weight>& cost,
+                const std::vector<int>& terminals)
+      : graph_(graph),
+        cost_(cost),
+        terminals_(terminals),
+        terminalIndex_(graph.size(), -1),
+        dist_(graph.size()),
+        done_(graph.size(), 0),
+        tree_(terminals.size()) {
+    for (size_t i = 0; i < terminals.size(); ++i)
+      terminalIndex_[static_cast<size_t>(terminals[i])] = static_cast<int>(i);
+  }
+
+  /// Dijkstra from terminal i, calling reached(j, distance) on every terminal it settles (i
+  /// too) until that returns false.
+  template <class Reached>
+  void grow(size_t i, Reached reached) {
+    for (int u : touched_) dist_[static_cast<size_t>(u)].reset(), done_[static_cast<size_t>(u)] = 0;
+    touched_.clear();
+    tree_[i].clear();
     using Item = std::pair<Weight, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    dist[static_cast<size_t>(terminals[i])] = Weight(0);
-    queue.push({Weight(0), terminals[i]});
-    size_t settled = 0;
-    while (!queue.empty() && settled < t) {
+    const int start = terminals_[i];
+    dist_[static_cast<size_t>(start)] = Weight(0);
+    touched_.push_back(start);
+    queue.push({Weight(0), start});
+    while (!queue.empty()) {
       const auto [d, u] = queue.top();
       queue.pop();
-      if (done[static_cast<size_t>(u)]) continue;
-      done[static_cast<size_t>(u)] = 1;
-      if (const int j = terminalIndex[static_cast<size_t>(u)]; j >= 0) {
-        between[i][static_cast<size_t>(j)] = d;
-        ++settled;
-      }
-      for (const Arc& a : graph[static_cast<size_t>(u)]) {
-        const Weight next = d + cost[static_cast<size_t>(a.variable)];
-        std::optional<Weight>& known = dist[static_cast<size_t>(a.to)];
+      if (done_[static_cast<size_t>(u)]) continue;
+      done_[static_cast<size_t>(u)] = 1;
+      if (const int j = terminalIndex_[static_cast<size_t>(u)];
+          j >= 0 && !reached(static_cast<size_t>(j), d))
+        return;
+      for (const Arc& a : graph_[static_cast<size_t>(u)]) {
+        const Weight next = d + cost_[static_cast<size_t>(a.variable)];
+        std::optional<Weight>& known = dist_[static_cast<size_t>(a.to)];
         if (known && *known <= next) continue;
+        if (!known) touched_.push_back(a.to);
         known = next;
-        viaVariable[i][static_cast<size_t>(a.to)] = a.variable;
-        viaNode[i][static_cast<size_t>(a.to)] = u;
+        tree_[i][a.to] = {u, a.variable};
         queue.push({next, a.to});
       }
     }
   }
-  // The cheapest pairing of the terminals (maximum weight of the negated distances).
+
+  /// Flips, in `moves`, the variables on tree i's path to terminal j (paths that overlap cancel).
+  void flipPath(size_t i, size_t j, std::vector<char>& moves) const {
+    const int root = terminals_[i];
+    for (int u = terminals_[j]; u != root;) {
+      const Parent& up = tree_[i].at(u);
+      moves[static_cast<size_t>(up.variable)] ^= 1;
+      u = up.node;
+    }
+  }
+
+ private:
+  struct Parent {
+    int node, variable;
+  };
+  const Graph& graph_;
+  const std::vector<Weight>& cost_;
+  const std::vector<int>& terminals_;
+  std::vector<int> terminalIndex_;
+  std::vector<std::optional<Weight>> dist_;
+  std::vector<char> done_;
+  std::vector<int> touched_;
+  std::vector<std::unordered_map<int, Parent>> tree_;
+};
+
+/// The variables to move: a minimum-cost T-join, or nullopt when none exists (the terminals of
+/// some connected part are odd in number). With `nearest` > 0 a terminal pairs only with its
+/// `nearest` closest terminals (a maximum matching of those pairs, cheapest among maximum ones)
+/// and any left over with the closest other one left over: far cheaper on thousands of
+/// terminals, not exact (it serves approximate weights, whose point is not claimed optimal).
+template <class Weight, class Cost>
+std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vector<Cost>& exactCost,
+                                             const std::vector<int>& terminals,
+                                             size_t nearest = 0) {
+  std::vector<Weight> cost(exactCost.size());
+  for (size_t k = 0; k < cost.size(); ++k) cost[k] = toWeight<Weight>(exactCost[k]);
+  const size_t t = terminals.size();
+  const size_t wanted = nearest == 0 ? t : std::min(t, nearest + 1);  // itself included
+  TerminalTrees<Weight> trees(graph, cost, terminals);
+  struct Pair {
+    size_t i, j;  ///< i < j; the path is in tree `from` (i or j)
+    size_t from;
+    Weight length;
+  };
+  std::vector<Pair> candidates;
+  std::unordered_map<size_t, size_t> pairIndex;  // i * t + j -> candidates
+  Weight longest = Weight(0);
+  for (size_t i = 0; i < t; ++i) {
+    size_t settled = 0;
+    trees.grow(i, [&](size_t j, const Weight& d) {
+      const size_t a = std::min(i, j), b = std::max(i, j);
+      if (a != b && pairIndex.emplace(a * t + b, candidates.size()).second) {
+        candidates.push_back({a, b, i, d});
+        longest = std::max(longest, d);
+      }
+      return ++settled < wanted;
+    });
+  }
   lemon::ListGraph pairs;
   std::vector<lemon::ListGraph::Node> node(t);
   for (size_t i = 0; i < t; ++i) node[i] = pairs.addNode();
   lemon::ListGraph::EdgeMap<Weight> weight(pairs);
-  for (size_t i = 0; i < t; ++i)
-    for (size_t j = i + 1; j < t; ++j)
-      if (between[i][j]) weight[pairs.addEdge(node[i], node[j])] = -*between[i][j];
-  lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<Weight>> matching(
-      pairs, weight);
-  if (!matching.run()) return std::nullopt;  // some terminal cannot be paired: parity fails
+  std::vector<int> mate(t, -1);
+  if (nearest == 0) {
+    // The cheapest pairing of the terminals (maximum weight of the negated distances).
+    for (const Pair& c : candidates) weight[pairs.addEdge(node[c.i], node[c.j])] = -c.length;
+    lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<Weight>> matching(
+        pairs, weight);
+    if (!matching.run()) return std::nullopt;  // some terminal cannot be paired: parity fails
+    for (size_t i = 0; i < t; ++i) mate[i] = pairs.id(matching.mate(node[i]));
+  } else {
+    // A bonus above every possible sum of lengths makes the most pairs worth the most.
+    const Weight bonus = (longest + Weight(1)) * Weight(static_cast<double>(t + 1));
+    for (const Pair& c : candidates) weight[pairs.addEdge(node[c.i], node[c.j])] = bonus - c.length;
+    lemon::MaxWeightedMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<Weight>> matching(
+        pairs, weight);
+    matching.run();
+    for (size_t i = 0; i < t; ++i)
+      if (matching.mate(node[i]) != lemon::INVALID) mate[i] = pairs.id(matching.mate(node[i]));
+  }
   std::vector<char> moves(cost.size(), 0);
   for (size_t i = 0; i < t; ++i) {
-    const auto j = static_cast<size_t>(pairs.id(matching.mate(node[i])));
-    if (j < i) continue;
-    // The path of terminal i's tree back from terminal j; overlapping paths cancel.
-    for (int u = terminals[j]; u != terminals[i]; u = viaNode[i][static_cast<size_t>(u)])
-      moves[static_cast<size_t>(viaVariable[i][static_cast<size_t>(u)])] ^= 1;
+    const int j = mate[i];
+    if (j < static_cast<int>(i)) continue;
+    const Pair& c = candidates[pairIndex.at(i * t + static_cast<size_t>(j))];
+    trees.flipPath(c.from, c.from == i ? static_cast<size_t>(j) : i, moves);
+  }
+  // Terminals the near pairs left single: each with the closest other single one.
+  for (size_t i = 0; i < t; ++i) {
+    if (mate[i] >= 0) continue;
+    int partner = -1;
+    trees.grow(i, [&](size_t j, const Weight&) {
+      if (j == i || mate[j] >= 0) return true;
+      partner = static_cast<int>(j);
+      return false;
+    });
+    if (partner < 0) return std::nullopt;
+    mate[i] = partner, mate[static_cast<size_t>(partner)] = static_cast<int>(i);
+    trees.flipPath(i, static_cast<size_t>(partner), moves);
   }
   return moves;
 }
@@ -216,7 +307,8 @@ class ParityComponent {
         terminals.push_back(static_cast<int>(r));
     if (terminals.size() % 2 == 1) terminals.push_back(static_cast<int>(freeNode));
     if (!terminals.empty()) {
-      if (terminals.size() * graph.size() > kMaxTreeEntries) return {};
+      // Every terminal's whole shortest-path tree, as the exact pairing needs: too much memory?
+      const bool completeTooLarge = terminals.size() * graph.size() > kMaxTreeEntries;
       // Room for a matching's total (|T|/2 paths, none above `total`), LEMON's dual scale 4, sign.
       const size_t bits = mp::msb(total + 1) + 1 + mp::msb(mp::cpp_int(terminals.size())) + 8;
       std::optional<std::vector<char>> moves;
@@ -238,7 +330,11 @@ class ParityComponent {
           for (double f : c.fBest) approx[k] -= std::pow(f, a);
           approx[k] = std::max(0.0, approx[k]);
         }
-        moves = minimumJoin<double>(graph, approx, terminals);
+        // Near neighbours only: an exact pairing of thousands of terminals takes minutes.
+        moves = minimumJoin<double>(graph, approx, terminals,
+                                    terminals.size() > kNearestTerminals ? kNearestTerminals : 0);
+      } else if (completeTooLarge) {
+        return {};
       } else if (bits <= 63)
         moves = minimumJoin<long long>(graph, cost, terminals);
       else if (bits <= 127)
@@ -303,11 +399,11 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
   std::priority_queue<Node, std::vector<Node>, WorseNode> open;
   std::optional<Node> incumbent;
   bool tooLarge = false, approximate = false;
-  auto consider = [&](Node node) {
+  auto consider = [&](Node node, std::optional<Relaxation> known = std::nullopt) {
     std::vector<long> lo = rootLo, hi = rootHi;
     for (const auto& [k, l, h] : node.bounds)
       lo[static_cast<size_t>(k)] = l, hi[static_cast<size_t>(k)] = h;
-    Relaxation relaxed = c.relax(lo, hi);
+    Relaxation relaxed = known ? std::move(*known) : c.relax(lo, hi);
     if (relaxed.kind == Relaxation::Kind::TooLarge) tooLarge = true;
     approximate = approximate || relaxed.approximate;
     if (relaxed.kind != Relaxation::Kind::Point) return;
@@ -319,11 +415,14 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
     else
       open.push(std::move(node));
   };
-  if (c.relax(rootLo, rootHi).kind == Relaxation::Kind::NoParity)
-    return finished(ParityJoinStatus::Infeasible);
-  consider({});
+  Relaxation root = c.relax(rootLo, rootHi);
+  if (root.kind == Relaxation::Kind::NoParity) return finished(ParityJoinStatus::Infeasible);
+  consider({}, std::move(root));
   for (int explored = 0; !open.empty() && !tooLarge; ++explored) {
     if (incumbent && open.top().f >= incumbent->f) break;
+    // Approximate weights order the tree only roughly, so the first point is as good a start as
+    // a long search would give: the general method's neighbourhoods improve it further.
+    if (incumbent && approximate) return finished(ParityJoinStatus::Stopped, incumbent->x);
     if (explored >= kMaxNodes || limits.stop())
       return incumbent ? finished(ParityJoinStatus::Stopped, incumbent->x)
                        : finished(ParityJoinStatus::NoPoint);

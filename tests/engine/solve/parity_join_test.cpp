@@ -8,6 +8,7 @@
 #include <iostream>
 #include <random>
 
+#include "generators/problem_generators.h"
 #include "iastudio/problem.h"
 #include "iastudio/problem_json.h"
 #include "iastudio/solver.h"
@@ -211,4 +212,21 @@ TEST(ParityJoin, CubitPavedProblemsAreOptimalAndNoWorseThanIIA) {
     EXPECT_TRUE(checkSolution(p, r.x).none());
     EXPECT_LE(compareRatioVectors(r.ratios, ratioVector(p, iastudio::test::iiaSolution(name))), 0);
   }
+}
+
+TEST(ParityJoin, ManyDistinctGoalsGetANearPairingJoinWhoseLargestRatioIsProved) {
+  // Perturbed goals give ~1300 distinct ratios: too many for exact weights, and hundreds of odd
+  // rows, which pair with near neighbours only. The point is not claimed optimal; its largest
+  // ratio is, by the level bound.
+  const Problem p =
+      bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem("scale_fin_pave4_AA")), 7);
+  SolveOptions o;
+  o.timeLimitSeconds = 30;
+  const SolveResult r = solveProblem(p, o);
+  ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
+  EXPECT_TRUE(checkSolution(p, r.x).none());
+  ASSERT_EQ(r.componentReports.size(), 1U);
+  EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
+      << r.componentReports[0].method;
+  EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
 }
