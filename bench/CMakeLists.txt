@@ -16,3 +16,7 @@ target_link_libraries(iastudio-bench-solver PRIVATE iastudio_generators CLI11::C
 target_compile_definitions(iastudio-bench-solver PRIVATE
   IASTUDIO_BENCH_PROBLEMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/problems")
 iastudio_warnings(iastudio-bench-solver)
+
+add_executable(iastudio-bench-goal-edit bench_goal_edit.cpp)
+target_link_libraries(iastudio-bench-goal-edit PRIVATE iastudio_engine CLI11::CLI11)
+iastudio_warnings(iastudio-bench-goal-edit)

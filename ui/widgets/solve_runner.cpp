@@ -18,13 +18,17 @@ SolveRunner::SolveRunner(QObject* parent) : QObject(parent) {
   });
 }
 
-SolveRunner::~SolveRunner() { watcher_.waitForFinished(); }
+SolveRunner::~SolveRunner() {
+  if (stopRunning_) *stopRunning_ = true;
+  watcher_.waitForFinished();
+}
 
 void SolveRunner::request(const Model& model, const ConstraintSystem& system) {
   model_ = std::make_shared<const Model>(model);
   system_ = std::make_shared<const ConstraintSystem>(system);
   ++generation_;
   pending_ = true;
+  if (stopRunning_) *stopRunning_ = true;
   debounce_.start();
 }
 
@@ -36,8 +40,10 @@ void SolveRunner::start() {
   const auto system = system_;
   const int generation = generation_;
   const auto cache = cache_;
-  watcher_.setFuture(QtConcurrent::run([model, system, generation, cache] {
-    return Answer{generation, solveModel(*model, *system, 20, cache.get())};
+  stopRunning_ = std::make_shared<std::atomic<bool>>(false);
+  const auto stop = stopRunning_;
+  watcher_.setFuture(QtConcurrent::run([model, system, generation, cache, stop] {
+    return Answer{generation, solveModel(*model, *system, 20, cache.get(), stop.get())};
   }));
 }
 

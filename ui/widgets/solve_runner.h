@@ -1,12 +1,15 @@
 #pragma once
 // Live re-solving: every change of the constraint system asks for a solve; requests are
 // debounced (100 ms), solved off the GUI thread (QtConcurrent), and only the newest request's
-// result is delivered, so the GUI never blocks and never shows a stale answer. Components an edit
-// did not touch keep their answers (SolveCache), so an edit re-solves only its own part.
+// result is delivered, so the GUI never blocks and never shows a stale answer. A request stops a
+// solve still running for an older one (SolveOptions::interrupt), so a long solve never delays
+// the answer to the newest edit. Components an edit did not touch keep their answers
+// (SolveCache), so an edit re-solves only its own part.
 
 #include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
+#include <atomic>
 #include <memory>
 
 #include "iastudio/model_solve.h"
@@ -43,6 +46,8 @@ class SolveRunner : public QObject {
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ConstraintSystem> system_;
   std::shared_ptr<SolveCache> cache_ = std::make_shared<SolveCache>();
+  /// Set to stop the running solve once a newer request makes its answer useless.
+  std::shared_ptr<std::atomic<bool>> stopRunning_;
   int generation_ = 0;  ///< of the newest request
   int delivered_ = -1;  ///< of the last solution delivered
   bool pending_ = false;

@@ -2,6 +2,7 @@
 // Solving a model: its constraint system as a problem, the solver, and the paper's dynamic
 // submap non-overlap rows (added as they are violated, then solved again, until none is).
 
+#include <atomic>
 #include <vector>
 
 #include "iastudio/constraint_system.h"
@@ -15,7 +16,9 @@ struct ModelSolution {
   std::vector<Id> conflictCurves;  ///< when infeasible: curves of the conflicting rows and bounds
 };
 
+/// `interrupt`, when given and set from another thread, ends the solve early (SolveOptions).
 [[nodiscard]] ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
-                                       double timeLimitSeconds = 60, SolveCache* cache = nullptr);
+                                       double timeLimitSeconds = 60, SolveCache* cache = nullptr,
+                                       const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace iastudio

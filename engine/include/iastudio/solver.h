@@ -3,7 +3,7 @@
 // ratio vector (ratio.h: f = x/g above the goal, g/x below) is lexicographically smallest,
 // honest about what it proved.
 //
-// Method (engine/src/solve/, docs/ARCHITECTURE.md has the details):
+// Method (engine/src/solve/, docs/solver.md has the details and the decisions):
 //  1. Presolve (presolve.h): fixed variables substituted; one-variable rows to bounds and parity;
 //     equalities of two variables (mapped faces) merged into equality classes that carry all
 //     their goals; slacks absorbed into ranges and parity rows; duplicate and satisfied rows

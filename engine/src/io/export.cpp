@@ -5,6 +5,7 @@
 #include "iastudio/error.h"
 #include "iastudio/files.h"
 #include "iastudio/model_io.h"
+#include "iastudio/solve_report.h"
 
 #include <filesystem>
 #include <iomanip>
@@ -136,8 +137,11 @@ std::string solutionJson(const Model& model, const ConstraintSystem& system,
   const SolveResult& r = solution.result;
   ordered_json out;
   out["model"] = model.source();
-  out["status"] = solveStatusName(r.status);
-  out["seconds"] = r.seconds;
+  // The solve's own report (status, time, proved bound, presolve sizes) first, its components
+  // after the rows.
+  const ordered_json report = ordered_json::parse(solveReportJson(r));
+  for (auto it = report.begin(); it != report.end(); ++it)
+    if (it.key() != "components") out[it.key()] = it.value();
   ordered_json curves = ordered_json::array();
   for (const Curve& c : model.curves()) {
     const CurveGoal& g = system.curves[c.id];
@@ -159,6 +163,7 @@ std::string solutionJson(const Model& model, const ConstraintSystem& system,
          {"satisfied", r.x.empty() ? ordered_json(nullptr) : ordered_json(row.satisfiedBy(r.x))}});
   out["constraints"] = rows;
   out["overlap_rows_added"] = solution.overlapRowsAdded;
+  out["components"] = report.at("components");
   const ordered_json sweeps = ordered_json::parse(sweepsToJson(system));
   for (const char* key : {"linking_sets", "groups", "paths"}) out[key] = sweeps.at(key);
   return out.dump(2) + "\n";

@@ -45,6 +45,8 @@ class ProblemReader {
       if (!vars[i].is_object()) fail(f, "expected an object");
       ProblemVariable v;
       v.name = "x" + std::to_string(i);
+      if (vars[i].contains("name") && vars[i]["name"].is_string())
+        v.name = vars[i]["name"].get<std::string>();
       v.lo =
           vars[i].contains("lo") ? optionalWhole(vars[i]["lo"], f + ".lo") : std::optional<long>(1);
       v.hi = vars[i].contains("hi") ? optionalWhole(vars[i]["hi"], f + ".hi") : std::nullopt;
@@ -69,6 +71,8 @@ class ProblemReader {
       if (!rows[r].is_object()) fail(f, "expected an object");
       ProblemRow row;
       row.name = "row " + std::to_string(r);
+      if (rows[r].contains("name") && rows[r]["name"].is_string())
+        row.name = rows[r]["name"].get<std::string>();
       const auto sense = rows[r].contains("sense") && rows[r]["sense"].is_string()
                              ? parseSense(rows[r]["sense"].get<std::string>())
                              : std::nullopt;
@@ -129,17 +133,23 @@ std::string problemToJson(const Problem& p) {
   json doc;
   doc["format"] = "ia-problem/1";
   doc["name"] = p.name;
+  // Names are written only where they say more than the reader's default ("x3", "row 5").
   json vars = json::array();
-  for (const ProblemVariable& v : p.variables)
+  for (size_t j = 0; j < p.variables.size(); ++j) {
+    const ProblemVariable& v = p.variables[j];
     vars.push_back({{"lo", v.lo ? json(*v.lo) : json(nullptr)},
                     {"hi", v.hi ? json(*v.hi) : json(nullptr)},
                     {"goal", v.goal ? json(*v.goal) : json(nullptr)}});
+    if (!v.name.empty() && v.name != "x" + std::to_string(j)) vars.back()["name"] = v.name;
+  }
   doc["variables"] = vars;
   json rows = json::array();
-  for (const ProblemRow& r : p.rows) {
+  for (size_t i = 0; i < p.rows.size(); ++i) {
+    const ProblemRow& r = p.rows[i];
     json terms = json::array();
     for (const auto& [c, a] : r.terms) terms.push_back({c, a});
     rows.push_back({{"sense", senseName(r.sense)}, {"terms", terms}, {"rhs", r.rhs}});
+    if (!r.name.empty() && r.name != "row " + std::to_string(i)) rows.back()["name"] = r.name;
   }
   doc["constraints"] = rows;
   return doc.dump(1);

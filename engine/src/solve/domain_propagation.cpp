@@ -15,21 +15,6 @@ namespace {
 constexpr int kCreep = 40;
 constexpr long kWide = 1L << 24;
 
-bool infinite(long bound) { return bound <= -kNoBound || bound >= kNoBound; }
-
-/// floor(a / b) and ceil(a / b) for b != 0, on 128 bits.
-__int128 floorDiv(__int128 a, __int128 b) {
-  const __int128 q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
-}
-__int128 ceilDiv(__int128 a, __int128 b) { return -floorDiv(-a, b); }
-
-long clampBound(__int128 v) {
-  if (v <= -kNoBound) return -kNoBound;
-  if (v >= kNoBound) return kNoBound;
-  return static_cast<long>(v);
-}
-
 }  // namespace
 
 Propagator::Propagator(const SearchProblem& problem)
@@ -52,11 +37,11 @@ Propagator::Propagator(const SearchProblem& problem)
 void Propagator::account(int row, long a, const Domain& d, int sign) {
   RowState& s = rows_[static_cast<size_t>(row)];
   const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
-  if (infinite(forMin))
+  if (isUnbounded(forMin))
     s.minInfinite += sign;
   else
     s.minFinite += sign * static_cast<__int128>(a) * forMin;
-  if (infinite(forMax))
+  if (isUnbounded(forMax))
     s.maxInfinite += sign;
   else
     s.maxFinite += sign * static_cast<__int128>(a) * forMax;
@@ -155,24 +140,24 @@ bool Propagator::propagateRow(int row) {
       const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
       long newLo = -kNoBound, newHi = kNoBound;
       // a x <= hi - (min of the others)
-      if (upperUsable && (s.minInfinite == 0 || infinite(forMin))) {
+      if (upperUsable && (s.minInfinite == 0 || isUnbounded(forMin))) {
         const __int128 others =
-            s.minFinite - (infinite(forMin) ? 0 : static_cast<__int128>(a) * forMin);
+            s.minFinite - (isUnbounded(forMin) ? 0 : static_cast<__int128>(a) * forMin);
         const __int128 room = static_cast<__int128>(r.hi) - others;
         if (a > 0)
-          newHi = clampBound(floorDiv(room, a));
+          newHi = clampToBound(floorDiv(room, a));
         else
-          newLo = clampBound(ceilDiv(room, a));
+          newLo = clampToBound(ceilDiv(room, a));
       }
       // a x >= lo - (max of the others)
-      if (lowerUsable && (s.maxInfinite == 0 || infinite(forMax))) {
+      if (lowerUsable && (s.maxInfinite == 0 || isUnbounded(forMax))) {
         const __int128 others =
-            s.maxFinite - (infinite(forMax) ? 0 : static_cast<__int128>(a) * forMax);
+            s.maxFinite - (isUnbounded(forMax) ? 0 : static_cast<__int128>(a) * forMax);
         const __int128 need = static_cast<__int128>(r.lo) - others;
         if (a > 0)
-          newLo = std::max(newLo, clampBound(ceilDiv(need, a)));
+          newLo = std::max(newLo, clampToBound(ceilDiv(need, a)));
         else
-          newHi = std::min(newHi, clampBound(floorDiv(need, a)));
+          newHi = std::min(newHi, clampToBound(floorDiv(need, a)));
       }
       if ((newLo > d.lo || newHi < d.hi) && !restrict(v, newLo, newHi)) return false;
     }

@@ -22,11 +22,6 @@ struct Row {
 
 bool open(__int128 b) { return b <= -kOpenRow || b >= kOpenRow; }
 
-__int128 floorDiv(__int128 a, __int128 b) {
-  const __int128 q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
-}
-
 }  // namespace
 
 Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows) {

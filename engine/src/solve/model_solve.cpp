@@ -7,14 +7,17 @@
 namespace iastudio {
 
 ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
-                         double timeLimitSeconds, SolveCache* cache) {
+                         double timeLimitSeconds, SolveCache* cache,
+                         const std::atomic<bool>* interrupt) {
   ModelSolution solution;
   Problem problem = problemFromSystem(model, system);
   SolveOptions options;
   options.timeLimitSeconds = timeLimitSeconds;
   options.cache = cache;
+  options.interrupt = interrupt;
   solution.result = solveProblem(problem, options);
-  for (int round = 0; round < 20 && !solution.result.x.empty(); ++round) {
+  for (int round = 0; round < 20 && !solution.result.x.empty() && !solution.result.interrupted;
+       ++round) {
     bool added = false;
     for (const SurfaceAnalysis& a : system.surfaces) {
       if (auto row = findSubmapOverlap(model, a, solution.result.x)) {

@@ -18,7 +18,11 @@
 // ones held) with the same exact relaxation at every node, best first, proves the optimum; a
 // component of another shape, or a tree that grows past its node limit, goes to the caller.
 // Weights are exact integers (64 bits up to 512, chosen by the size they need); LEMON's blossom
-// algorithm does the matching and stays inside parity_join.cpp.
+// algorithm does the matching and stays inside parity_join.cpp. Beyond 512 bits (thousands of
+// distinct ratios, e.g. goals that all differ) the weights become f^a with a chosen so the largest
+// ratio weighs about a million, and each odd row pairs only with its 24 nearest (a maximum
+// matching, leftovers paired greedily): a good first point in a second, reported as Stopped, never
+// as Optimal; the general method then improves it and bounds its largest ratio.
 
 #include <vector>
 

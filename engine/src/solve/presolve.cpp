@@ -17,18 +17,6 @@ constexpr Wide kOpen = static_cast<Wide>(1) << 100;  // an open row side, in pre
 constexpr long kLargestOffset = 1L << 40;            // merges past this are left as rows
 
 bool open(Wide b) { return b <= -kOpen || b >= kOpen; }
-bool unbounded(long b) { return b <= -kNoBound || b >= kNoBound; }
-
-Wide floorDiv(Wide a, Wide b) {
-  const Wide q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
-}
-Wide ceilDiv(Wide a, Wide b) { return -floorDiv(-a, b); }
-long toBound(Wide v) {
-  if (v <= -kNoBound) return -kNoBound;
-  if (v >= kNoBound) return kNoBound;
-  return static_cast<long>(v);
-}
 long gcdLong(long a, long b) { return std::gcd(a < 0 ? -a : a, b < 0 ? -b : b); }
 
 struct ClassData {
@@ -156,8 +144,8 @@ class Presolver {
     }
     long newLo = std::max(c.lo, lo), newHi = std::min(c.hi, hi);
     if (c.parity >= 0) {
-      if (!unbounded(newLo) && (newLo & 1L) != c.parity) ++newLo;
-      if (!unbounded(newHi) && (newHi & 1L) != c.parity) --newHi;
+      if (!isUnbounded(newLo) && (newLo & 1L) != c.parity) ++newLo;
+      if (!isUnbounded(newHi) && (newHi & 1L) != c.parity) --newHi;
     }
     if (newLo > newHi) {
       failRow(becauseRow);
@@ -218,11 +206,11 @@ class Presolver {
     for (const auto& [cls, a] : w.terms) {
       const ClassData& c = classes_[static_cast<size_t>(cls)];
       const long forLo = a > 0 ? c.lo : c.hi, forHi = a > 0 ? c.hi : c.lo;
-      if (unbounded(forLo) || open(lo))
+      if (isUnbounded(forLo) || open(lo))
         lo = -kOpen;
       else
         lo += static_cast<Wide>(a) * forLo;
-      if (unbounded(forHi) || open(hi))
+      if (isUnbounded(forHi) || open(hi))
         hi = kOpen;
       else
         hi += static_cast<Wide>(a) * forHi;
@@ -263,8 +251,8 @@ class Presolver {
     WorkRow& w = rows_[static_cast<size_t>(r)];
     const auto [cls, a] = *w.terms.begin();  // canonical: a > 0, and a == 1 unless even
     Wide lo = w.lo, hi = w.hi;
-    const long newLo = open(lo) ? -kNoBound : toBound(ceilDiv(lo, a));
-    const long newHi = open(hi) ? kNoBound : toBound(floorDiv(hi, a));
+    const long newLo = open(lo) ? -kNoBound : clampToBound(ceilDiv(lo, a));
+    const long newHi = open(hi) ? kNoBound : clampToBound(floorDiv(hi, a));
     // An even row over one odd coefficient is that variable's parity.
     const int parity = w.even ? (a % 2 != 0 ? w.residue : -1) : -1;
     kill(r);
@@ -329,8 +317,8 @@ class Presolver {
     rowsOf_[static_cast<size_t>(from)].clear();
     // from in [lo, hi] and its parity, as constraints on `into`.
     long lo = -kNoBound, hi = kNoBound;
-    if (!unbounded(f.lo)) (scale > 0 ? lo : hi) = scale * (f.lo - offset);
-    if (!unbounded(f.hi)) (scale > 0 ? hi : lo) = scale * (f.hi - offset);
+    if (!isUnbounded(f.lo)) (scale > 0 ? lo : hi) = scale * (f.lo - offset);
+    if (!isUnbounded(f.hi)) (scale > 0 ? hi : lo) = scale * (f.hi - offset);
     const int parity = f.parity >= 0 ? static_cast<int>(((f.parity - offset) % 2 + 2) % 2) : -1;
     restrictClass(into, lo, hi, parity, becauseRow);
   }
@@ -351,8 +339,8 @@ class Presolver {
       if (parity && (open(w.lo) || w.lo != w.hi)) continue;
       // rest + a s in [lo, hi] with s in [c.lo, c.hi]: rest in [lo - max(a s), hi - min(a s)].
       const long sLo = c.lo, sHi = c.hi;
-      const bool minOpen = a > 0 ? unbounded(sLo) : unbounded(sHi);
-      const bool maxOpen = a > 0 ? unbounded(sHi) : unbounded(sLo);
+      const bool minOpen = a > 0 ? isUnbounded(sLo) : isUnbounded(sHi);
+      const bool maxOpen = a > 0 ? isUnbounded(sHi) : isUnbounded(sLo);
       const Wide minAs = minOpen ? 0 : static_cast<Wide>(a) * (a > 0 ? sLo : sHi);
       const Wide maxAs = maxOpen ? 0 : static_cast<Wide>(a) * (a > 0 ? sHi : sLo);
       const Wide lo = w.lo, hi = w.hi;

@@ -19,6 +19,23 @@ constexpr long kNoBound = 1L << 50;
 /// A row bound this large means "open" on that side.
 constexpr long kOpenRow = std::numeric_limits<long>::max() / 2;
 
+/// Whether a domain bound means "no bound".
+[[nodiscard]] inline bool isUnbounded(long bound) {
+  return bound <= -kNoBound || bound >= kNoBound;
+}
+/// floor(a / b) and ceil(a / b) for b != 0, on 128 bits.
+[[nodiscard]] inline __int128 floorDiv(__int128 a, __int128 b) {
+  const __int128 q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+[[nodiscard]] inline __int128 ceilDiv(__int128 a, __int128 b) { return -floorDiv(-a, b); }
+/// A 128-bit value as a domain bound, "no bound" beyond kNoBound.
+[[nodiscard]] inline long clampToBound(__int128 v) {
+  if (v <= -kNoBound) return -kNoBound;
+  if (v >= kNoBound) return kNoBound;
+  return static_cast<long>(v);
+}
+
 /// One goal of a variable: the ratio of `goal` at the column value scale * X + offset.
 struct GoalMember {
   double goal = 1;

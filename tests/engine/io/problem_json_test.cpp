@@ -1,6 +1,6 @@
 // ia-problem/1 files: reading with validation, the independent check of a solution and the ratio
-// vector. The anchor's numbers for IIA's own solutions (measured by IIA's own driver, recorded in
-// bench/results-cubit.md) serve as the reference for the check and the ratios.
+// vector. IIA's own numbers for its solutions (bench/problems/iia-solutions, measured by IIA's
+// driver) serve as the reference for the check and the ratios.
 
 #include <gtest/gtest.h>
 
@@ -51,7 +51,7 @@ TEST(Problem, TheCheckAndTheRatiosAgreeWithTheAnchor) {
     size_t rows, bounds;
     double maxF, sumF;
   };
-  // ANCHOR-IIA.md: IIA violations, max f and sum f of IIA's own solutions.
+  // IIA's driver's report: violations, max f and sum f of IIA's own solutions.
   for (const Expected& e :
        {Expected{"1583197819390", 4, 0, 0, 0}, Expected{"1583198028742", 6, 0, 1.02246, 26.4122},
         Expected{"scale_fin_pave1_AA", 0, 0, 1, 1266},
@@ -115,4 +115,25 @@ TEST(Problem, MalformedFilesAreRefusedNamingTheField) {
       readFailure(vars + R"("constraints": [{"sense": "=", "terms": [[0, 1]], "rhs": 0.5}]})"),
       "p.json: constraints[0].rhs: expected an integer, got 0.5");
   EXPECT_THROW((void)readProblemFile("/nonexistent/p.json"), InputError);
+}
+
+TEST(Problem, NamesSurviveAWriteAndReadAndDefaultsStayImplicit) {
+  Problem p;
+  ProblemVariable a, b;
+  a.lo = 1, a.goal = 2.5, a.name = "curve 12";
+  b.lo = 2, b.hi = 9, b.name = "x1";
+  p.variables = {a, b};
+  ProblemRow r;
+  r.terms = {{0, 1}, {1, -1}}, r.sense = Sense::Equal, r.name = "surface 4 (map, i)";
+  p.rows = {r};
+  const std::string text = problemToJson(p);
+  EXPECT_EQ(text.find("\"x1\""), std::string::npos);  // the default is not written
+  const Problem back = parseProblemJson(text, "memory");
+  ASSERT_EQ(back.variables.size(), 2U);
+  EXPECT_EQ(back.variables[0].name, "curve 12");
+  EXPECT_EQ(back.variables[1].name, "x1");
+  EXPECT_EQ(back.variables[1].hi, 9);
+  ASSERT_EQ(back.rows.size(), 1U);
+  EXPECT_EQ(back.rows[0].name, "surface 4 (map, i)");
+  EXPECT_EQ(back.rows[0].terms, r.terms);
 }
