@@ -14,6 +14,7 @@ add_executable(iastudio_engine_tests
   engine/geometry/model_io_test.cpp
   engine/geometry/topology_test.cpp
   engine/surface/scheme_rows_test.cpp
+  engine/sweep/quad_faces_property_test.cpp
   engine/sweep/sweep_property_test.cpp
   engine/sweep/volume_sweep_test.cpp
   engine/constraints/reduction_test.cpp
@@ -36,6 +37,7 @@ add_executable(iastudio_engine_tests
   engine/io/problem_json_test.cpp
   engine/io/project_test.cpp
   engine/support/cubit_benchmarks.cpp
+  engine/support/layer_count.cpp
   engine/support/test_solids.cpp
 )
 target_compile_definitions(iastudio_engine_tests PRIVATE
@@ -47,7 +49,7 @@ target_include_directories(iastudio_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
 # Tests may build odd fixtures (a lone face) with the kernel directly.
 target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine iastudio_generators GTest::gtest_main
-  TKernel TKMath TKBRep TKTopAlgo TKPrim TKBO TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  TKernel TKMath TKBRep TKTopAlgo TKPrim TKBO TKFillet TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
 iastudio_warnings(iastudio_engine_tests)
 gtest_discover_tests(iastudio_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

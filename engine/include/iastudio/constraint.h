@@ -19,6 +19,7 @@ enum class RowKind {
   SubmapJ,        ///< submap, per loop, j direction                     (paper eq. 4)
   SubmapOverlap,  ///< submap non-overlap, added as violated (submap_overlap.cpp)
   PaveEven,       ///< paving: the boundary sum is even and at least 4
+  TargetEven,     ///< a sweep target (meshed by projection): the boundary sum is even, >= 4
   TriEven,        ///< triprimitive: the boundary sum is even and at least 6
   TriSide,        ///< triprimitive: each side at most the other two minus 2
   LoopMin,        ///< the user's minimum per loop of a surface
@@ -29,8 +30,8 @@ enum class RowKind {
   SweepOrder,     ///< a blind hole or layer order: at least one layer between two groups
 };
 
-/// "map-i", "map-j", "submap-i", "submap-j", "submap-overlap", "pave-even", "tri-even",
-/// "tri-side", "loop-min", "user", "fixed", "sweep-path", "sweep-cycle", "sweep-order".
+/// "map-i", "map-j", "submap-i", "submap-j", "submap-overlap", "pave-even", "target-even",
+/// "tri-even", "tri-side", "loop-min", "user", "fixed", "sweep-path", "sweep-cycle", "sweep-order".
 [[nodiscard]] std::string rowKindName(RowKind kind);
 [[nodiscard]] std::optional<RowKind> parseRowKind(const std::string& name);
 

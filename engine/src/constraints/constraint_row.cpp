@@ -22,6 +22,7 @@ constexpr KindName kKindNames[] = {
     {RowKind::SubmapJ, "submap-j"},
     {RowKind::SubmapOverlap, "submap-overlap"},
     {RowKind::PaveEven, "pave-even"},
+    {RowKind::TargetEven, "target-even"},
     {RowKind::TriEven, "tri-even"},
     {RowKind::TriSide, "tri-side"},
     {RowKind::LoopMin, "loop-min"},

@@ -62,10 +62,10 @@ ConstraintSystem buildConstraintSystem(const Model& model, const Settings& setti
     const auto target = projectedTargets.find(s.id);
     if (target != projectedTargets.end())
       a.reason += "; target of " + displayName(EntityKind::Volume, target->second) +
-                  ", meshed by projection: no scheme rows";
-    auto rows =
-        surfaceRows(model, a, surfaceSettings[s.id], static_cast<int>(system.rows.size()) + 1,
-                    target == projectedTargets.end());
+                  ", meshed by the sweep: no scheme rows, its boundary even";
+    auto rows = surfaceRows(
+        model, a, surfaceSettings[s.id], static_cast<int>(system.rows.size()) + 1,
+        target == projectedTargets.end() ? FaceMeshing::ByScheme : FaceMeshing::ByProjection);
     system.rows.insert(system.rows.end(), rows.begin(), rows.end());
   }
   for (size_t i = 0; i < settings.constraints.size(); ++i) {

@@ -142,9 +142,11 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
   trace.step("dive", point ? largestRatio(p, *point) : 0);
   if (!point && !limits.stop()) {
-    const std::vector<long> lp = lpRelaxationHints(p, limits);
+    const LpRelaxation lp = lpRelaxation(p, limits);
     trace.step("LP relaxation");
-    if (!lp.empty()) tryDive(INFINITY, extendPoint(p, lp), "dive from the LP relaxation");
+    if (lp.infeasible) return infeasible("LP relaxation");
+    if (!lp.hints.empty())
+      tryDive(INFINITY, extendPoint(p, lp.hints), "dive from the LP relaxation");
     trace.step("dive from the LP", point ? largestRatio(p, *point) : 0);
   }
   tryDive(std::max(8.0, 8 * floor.value), idealHints, "capped dive");

@@ -7,6 +7,7 @@
 #include "common/union_find.h"
 #include "solve/feasibility_dive.h"
 #include "solve/lexicographic_search.h"
+#include "solve/lp_feasibility.h"
 #include "solve/presolve.h"
 
 namespace iastudio {
@@ -61,6 +62,7 @@ bool provedInfeasible(const Problem& p, const std::vector<int>& rows,
     }
     SearchLimits oracle = limits;
     oracle.nodes = kOracleNodes;
+    if (lpRelaxation(part, oracle).infeasible) return true;
     const SearchResult r =
         part.vars.size() <= 60 ? lexicographicSearch(part, oracle) : feasibilityDive(part, oracle);
     if (r.status == SearchStatus::Infeasible) return true;

@@ -67,12 +67,13 @@ IlpModel program(const SearchProblem& p, bool relaxed) {
 
 }  // namespace
 
-std::vector<long> lpRelaxationHints(const SearchProblem& p, const SearchLimits& limits) {
+LpRelaxation lpRelaxation(const SearchProblem& p, const SearchLimits& limits) {
   const IlpResult result = solveIlp(program(p, true), limits);
-  std::vector<long> hints;
-  if (result.status != IlpStatus::Optimal) return hints;
-  for (size_t k = 0; k < p.vars.size(); ++k) hints.push_back(std::lround(result.x[k]));
-  return hints;
+  LpRelaxation out;
+  out.infeasible = result.status == IlpStatus::Infeasible;
+  if (result.status != IlpStatus::Optimal) return out;
+  for (size_t k = 0; k < p.vars.size(); ++k) out.hints.push_back(std::lround(result.x[k]));
+  return out;
 }
 
 LpPoint lpSolvePoint(const SearchProblem& p, const SearchLimits& limits) {

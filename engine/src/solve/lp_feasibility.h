@@ -19,11 +19,17 @@ struct LpPoint {
 
 [[nodiscard]] LpPoint lpSolvePoint(const SearchProblem& problem, const SearchLimits& limits);
 
+struct LpRelaxation {
+  std::vector<long> hints;  ///< empty when lp_solve found no optimum in time
+  bool infeasible = false;  ///< not even the continuous relaxation has a point
+};
+
 /// The rounded optimum of the continuous relaxation (parity left out), with the same objective:
 /// on rows like mapped faces' (near totally unimodular) mostly integral already, and near the
-/// goals, so a good first value for every variable of a dive (feasibility_dive.h). Empty when
-/// lp_solve finds none in time.
-[[nodiscard]] std::vector<long> lpRelaxationHints(const SearchProblem& problem,
-                                                  const SearchLimits& limits);
+/// goals, so a good first value for every variable of a dive (feasibility_dive.h). An infeasible
+/// relaxation proves the integer problem infeasible, which bounds propagation cannot do when the
+/// variables are unbounded (x5 = x12 - x4 - x9 - x10 and x4 + x9 + x10 >= x12 + 1 leave
+/// x5 <= -1 only in combination), as lpSolvePoint's proof is trusted (small integer data).
+[[nodiscard]] LpRelaxation lpRelaxation(const SearchProblem& problem, const SearchLimits& limits);
 
 }  // namespace iastudio

@@ -1,5 +1,7 @@
 #include "iastudio/model_solve.h"
 
+#include <algorithm>
+#include <chrono>
 #include <set>
 
 #include "iastudio/model_problem.h"
@@ -10,6 +12,12 @@ ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
                          double timeLimitSeconds, SolveCache* cache,
                          const std::atomic<bool>* interrupt) {
   ModelSolution solution;
+  // One limit for the whole loop: each round gets what the earlier ones left.
+  const auto start = std::chrono::steady_clock::now();
+  auto timeLeft = [&] {
+    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
+    return std::max(0.0, timeLimitSeconds - spent.count());
+  };
   Problem problem = problemFromSystem(model, system);
   SolveOptions options;
   options.timeLimitSeconds = timeLimitSeconds;
@@ -31,7 +39,8 @@ ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
         ++solution.overlapRowsAdded;
       }
     }
-    if (!added) break;
+    if (!added || timeLeft() <= 0) break;
+    options.timeLimitSeconds = timeLeft();
     solution.result = solveProblem(problem, options);
   }
   std::set<Id> conflict;

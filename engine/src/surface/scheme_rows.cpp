@@ -27,7 +27,8 @@ bool triviallyTrue(const ConstraintRow& row) {
 
 std::vector<ConstraintRow> surfaceRows(const Model& model, const SurfaceAnalysis& a,
                                        const SurfaceSettings* settings, int firstId,
-                                       bool schemeRows) {
+                                       FaceMeshing meshing) {
+  const bool schemeRows = meshing == FaceMeshing::ByScheme;
   std::vector<ConstraintRow> rows;
   const std::string scheme = schemeName(a.scheme);
   auto origin = [&](RowKind kind, const std::string& label) {
@@ -53,6 +54,8 @@ std::vector<ConstraintRow> surfaceRows(const Model& model, const SurfaceAnalysis
   }
   if (schemeRows && a.scheme == Scheme::Pave)
     rows.push_back(makeRow(all, Sense::Even, 0, origin(RowKind::PaveEven, "pave, even")));
+  if (!schemeRows)
+    rows.push_back(makeRow(all, Sense::Even, 0, origin(RowKind::TargetEven, "target, even")));
   if (schemeRows && a.scheme == Scheme::TriPrimitive) {
     // Even and at least 6: sum - 2 is even and at least 4.
     rows.push_back(makeRow(all, Sense::Even, 2, origin(RowKind::TriEven, "triprimitive, even")));

@@ -11,6 +11,7 @@
 #include "iastudio/constraint_system.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
+#include "iastudio/model_solve.h"
 #include "support/row_sets.h"
 #include "support/test_solids.h"
 
@@ -127,4 +128,42 @@ TEST(SurfaceConstraints, BadSettingsAreRefusedNamingTheEntity) {
   s = {};
   s.curves[40].intervals = 3;
   EXPECT_EQ(buildFailure(m, s), "curve 40 does not exist (the model has 15 curves)");
+}
+
+// A target gets no scheme rows but its boundary must be even and at least 4, as every quad
+// face's; fig11-a's two targets were left at 73 and 13 intervals when the rule was "targets are
+// meshed by projection, no rows".
+TEST(SurfaceConstraints, TargetsGetAnEvenBoundaryAndTheSolutionKeepsIt) {
+  const Model m = buildExample("fig11-a");
+  Settings settings;
+  settings.sweeps[1].direction = Vec3{0, 0, -1};
+  const ConstraintSystem s = build(m, settings);
+  ASSERT_EQ(s.sweeps.size(), 1u);
+  const std::vector<Id>& targets = s.sweeps[0].spec.targets;
+  ASSERT_EQ(targets.size(), 2u);
+  const ModelSolution solution = solveModel(m, s, 10);
+  ASSERT_EQ(solution.result.status, SolveStatus::Optimal) << solution.result.explanation;
+  for (Id target : targets) {
+    std::map<Id, long> boundary;  // curve -> uses (a seam counts twice)
+    for (Id loopId : m.surface(target).loops)
+      for (const CurveUse& u : m.loop(loopId).uses) ++boundary[u.curve];
+    int found = 0;
+    for (const ConstraintRow& r : s.rows) {
+      if (r.origin.entityKind != EntityKind::Surface || r.origin.entity != target) continue;
+      EXPECT_EQ(r.origin.kind, RowKind::TargetEven) << r.text << ": a target has no scheme rows";
+      EXPECT_EQ(r.sense, Sense::Even);
+      EXPECT_EQ(r.rhs, 0);
+      std::map<Id, long> terms;
+      for (const Term& t : r.terms) terms[t.curve] = t.coefficient;
+      EXPECT_EQ(terms, boundary) << r.text;
+      EXPECT_NE(r.text.find("(target, even)"), std::string::npos) << r.text;
+      ++found;
+    }
+    EXPECT_EQ(found, 1) << "surface " << target;
+    long sum = 0;
+    for (const auto& [curve, uses] : boundary)
+      sum += uses * solution.result.x[static_cast<size_t>(curve - 1)];
+    EXPECT_EQ(sum % 2, 0) << "surface " << target << " boundary " << sum;
+    EXPECT_GE(sum, 4);
+  }
 }

@@ -14,10 +14,11 @@ TEST(ModelProblem, OneVariablePerCurveAndOneRowPerConstraintRow) {
   const ConstraintSystem system = buildConstraintSystem(m, settings);
   const Problem p = problemFromSystem(m, system);
   EXPECT_EQ(p.variables.size(), m.curves().size());
-  // One paved source (one Even row: even and at least 4), the target has no rows of its own.
+  // The paved source and the target each give one Even row (even and at least 4); the target
+  // has no scheme rows.
   size_t evenRows = 0;
   for (const ProblemRow& r : p.rows) evenRows += r.sense == Sense::Even;
-  EXPECT_EQ(evenRows, 1u);
+  EXPECT_EQ(evenRows, 2u);
   ASSERT_EQ(p.rows.size(), system.rows.size());
   for (const ConstraintRow& r : system.rows) {
     const ProblemRow& row = p.rows[static_cast<size_t>(r.id - 1)];

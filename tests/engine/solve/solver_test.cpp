@@ -125,6 +125,25 @@ TEST(Solver, InfeasibleProblemsAreExplainedByAnIrreducibleSet) {
   EXPECT_EQ(r.explanation, "a = b\nb = c\na = c + 1\n");
 }
 
+// A submap's i row and its non-overlap row (seen on a random part): with every variable
+// unbounded above, bounds propagation never meets the contradiction b <= -1, which only the two
+// rows together give; the LP relaxation proves it at once.
+TEST(Solver, RowsThatContradictOnlyInCombinationOverUnboundedVariablesAreProvedInfeasible) {
+  Problem p;
+  for (double goal : {2.0, 3.0, 2.0, 2.0, 5.0}) p.variables.push_back(var(1, std::nullopt, goal));
+  p.variables[1].name = "b";
+  p.rows = {row({{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, -1}}, Sense::Equal, 0),
+            row({{0, 1}, {2, 1}, {3, 1}, {4, -1}}, Sense::GreaterEqual, 1),
+            row({{0, 1}}, Sense::LessEqual, 1000)};
+  p.rows[0].name = "a + b + c + d = e", p.rows[1].name = "a + c + d >= e + 1";
+  SolveOptions options;
+  options.timeLimitSeconds = 30;
+  const SolveResult r = solveProblem(p, options);
+  ASSERT_EQ(r.status, SolveStatus::Infeasible) << solveStatusName(r.status);
+  EXPECT_EQ(r.conflictRows, (std::vector<int>{0, 1}));
+  EXPECT_EQ(r.conflictVariables, (std::vector<int>{1}));
+}
+
 TEST(Solver, RowsThatRefuteThemselvesOrCombineIntoZeroEqualsKAreNamedAtOnce) {
   // 2 a + 2 b = 3 has no integer point (gcd 2 does not divide 3): the row alone.
   Problem odd;

@@ -2,13 +2,20 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Wire.hxx>
 #include <gp_Pln.hxx>
@@ -115,6 +122,176 @@ RandomSweepSolid randomSweepSolid(unsigned seed) {
     EXPECT_TRUE(cut.IsDone());
     solid = cut.Shape();
   }
+  result.model = importShape(solid);
+  return result;
+}
+
+namespace {
+
+/// The outline of a feature solid and the points (slots) that keep at least 1.1 from it, at
+/// least 2 apart (star: 1.1 from the outline, 0.9 apart), for holes and bosses.
+struct Profile {
+  std::string kind;
+  Polygon outer;
+  std::vector<std::pair<double, double>> slots;
+  double slotRadius = 0.4;  ///< the largest hole or boss radius a slot takes
+};
+
+Profile randomProfile(std::mt19937& rng) {
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+  Profile p;
+  switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+    case 0: {
+      p.kind = "star";
+      const int n = std::uniform_int_distribution<int>(4, 7)(rng);
+      for (int k = 0; k < n; ++k) {
+        const double angle = 2 * M_PI * (k + uniform(-0.25, 0.25)) / n, r = uniform(3, 5);
+        p.outer.push_back({r * std::cos(angle), r * std::sin(angle)});
+      }
+      p.slots = {{0.65, 0}, {-0.65, 0}, {0, 0.65}, {0, -0.65}};
+      p.slotRadius = 0.3;
+      break;
+    }
+    case 1: {
+      p.kind = "L";
+      const double a = uniform(6, 9), b = uniform(6, 9), t = uniform(2.6, 3.4),
+                   slant = uniform(0, 1);
+      p.outer = {{0, 0}, {a, 0}, {a - slant, t}, {t, t}, {t, b}, {0, b}};
+      p.slots = {{t / 2, t / 2}, {a - 1.9, t / 2}, {t / 2, b - 1.4}};
+      break;
+    }
+    case 2: {
+      p.kind = "U";
+      const double w = uniform(8, 10), h = uniform(6, 8), t = uniform(2.6, 3.2);
+      p.outer = {{0, 0}, {w, 0}, {w, h}, {w - t, h}, {w - t, t}, {t, t}, {t, h}, {0, h}};
+      p.slots = {{t / 2, h - 1.4}, {w / 2, t / 2}, {w - t / 2, h - 1.4}, {t / 2, t / 2}};
+      break;
+    }
+    default: {
+      p.kind = "T";
+      const double s = uniform(2.6, 3.2), w = uniform(8, 10), t = uniform(2.6, 3.2),
+                   h = uniform(6.5, 8);
+      p.outer = {{-s / 2, 0}, {s / 2, 0},  {s / 2, h - t},  {w / 2, h - t},
+                 {w / 2, h},  {-w / 2, h}, {-w / 2, h - t}, {-s / 2, h - t}};
+      p.slots = {{0, 1.4}, {0, h - t / 2}, {-w / 2 + 1.4, h - t / 2}, {w / 2 - 1.4, h - t / 2}};
+      break;
+    }
+  }
+  return p;
+}
+
+/// A z-axis cylinder whose seam faces a random direction.
+TopoDS_Shape cylinder(double x, double y, double z0, double z1, double radius, std::mt19937& rng) {
+  const double seam = std::uniform_real_distribution<double>(0, 2 * M_PI)(rng);
+  const gp_Ax2 axis(gp_Pnt(x, y, z0), gp::DZ(), gp_Dir(std::cos(seam), std::sin(seam), 0));
+  return BRepPrimAPI_MakeCylinder(axis, radius, z1 - z0).Shape();
+}
+
+/// Rounds the vertical edges standing on the chosen outline corners; the shape as it was when
+/// the kernel cannot.
+TopoDS_Shape roundCorners(const TopoDS_Shape& solid, const Polygon& corners, double radius,
+                          int& rounded) {
+  if (corners.empty()) return solid;
+  try {
+    BRepFilletAPI_MakeFillet fillet(solid);
+    int added = 0;
+    for (TopExp_Explorer e(solid, TopAbs_EDGE); e.More(); e.Next()) {
+      const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
+      const BRepAdaptor_Curve curve(edge);
+      if (curve.GetType() != GeomAbs_Line || std::abs(curve.Line().Direction().Z()) < 0.999)
+        continue;
+      const gp_Pnt p = curve.Value(curve.FirstParameter());
+      for (const auto& [x, y] : corners)
+        if (std::hypot(p.X() - x, p.Y() - y) < 1e-6) {
+          fillet.Add(radius, edge);
+          ++added;
+        }
+    }
+    fillet.Build();
+    if (!fillet.IsDone()) return solid;
+    rounded += added;
+    return fillet.Shape();
+  } catch (const Standard_Failure&) {
+    return solid;
+  }
+}
+
+}  // namespace
+
+FeatureSolid randomFeatureSolid(unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+  auto integer = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  FeatureSolid result;
+  const Profile profile = randomProfile(rng);
+  result.profile = profile.kind;
+  result.height = integer(4, 8);
+  const int h = result.height;
+  TopoDS_Shape solid = prism(profile.outer, {}, h);
+  // Rounded vertical edges: each corner with probability 0.3 (a star's edges are long enough
+  // for radius 0.3, the others' for up to 0.6).
+  Polygon corners;
+  for (const auto& c : profile.outer)
+    if (integer(0, 9) < 3) corners.push_back(c);
+  solid = roundCorners(solid, corners, profile.kind == "star" ? 0.3 : uniform(0.3, 0.6),
+                       result.roundedEdges);
+  for (const auto& [x, y] : profile.slots) {
+    const double r = uniform(0.6, 1.0) * profile.slotRadius;
+    TopoDS_Shape tool;
+    bool cut = true;
+    switch (integer(0, 5)) {
+      case 0:  // nothing
+        continue;
+      case 1:  // through: a cylinder or a square prism
+        ++result.throughHoles;
+        if (integer(0, 1)) {
+          tool = cylinder(x, y, -1, h + 1, r, rng);
+        } else {
+          const double turn = uniform(0, M_PI);
+          Polygon square;
+          for (int k = 0; k < 4; ++k)
+            square.push_back(
+                {x + r * std::cos(turn + M_PI * k / 2), y + r * std::sin(turn + M_PI * k / 2)});
+          tool = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(gp_Pln(gp::Origin(), gp::DZ()),
+                                                               polygonWire(square), true)
+                                           .Face(),
+                                       gp_Vec(0, 0, h + 2))
+                     .Shape();
+          gp_Trsf down;
+          down.SetTranslation(gp_Vec(0, 0, -1));
+          tool = BRepBuilderAPI_Transform(tool, down, true).Shape();
+        }
+        break;
+      case 2:  // blind from the top
+        ++result.blindTop;
+        tool = cylinder(x, y, h - integer(1, h - 1), h + 1, r, rng);
+        break;
+      case 3:  // blind from the bottom
+        ++result.blindBottom;
+        tool = cylinder(x, y, -1, integer(1, h - 1), r, rng);
+        break;
+      case 4: {  // coaxial blind holes from both sides, a layer or more between them
+        ++result.coaxialPairs;
+        const int top = integer(1, h - 2), bottom = integer(1, h - 1 - top);
+        solid = BRepAlgoAPI_Cut(solid, cylinder(x, y, h - top, h + 1, r, rng)).Shape();
+        tool = cylinder(x, y, -1, bottom, r * uniform(0.7, 1.0), rng);
+        break;
+      }
+      default:  // a boss on top
+        ++result.bosses;
+        tool = cylinder(x, y, h - 0.5, h + integer(1, 3), r, rng);
+        cut = false;
+        break;
+    }
+    solid = cut ? BRepAlgoAPI_Cut(solid, tool).Shape() : BRepAlgoAPI_Fuse(solid, tool).Shape();
+  }
+  gp_Trsf turn;
+  turn.SetRotation(gp::OZ(), uniform(0, 2 * M_PI));
+  solid = BRepBuilderAPI_Transform(solid, turn, true).Shape();
   result.model = importShape(solid);
   return result;
 }

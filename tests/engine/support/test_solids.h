@@ -35,6 +35,20 @@ struct RandomSweepSolid {
 };
 [[nodiscard]] RandomSweepSolid randomSweepSolid(unsigned seed);
 
+/// A random part with the features real swept parts have, for the quad-face property test:
+/// profiles star, L (its outer edge slanted by up to 1), U and T, some convex and re-entrant
+/// vertical edges rounded, cylindrical bosses on top, through holes (cylinders or prisms), blind
+/// holes from the top, the bottom or both (coaxial), every cylinder's seam in a random direction
+/// and the whole part turned about z by a random angle. Heights and depths are whole numbers.
+struct FeatureSolid {
+  Model model;
+  std::string profile;  ///< "star", "L", "U" or "T"
+  int height = 0;
+  int roundedEdges = 0, bosses = 0, throughHoles = 0, blindTop = 0, blindBottom = 0;
+  int coaxialPairs = 0;
+};
+[[nodiscard]] FeatureSolid randomFeatureSolid(unsigned seed);
+
 /// The message of the InputError that buildConstraintSystem throws, or "no error".
 [[nodiscard]] std::string buildFailure(const Model& model, const Settings& settings);
 
