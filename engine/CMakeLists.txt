@@ -20,6 +20,7 @@ add_library(iastudio_engine STATIC
   src/surface/scheme.cpp
   src/surface/scheme_rows.cpp
   src/surface/submap_overlap.cpp
+  src/surface/submap_soundness.cpp
   src/surface/surface_analysis.cpp
   src/surface/vertex_type.cpp
   src/sweep/blind_holes.cpp

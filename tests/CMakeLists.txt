@@ -14,10 +14,16 @@ add_executable(iastudio_engine_tests
   engine/geometry/model_io_test.cpp
   engine/geometry/topology_test.cpp
   engine/surface/scheme_rows_test.cpp
+  engine/surface/submap_overlap_test.cpp
+  engine/surface/submap_soundness_test.cpp
+  engine/surface/vertex_type_test.cpp
   engine/sweep/quad_faces_property_test.cpp
   engine/sweep/sweep_property_test.cpp
   engine/sweep/volume_sweep_test.cpp
+  engine/constraints/constraint_system_test.cpp
+  engine/constraints/curve_goals_test.cpp
   engine/constraints/reduction_test.cpp
+  engine/constraints/settings_test.cpp
   engine/solve/domain_propagation_test.cpp
   engine/solve/equality_elimination_test.cpp
   engine/solve/goal_ratios_test.cpp
@@ -40,6 +46,16 @@ add_executable(iastudio_engine_tests
   engine/support/layer_count.cpp
   engine/support/test_solids.cpp
 )
+# Every suite on disk is built: a test file missing from the list above stops the configure
+# instead of silently never running.
+file(GLOB_RECURSE suites_on_disk RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
+     engine/*_test.cpp)
+get_target_property(suites_listed iastudio_engine_tests SOURCES)
+foreach(suite IN LISTS suites_on_disk)
+  if(NOT suite IN_LIST suites_listed)
+    message(FATAL_ERROR "tests/${suite} is not in iastudio_engine_tests")
+  endif()
+endforeach()
 target_compile_definitions(iastudio_engine_tests PRIVATE
   IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
   IASTUDIO_BENCH_PROBLEMS_DIR="${CMAKE_SOURCE_DIR}/bench/problems")

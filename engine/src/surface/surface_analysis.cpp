@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "iastudio/error.h"
+#include "surface/submap_soundness.h"
 
 namespace iastudio {
 
@@ -112,16 +113,25 @@ SurfaceAnalysis analyzeSurface(const Model& model, Id surfaceId, const SurfaceSe
   } else if (!schemeRefusal(a, Scheme::Map)) {
     a.scheme = Scheme::Map;
     a.reason = "4 corners: map";
-  } else if (a.labelsValid) {
-    a.scheme = Scheme::Submap;
-    a.reason = "consistent i-j labels: submap";
-  } else if (!schemeRefusal(a, Scheme::TriPrimitive)) {
-    a.scheme = Scheme::TriPrimitive;
-    a.reason = "3 corners: triprimitive";
   } else {
-    a.scheme = Scheme::Pave;
-    a.reason = *schemeRefusal(a, Scheme::Submap) + "; pave";
-    a.reason = a.reason.substr(a.reason.find(": ") + 2);
+    const std::optional<std::string> unsound =
+        a.labelsValid ? submapCannotHold(model, a) : std::nullopt;
+    if (a.labelsValid && !unsound) {
+      a.scheme = Scheme::Submap;
+      a.reason = "consistent i-j labels: submap";
+    } else {
+      const std::string noSubmap =
+          unsound ? "its submap rows cannot hold (" + *unsound + ")"
+                  : schemeRefusal(a, Scheme::Submap)
+                        ->substr(schemeRefusal(a, Scheme::Submap)->find(": ") + 2);
+      if (!schemeRefusal(a, Scheme::TriPrimitive)) {
+        a.scheme = Scheme::TriPrimitive;
+        a.reason = unsound ? noSubmap + "; 3 corners: triprimitive" : "3 corners: triprimitive";
+      } else {
+        a.scheme = Scheme::Pave;
+        a.reason = noSubmap + "; pave";
+      }
+    }
   }
   return a;
 }

@@ -121,11 +121,10 @@ TEST(QuadFacesProperty, RandomPartsMeshWithQuadsSweptDownAndAutomatically) {
     EXPECT_EQ(t->oddFaces, 0);
     EXPECT_EQ(t->smallFaces, 0);
     EXPECT_EQ(t->layerClashes, 0);
-    // Known gap: a submap whose own rows and non-overlap row cannot hold together is kept (and
-    // the model is then proved infeasible, naming them) instead of falling back to paving.
-    EXPECT_EQ(t->solved + t->refused + t->submapConflicts, t->models)
-        << "a sweepable model without an answer";
-    EXPECT_LE(t->submapConflicts, 3);
+    EXPECT_EQ(t->solved + t->refused, t->models) << "a sweepable model without an answer";
+    // A submap whose own rows cannot hold falls back to paving (submap_soundness.h), so no
+    // model is proved infeasible by them (seed 249 was, swept automatically).
+    EXPECT_EQ(t->submapConflicts, 0);
   }
   // Every part here is sweepable along -z by construction.
   EXPECT_EQ(down.refused, 0);
