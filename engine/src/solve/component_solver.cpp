@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include <cmath>
 #include <cstdio>
@@ -75,6 +76,14 @@ ComponentOutcome optimal(const SearchProblem& p, std::vector<long> x, std::strin
   return out;
 }
 
+/// The same limits with a deadline a quarter of the time left away.
+SearchLimits quarterOfTimeLeft(const SearchLimits& limits) {
+  SearchLimits out = limits;
+  const auto now = SolveClock::now();
+  if (limits.deadline > now) out.deadline = now + (limits.deadline - now) / 4;
+  return out;
+}
+
 ComponentOutcome infeasible(std::string method) {
   ComponentOutcome out;
   out.status = SolveStatus::Infeasible;
@@ -135,6 +144,8 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
                     : std::min({limits.deadline,
                                 SolveClock::now() + (limits.deadline - SolveClock::now()) / 5,
                                 SolveClock::now() + warranted});
+    // The last resort has no node budget: only the time bounds it.
+    if (allTimeLeft) attempt.nodes = std::numeric_limits<long>::max();
     const SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
     if (r.best) point = r.best, method = how;
     return std::isinf(cap) && r.status == SearchStatus::Infeasible;
@@ -142,7 +153,9 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
   trace.step("dive", point ? largestRatio(p, *point) : 0);
   if (!point && !limits.stop()) {
-    const LpRelaxation lp = lpRelaxation(p, limits);
+    // lp_solve on a large part can take most of the time (15.8 s of 20 on 6,821 variables):
+    // a quarter of what is left, so the dives after it keep the rest.
+    const LpRelaxation lp = lpRelaxation(p, quarterOfTimeLeft(limits));
     trace.step("LP relaxation");
     if (lp.infeasible) return infeasible("LP relaxation");
     if (!lp.hints.empty())
@@ -161,12 +174,14 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     trace.step("exact search (stopped)", point ? largestRatio(p, *point) : 0);
   }
   if (!point && !limits.stop()) {
-    LpPoint lp = lpSolvePoint(p, limits);
+    LpPoint lp = lpSolvePoint(p, quarterOfTimeLeft(limits));
     if (lp.provedInfeasible) return infeasible("lp_solve");
     if (lp.x) point = std::move(lp.x), method = "lp_solve";
   }
+  trace.step("lp_solve", point ? largestRatio(p, *point) : 0);
   if (!point && !limits.stop() && tryDive(INFINITY, idealHints, "long dive", true))
     return infeasible("feasibility dive");
+  trace.step("long dive", point ? largestRatio(p, *point) : 0);
   ComponentOutcome out;
   if (!point) {
     out.status = SolveStatus::NoSolutionInTime;
