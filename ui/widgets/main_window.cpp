@@ -222,8 +222,8 @@ void MainWindow::setDesignating(bool on) {
   // Start from what the engine designated (by direction or automatically), as explicit ids.
   draft_.clear();
   for (const VolumeSweep& sweep : session_->system().sweeps)
-    draft_[sweep.spec.volume] = {sweep.spec.volume, sweep.spec.sources, sweep.spec.targets,
-                                 std::nullopt, false};
+    draft_[sweep.spec.volume] = {
+        sweep.spec.volume, sweep.spec.sources, sweep.spec.targets, std::nullopt, false, {}};
   statusBar()->showMessage(
       tr("Designating sweeps: click a surface for a source, Ctrl+click for a target"));
 }
@@ -404,7 +404,7 @@ bool MainWindow::openModel(const QString& spec) {
     // without one.
     Settings settings;
     for (const SweepSpec& d : intendedSweeps(model))
-      settings.sweeps[d.volume] = {d.volume, d.sources, d.targets, std::nullopt, false};
+      settings.sweeps[d.volume] = {d.volume, d.sources, d.targets, std::nullopt, false, {}};
     loaded = std::make_unique<ModelSession>(std::move(model), spec, settings);
   } catch (const std::exception& e) {
     QApplication::restoreOverrideCursor();

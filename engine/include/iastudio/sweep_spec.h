@@ -5,6 +5,7 @@
 // (resolveSweep in sweep.h fills in the sources and targets).
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "iastudio/topology.h"
@@ -18,6 +19,7 @@ struct SweepSpec {
   std::vector<Id> targets;
   std::optional<Vec3> direction;  ///< designated by direction (or the direction found)
   bool automatic = false;         ///< find a direction (a request; resolved specs say false)
+  std::string choice;             ///< a found direction: why it was chosen (resolved specs; a note)
 };
 
 }  // namespace iastudio

@@ -51,9 +51,15 @@ SweepSpec resolveSweep(const Model& model, const SweepSpec& request,
 }
 
 SweepSpec autoSweep(const Model& model, Id volume, const ById<SurfaceAnalysis>& surfaces) {
+  // Candidates: against each planar surface's normal. Tried in the order a meshing engineer
+  // would: the most planar area across the sweep (the caps), then, between a direction and its
+  // opposite (same area), the fewest targets and the most sources: many-to-one, the way Cubit
+  // sweeps (a boss or a blind hole from the top makes two sources onto one bottom; the other way
+  // round would be one source onto two targets).
   struct Candidate {
     Vec3 direction;
     double area;
+    SweepSpec spec;
   };
   std::vector<Candidate> candidates;
   for (Id s : model.volume(volume).surfaces) {
@@ -67,21 +73,40 @@ SweepSpec autoSweep(const Model& model, Id volume, const ById<SurfaceAnalysis>& 
     for (Id t : model.volume(volume).surfaces)
       if (model.surface(t).planar && std::abs(dot(model.surface(t).planeNormal, d)) > 1 - 1e-6)
         area += model.surface(t).area;
-    candidates.push_back({d, area});
+    candidates.push_back({d, area, sweepByDirection(model, volume, d)});
   }
   std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.area > b.area; });
+                   [](const Candidate& a, const Candidate& b) {
+                     const double scale = std::max({a.area, b.area, 1e-300});
+                     if (std::abs(a.area - b.area) > 1e-9 * scale) return a.area > b.area;
+                     if (a.spec.targets.size() != b.spec.targets.size())
+                       return a.spec.targets.size() < b.spec.targets.size();
+                     return a.spec.sources.size() > b.spec.sources.size();
+                   });
+  auto name = [](Vec3 d) {
+    std::ostringstream s;
+    s << "(" << d.x + 0.0 << ", " << d.y + 0.0 << ", " << d.z + 0.0 << ")";  // + 0.0: no "-0"
+    return s.str();
+  };
   std::string tried;
+  std::string refused;
   for (const Candidate& c : candidates) {
-    const SweepSpec spec = sweepByDirection(model, volume, c.direction);
+    SweepSpec spec = c.spec;
     try {
       (void)analyzeSweep(model, surfaces, spec, 1);
+      std::ostringstream why;
+      why << "sweep direction " << name(c.direction)
+          << " found automatically: " << spec.sources.size()
+          << (spec.sources.size() == 1 ? " source, " : " sources, ") << spec.targets.size()
+          << (spec.targets.size() == 1 ? " target" : " targets")
+          << "; chosen for the most planar area across the sweep, then the fewest targets and "
+             "the most sources"
+          << (refused.empty() ? "" : "; refused before it: " + refused);
+      spec.choice = why.str();
       return spec;
     } catch (const InputError& e) {
-      std::ostringstream s;
-      s << "\n  (" << c.direction.x + 0.0 << ", " << c.direction.y + 0.0 << ", "
-        << c.direction.z + 0.0 << "): " << e.what();  // + 0.0: no "-0" in messages
-      tried += s.str();
+      tried += "\n  " + name(c.direction) + ": " + e.what();
+      refused += (refused.empty() ? "" : ", ") + name(c.direction);
     }
   }
   throw InputError(

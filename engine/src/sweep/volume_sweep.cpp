@@ -81,6 +81,7 @@ VolumeSweep analyzeSweep(const Model& model, const ById<SurfaceAnalysis>& surfac
   c.direction = sweepDirection(c);
   VolumeSweep result;
   result.spec = spec;
+  if (!spec.choice.empty()) result.notes.push_back(spec.choice);
   result.curveWeight = linkingCurveWeights(c);
   const SuperVertices superVertices = collapseSourcesAndTargets(c);
   result.superVertices = superVertices.list;

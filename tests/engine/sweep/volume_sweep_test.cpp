@@ -257,6 +257,27 @@ TEST(Sweep, AutoSweepFindsTheExtrusionDirection) {
   }
 }
 
+// Between a direction and its opposite (the same caps), the automatic sweep takes the one a
+// Cubit user would: many-to-one (the cam's two tops onto its bottom, the block's top and blind
+// hole bottom onto its bottom), not one source onto two targets; and it says so.
+TEST(Sweep, AutoSweepPrefersManyToOneAndSaysWhy) {
+  for (const char* name : {"cam-shaft", "blind-hole-block"}) {
+    const Model m = buildExample(name);
+    Settings settings;
+    settings.sweeps[1].automatic = true;
+    const ConstraintSystem s = buildConstraintSystem(m, settings);
+    const VolumeSweep& sweep = s.sweeps[0];
+    ASSERT_TRUE(sweep.spec.direction.has_value()) << name;
+    EXPECT_NEAR(sweep.spec.direction->z, -1, 1e-9) << name;
+    EXPECT_EQ(sweep.spec.sources.size(), 2u) << name;
+    EXPECT_EQ(sweep.spec.targets.size(), 1u) << name;
+    ASSERT_FALSE(sweep.notes.empty()) << name;
+    EXPECT_NE(sweep.notes.front().find("(0, 0, -1) found automatically: 2 sources, 1 target"),
+              std::string::npos)
+        << sweep.notes.front();
+  }
+}
+
 TEST(Sweep, BadDesignationsAreRefusedNamingTheEntity) {
   const Model m = buildExample("through-hole-block");
   Id top = 0, bottom = 0, front = 0;
@@ -266,21 +287,21 @@ TEST(Sweep, BadDesignationsAreRefusedNamingTheEntity) {
     if (f.planar && f.planeNormal.y < -0.5) front = f.id;
   }
   Settings s;
-  s.sweeps[1] = {1, {top}, {front}, std::nullopt, false};
+  s.sweeps[1] = {1, {top}, {front}, std::nullopt, false, {}};
   EXPECT_NE(test::buildFailure(m, s).find("volume 1: source surface " + std::to_string(top) +
                                           " and target surface " + std::to_string(front) +
                                           " share curve"),
             std::string::npos)
       << test::buildFailure(m, s);
-  s.sweeps[1] = {1, {top}, {top}, std::nullopt, false};
+  s.sweeps[1] = {1, {top}, {top}, std::nullopt, false, {}};
   EXPECT_EQ(test::buildFailure(m, s),
             "volume 1: surface " + std::to_string(top) + " is both a source and a target");
-  s.sweeps[1] = {1, {top}, {}, std::nullopt, false};
+  s.sweeps[1] = {1, {top}, {}, std::nullopt, false, {}};
   EXPECT_EQ(test::buildFailure(m, s), "volume 1: no target surface");
-  s.sweeps[1] = {1, {top}, {99}, std::nullopt, false};
+  s.sweeps[1] = {1, {top}, {99}, std::nullopt, false, {}};
   EXPECT_EQ(test::buildFailure(m, s), "surface 99 does not exist (the model has 7 surfaces)");
   // A linking surface the user paved cannot carry the sweep's layers.
-  s.sweeps[1] = {1, {top}, {bottom}, std::nullopt, false};
+  s.sweeps[1] = {1, {top}, {bottom}, std::nullopt, false, {}};
   s.surfaces[front].scheme = Scheme::Pave;
   EXPECT_EQ(test::buildFailure(m, s).rfind("volume 1: linking surface " + std::to_string(front) +
                                                " must be mapped or submapped, but is pave",
@@ -292,7 +313,7 @@ TEST(Sweep, BadDesignationsAreRefusedNamingTheEntity) {
   sideways.sweeps[1].direction = Vec3{0, 1, 0};
   EXPECT_NE(test::buildFailure(m, sideways).find("must be mapped or submapped"), std::string::npos);
   Settings both;
-  both.sweeps[1] = {1, {top}, {bottom}, Vec3{0, 0, -1}, false};
+  both.sweeps[1] = {1, {top}, {bottom}, Vec3{0, 0, -1}, false, {}};
   EXPECT_NE(test::buildFailure(m, both).find("one of them"), std::string::npos);
 }
 
