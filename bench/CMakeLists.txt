@@ -9,6 +9,7 @@ iastudio_warnings(iastudio_generators)
 
 add_executable(iastudio-bench-sweep bench_sweep.cpp)
 target_link_libraries(iastudio-bench-sweep PRIVATE iastudio_engine)
+target_include_directories(iastudio-bench-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iastudio_warnings(iastudio-bench-sweep)
 
 add_executable(iastudio-bench-solver bench_solver.cpp)
@@ -19,4 +20,5 @@ iastudio_warnings(iastudio-bench-solver)
 
 add_executable(iastudio-bench-goal-edit bench_goal_edit.cpp)
 target_link_libraries(iastudio-bench-goal-edit PRIVATE iastudio_engine CLI11::CLI11)
+target_include_directories(iastudio-bench-goal-edit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iastudio_warnings(iastudio-bench-goal-edit)

@@ -18,25 +18,13 @@
 #include "iastudio/model_solve.h"
 #include "iastudio/sweep.h"
 
+#include "timing.h"
+
 using namespace iastudio;
+using bench::median;
+using bench::seconds;
 
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty()      ? 0
-         : v.size() % 2 ? v[v.size() / 2]
-                        : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-template <typename F>
-double seconds(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"The cost of a goal edit: constraint rebuild and cached re-solve"};

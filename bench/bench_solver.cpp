@@ -26,7 +26,10 @@
 #include "iastudio/problem_json.h"
 #include "iastudio/solver.h"
 
+#include "timing.h"
+
 using namespace iastudio;
+using bench::median;
 namespace fs = std::filesystem;
 
 namespace {
@@ -82,11 +85,6 @@ std::string violationsOf(const Problem& p, const std::vector<long>& x) {
   if (x.size() != p.variables.size()) return "-";
   const Violations v = checkSolution(p, x);
   return std::to_string(v.rows.size()) + " rows, " + std::to_string(v.variables.size()) + " bounds";
-}
-
-double median(std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  return t.empty() ? 0 : t[t.size() / 2];
 }
 
 Side ours(const Problem& p, double limit, int runs) {
