@@ -33,9 +33,9 @@ namespace iastudio {
                                        const ModelSolution& solution);
 
 /// Writes `format` ("cubit", "gmsh" or "json") to `output` atomically. The meshers read the
-/// geometry from STEP: a file model's own (absolute) path, or for a built-in example a STEP
-/// written beside the output (output + ".step"). @throws InputError naming the path that cannot
-/// be written; nothing is then overwritten.
+/// geometry from STEP: a plain STEP model's own (absolute) path; for a built-in example, a BREP
+/// file or a gzipped STEP, a STEP written beside the output (output + ".step"). @throws InputError
+/// naming the path that cannot be written; nothing is then overwritten.
 /// @throws InputError too when the solution has no intervals.
 void exportIntervals(const Model& model, const ConstraintSystem& system,
                      const ModelSolution& solution, const std::string& format,

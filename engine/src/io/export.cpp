@@ -1,5 +1,7 @@
 #include "iastudio/export.h"
 
+#include <cctype>
+
 #include "iastudio/by_id.h"
 #include "iastudio/constraint_json.h"
 #include "iastudio/error.h"
@@ -169,6 +171,17 @@ std::string solutionJson(const Model& model, const ConstraintSystem& system,
   return out.dump(2) + "\n";
 }
 
+namespace {
+/// Whether gmsh and Cubit can read the model's own file: a plain STEP file. Examples, BREP files
+/// (Cubit imports no BREP) and gzipped STEP (gmsh parses a .gz as a script and never ends) get a
+/// STEP copy beside the output instead; ids survive the STEP write (model_io.h).
+bool plainStepFile(const std::string& source) {
+  std::string ext = std::filesystem::path(source).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return source.rfind("example:", 0) != 0 && (ext == ".step" || ext == ".stp");
+}
+}  // namespace
+
 void exportIntervals(const Model& model, const ConstraintSystem& system,
                      const ModelSolution& solution, const std::string& format,
                      const std::string& output) {
@@ -179,8 +192,7 @@ void exportIntervals(const Model& model, const ConstraintSystem& system,
     throw InputError(model.source() + ": " + solveStatusName(solution.result.status) +
                      ", no intervals to export");
   std::string step = std::filesystem::absolute(model.source()).string();
-  const bool example = model.source().rfind("example:", 0) == 0;
-  if (example && format != "json") {
+  if (!plainStepFile(model.source()) && format != "json") {
     step = std::filesystem::absolute(output + ".step").string();
     writeFileAtomically(step, "");  // fails early, naming the path, when it cannot be written
     writeStep(model, step);

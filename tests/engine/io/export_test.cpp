@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +15,7 @@
 
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
+#include "iastudio/model_io.h"
 
 using namespace iastudio;
 using nlohmann::json;
@@ -81,4 +85,33 @@ TEST(Export, AnUnknownFormatOrNoSolutionIsRefusedAndNothingIsWritten) {
   text << in.rdbuf();
   EXPECT_EQ(json::parse(text.str())["curves"].size(), s.model.curves().size());
   std::filesystem::remove(out);
+}
+
+// A gzipped STEP (or a BREP) is no file gmsh or Cubit can read: the export writes the model as
+// STEP beside its output and points there (gmsh used to parse the .gz as a script and never end).
+TEST(Export, AGzippedStepModelIsExportedOverAPlainStepCopy) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ia-export-gz-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path gz = dir / "cam.step.gz";
+  writeStep(buildExample("cam-shaft"), (dir / "cam.step").string());
+  ASSERT_EQ(std::system(("gzip -f '" + (dir / "cam.step").string() + "'").c_str()), 0);
+  const Model m = importModel(gz.string());
+  Settings settings;
+  settings.sweeps[1].direction = Vec3{0, 0, -1};
+  const ConstraintSystem system = buildConstraintSystem(m, settings);
+  const ModelSolution solution = solveModel(m, system);
+  for (const char* format : {"gmsh", "cubit"}) {
+    const std::string out = (dir / (std::string("cam.") + format)).string();
+    exportIntervals(m, system, solution, format, out);
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    // The header comment names the source; what the mesher reads is the copy.
+    EXPECT_EQ(text.str().find(gz.string() + "\""), std::string::npos) << format;
+    EXPECT_NE(text.str().find("\"" + out + ".step\""), std::string::npos) << format;
+    ASSERT_TRUE(std::filesystem::exists(out + ".step")) << format;
+    EXPECT_EQ(importModel(out + ".step").curves().size(), m.curves().size()) << format;
+  }
+  std::filesystem::remove_all(dir);
 }
