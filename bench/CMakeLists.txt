@@ -22,3 +22,8 @@ add_executable(iastudio-bench-goal-edit bench_goal_edit.cpp)
 target_link_libraries(iastudio-bench-goal-edit PRIVATE iastudio_engine CLI11::CLI11)
 target_include_directories(iastudio-bench-goal-edit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iastudio_warnings(iastudio-bench-goal-edit)
+
+add_executable(iastudio-bench-real-files bench_real_files.cpp)
+target_link_libraries(iastudio-bench-real-files PRIVATE iastudio_engine CLI11::CLI11)
+target_include_directories(iastudio-bench-real-files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+iastudio_warnings(iastudio-bench-real-files)
