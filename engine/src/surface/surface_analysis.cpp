@@ -120,10 +120,10 @@ SurfaceAnalysis analyzeSurface(const Model& model, Id surfaceId, const SurfaceSe
       a.scheme = Scheme::Submap;
       a.reason = "consistent i-j labels: submap";
     } else {
-      const std::string noSubmap =
-          unsound ? "its submap rows cannot hold (" + *unsound + ")"
-                  : schemeRefusal(a, Scheme::Submap)
-                        ->substr(schemeRefusal(a, Scheme::Submap)->find(": ") + 2);
+      // A refusal reads "surface N: why"; the reason drops the name.
+      const std::string refusal = unsound ? "" : *schemeRefusal(a, Scheme::Submap);
+      const std::string noSubmap = unsound ? "its submap rows cannot hold (" + *unsound + ")"
+                                           : refusal.substr(refusal.find(": ") + 2);
       if (!schemeRefusal(a, Scheme::TriPrimitive)) {
         a.scheme = Scheme::TriPrimitive;
         a.reason = unsound ? noSubmap + "; 3 corners: triprimitive" : "3 corners: triprimitive";

@@ -66,6 +66,24 @@ Model extrudedProfile(const Polygon& outer, const std::vector<Polygon>& holes, d
   return importShape(prism(outer, holes, height));
 }
 
+namespace {
+/// A star-shaped outline: 4 to 7 corners at jittered angles (gaps under 135 degrees), radii
+/// 3..5, so a disk of radius 1.1 around the origin stays inside for holes.
+Polygon starOutline(std::mt19937& rng) {
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+  const int n = std::uniform_int_distribution<int>(4, 7)(rng);
+  Polygon outer;
+  for (int k = 0; k < n; ++k) {
+    const double angle = 2 * M_PI * (k + uniform(-0.25, 0.25)) / n;
+    const double r = uniform(3, 5);
+    outer.push_back({r * std::cos(angle), r * std::sin(angle)});
+  }
+  return outer;
+}
+}  // namespace
+
 RandomSweepSolid randomSweepSolid(unsigned seed) {
   std::mt19937 rng(seed);
   auto uniform = [&](double a, double b) {
@@ -73,15 +91,7 @@ RandomSweepSolid randomSweepSolid(unsigned seed) {
   };
   auto integer = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
   RandomSweepSolid result;
-  // Star-shaped outline: jittered angles (gaps under 135 degrees), radii 3..5, so a disk of
-  // radius 1.1 around the origin stays inside for the holes.
-  const int n = integer(4, 7);
-  Polygon outer;
-  for (int k = 0; k < n; ++k) {
-    const double angle = 2 * M_PI * (k + uniform(-0.25, 0.25)) / n;
-    const double r = uniform(3, 5);
-    outer.push_back({r * std::cos(angle), r * std::sin(angle)});
-  }
+  const Polygon outer = starOutline(rng);
   // Through holes: small squares or triangles on the x axis slots.
   std::vector<Polygon> holes;
   for (double slot : {-0.65, 0.65}) {
@@ -145,11 +155,7 @@ Profile randomProfile(std::mt19937& rng) {
   switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
     case 0: {
       p.kind = "star";
-      const int n = std::uniform_int_distribution<int>(4, 7)(rng);
-      for (int k = 0; k < n; ++k) {
-        const double angle = 2 * M_PI * (k + uniform(-0.25, 0.25)) / n, r = uniform(3, 5);
-        p.outer.push_back({r * std::cos(angle), r * std::sin(angle)});
-      }
+      p.outer = starOutline(rng);
       p.slots = {{0.65, 0}, {-0.65, 0}, {0, 0.65}, {0, -0.65}};
       p.slotRadius = 0.3;
       break;
