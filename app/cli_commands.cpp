@@ -89,6 +89,23 @@ std::optional<ui::PickedEntity> parseHighlight(const std::string& text) {
   return ui::PickedEntity{kind == "curve" ? EntityKind::Curve : EntityKind::Surface, id};
 }
 
+/// --time-limit: finite, positive seconds, at most a million (NaN, inf and negatives are refused
+/// rather than wrapped into a deadline in the past).
+const CLI::Validator kSeconds(
+    [](std::string& text) -> std::string {
+      size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || !(v > 0) || v > 1e6)
+        return "expected seconds, more than 0 and at most 1e6, got '" + text + "'";
+      return {};
+    },
+    "SECONDS");
+
 }  // namespace
 
 Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc), argv_(argv) {
@@ -113,13 +130,15 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   solveProblem_ = app.add_subcommand("solve-problem", "Solve an ia-problem/1 file");
   solveProblem_->add_option("FILE", model_, "problem file (.json, optionally .gz)")->required();
   solveProblem_->add_flag("--json", json_, "Print JSON");
-  solveProblem_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
+  solveProblem_->add_option("--time-limit", timeLimit_, "seconds")
+      ->capture_default_str()
+      ->check(kSeconds);
 
   solve_ = app.add_subcommand("solve", "Assign intervals to every curve of a model");
   solve_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
   solve_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   solve_->add_flag("--json", json_, "Print JSON");
-  solve_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
+  solve_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str()->check(kSeconds);
   settings_.addTo(*solve_);
 
   export_ =
@@ -130,7 +149,9 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
       ->check(CLI::IsMember({"cubit", "gmsh", "json"}))
       ->capture_default_str();
   export_->add_option("--output,-o", output_, "file to write")->required();
-  export_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str();
+  export_->add_option("--time-limit", timeLimit_, "seconds")
+      ->capture_default_str()
+      ->check(kSeconds);
   settings_.addTo(*export_);
 
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
@@ -241,6 +262,7 @@ nlohmann::ordered_json problemSummary(const Problem& problem, const SolveResult&
 
 int Commands::runSolveProblem() {
   const Problem problem = readProblemFile(model_);
+  if (problem.variables.empty()) throw InputError(model_ + ": no variables: nothing to solve");
   SolveOptions options;
   options.timeLimitSeconds = timeLimit_;
   const SolveResult r = solveProblem(problem, options);

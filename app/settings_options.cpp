@@ -30,6 +30,32 @@ void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
 }
 
 namespace {
+/// An entity id or count from an option value: digits the regex already matched, but maybe too
+/// many for an int.
+int wholeNumber(const std::string& option, const std::string& value, const std::string& digits) {
+  constexpr long kLargest = 1'000'000'000;
+  long v = kLargest + 1;
+  try {
+    v = std::stol(digits);
+  } catch (const std::exception&) {
+  }
+  if (v < -kLargest || v > kLargest)
+    throw InputError(option + " " + value + ": " + digits + " is out of range (at most 1e9)");
+  return static_cast<int>(v);
+}
+/// A real number from an option value (the regex matched its characters, not its form).
+double realNumber(const std::string& option, const std::string& value, const std::string& text) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() && text != "nan")
+    throw InputError(option + " " + value + ": '" + text + "' is not a number");
+  return used == text.size() ? v : std::nan("");
+}
 std::smatch expect(const std::string& option, const std::string& value, const std::regex& form,
                    const std::string& shape) {
   std::smatch m;
@@ -56,19 +82,19 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
     const auto m = expect("--scheme", v, scheme, "surface:N=map|submap|pave|triprimitive");
     const auto parsed = parseScheme(m[2]);
     if (!parsed) throw InputError("--scheme " + v + ": unknown scheme '" + m[2].str() + "'");
-    s.surfaces[std::stoi(m[1])].scheme = parsed;
+    s.surfaces[wholeNumber("--scheme", v, m[1])].scheme = parsed;
   }
   static const std::regex count(R"(curve:(\d+)=([0-9.eE+-]+|nan))");
   for (const std::string& v : fixes_) {
     const auto m = expect("--fix", v, count, "curve:N=K");
-    auto& c = s.curves[std::stoi(m[1])];
-    c.intervals = std::stod(m[2]);
+    auto& c = s.curves[wholeNumber("--fix", v, m[1])];
+    c.intervals = realNumber("--fix", v, m[2]);
     c.firmness = Firmness::Hard;
   }
   for (const std::string& v : goals_) {
     const auto m = expect("--goal", v, count, "curve:N=G");
-    auto& c = s.curves[std::stoi(m[1])];
-    c.intervals = std::stod(m[2]);
+    auto& c = s.curves[wholeNumber("--goal", v, m[1])];
+    c.intervals = realNumber("--goal", v, m[2]);
     c.firmness = Firmness::Soft;
   }
   static const std::regex vertexType(R"(surface:(\d+):vertex:(\d+)=(\w+))");
@@ -78,44 +104,45 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
     const auto parsed = parseVertexType(m[3]);
     if (!parsed)
       throw InputError("--vertex-type " + v + ": unknown vertex type '" + m[3].str() + "'");
-    s.surfaces[std::stoi(m[1])].vertexTypes[std::stoi(m[2])] = *parsed;
+    s.surfaces[wholeNumber("--vertex-type", v, m[1])]
+        .vertexTypes[wholeNumber("--vertex-type", v, m[2])] = *parsed;
   }
   s.constraints.insert(s.constraints.end(), constraints_.begin(), constraints_.end());
   static const std::regex bounds(R"(curve:(\d+)=(\d*):(\d*))");
   for (const std::string& v : bounds_) {
     const auto m = expect("--bounds", v, bounds, "curve:N=LO:HI");
-    auto& c = s.curves[std::stoi(m[1])];
-    if (m[2].length()) c.lo = std::stol(m[2]);
-    if (m[3].length()) c.hi = std::stol(m[3]);
+    auto& c = s.curves[wholeNumber("--bounds", v, m[1])];
+    if (m[2].length()) c.lo = wholeNumber("--bounds", v, m[2]);
+    if (m[3].length()) c.hi = wholeNumber("--bounds", v, m[3]);
   }
-  static const std::regex loopMin(R"(surface:(\d+)=(-?\d+))");
+  static const std::regex loopMin(R"(surface:(\d+)=(\d+))");
   for (const std::string& v : loopMins_) {
     const auto m = expect("--loop-min", v, loopMin, "surface:N=M");
-    s.surfaces[std::stoi(m[1])].loopMin = std::stol(m[2]);
+    s.surfaces[wholeNumber("--loop-min", v, m[1])].loopMin = wholeNumber("--loop-min", v, m[2]);
   }
   static const std::regex size(R"((volume|surface|curve):(\d+)=([-+0-9.eE]+|nan))");
   for (const std::string& v : sizes_) {
     const auto m = expect("--entity-size", v, size, "volume:N=S, surface:N=S or curve:N=S");
-    const int id = std::stoi(m[2]);
-    const double value = std::stod(m[3]);
+    const int id = wholeNumber("--entity-size", v, m[2]);
+    const double value = realNumber("--entity-size", v, m[3]);
     if (m[1] == "volume") s.volumes[id].size = value;
     if (m[1] == "surface") s.surfaces[id].size = value;
     if (m[1] == "curve") s.curves[id].size = value;
   }
   static const std::regex sweep(R"(volume:(\d+):source=([\d,]+):target=([\d,]+))");
-  auto ids = [](const std::string& text) {
+  auto ids = [](const std::string& v, const std::string& text) {
     std::vector<Id> result;
     std::stringstream in(text);
     for (std::string item; std::getline(in, item, ',');)
-      if (!item.empty()) result.push_back(std::stoi(item));
+      if (!item.empty()) result.push_back(wholeNumber("--sweep", v, item));
     return result;
   };
   for (const std::string& v : sweeps_) {
     const auto m = expect("--sweep", v, sweep, "volume:N:source=A,B:target=C");
     SweepSpec w;
-    w.volume = std::stoi(m[1]);
-    w.sources = ids(m[2]);
-    w.targets = ids(m[3]);
+    w.volume = wholeNumber("--sweep", v, m[1]);
+    w.sources = ids(v, m[2]);
+    w.targets = ids(v, m[3]);
     s.sweeps[w.volume] = w;
   }
   if (!sweepDirection_.empty() || autoSweep_) {
@@ -128,7 +155,14 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
       static const std::regex vector(
           R"(\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*)");
       const auto m = expect("--sweep-direction", sweepDirection_, vector, "X,Y,Z");
-      w.direction = Vec3{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+      const std::string& d = sweepDirection_;
+      const Vec3 v{realNumber("--sweep-direction", d, m[1]),
+                   realNumber("--sweep-direction", d, m[2]),
+                   realNumber("--sweep-direction", d, m[3])};
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) ||
+          (v.x == 0 && v.y == 0 && v.z == 0))
+        throw InputError("--sweep-direction " + d + ": expected a finite, non-zero X,Y,Z");
+      w.direction = v;
     }
     for (Id volume = 1; volume <= static_cast<Id>(volumes_); ++volume) {
       w.volume = volume;

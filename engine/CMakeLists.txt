@@ -45,6 +45,7 @@ add_library(iastudio_engine STATIC
   src/solve/domain_propagation.cpp
   src/solve/equality_elimination.cpp
   src/solve/feasibility_dive.cpp
+  src/solve/feasibility_jump.cpp
   src/solve/goal_ratios.cpp
   src/solve/ilp.cpp
   src/solve/infeasibility.cpp

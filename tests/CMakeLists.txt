@@ -26,6 +26,7 @@ add_executable(iastudio_engine_tests
   engine/constraints/settings_test.cpp
   engine/solve/domain_propagation_test.cpp
   engine/solve/equality_elimination_test.cpp
+  engine/solve/feasibility_jump_test.cpp
   engine/solve/goal_ratios_test.cpp
   engine/solve/ilp_test.cpp
   engine/solve/lexicographic_search_test.cpp
@@ -38,6 +39,7 @@ add_executable(iastudio_engine_tests
   engine/solve/solver_test.cpp
   engine/io/constraint_json_test.cpp
   engine/io/export_test.cpp
+  engine/io/files_test.cpp
   engine/io/gmsh_export_test.cpp
   engine/io/model_json_test.cpp
   engine/io/problem_json_test.cpp
@@ -136,6 +138,12 @@ iastudio_cli_test(constraints_bad_loop_min 1 "error: surface 7: loop minimum mus
                   constraints example:l-block --loop-min surface:7=0)
 iastudio_cli_test(constraints_bad_fix 1 "error: --fix curve:x=3: expected curve:N=K"
                   constraints example:l-block --fix curve:x=3)
+iastudio_cli_test(constraints_huge_id 1 "error: --fix curve:99999999999999999999=3: 99999999999999999999 is out of range"
+                  constraints example:l-block --fix curve:99999999999999999999=3)
+iastudio_cli_test(constraints_malformed_number 1 "error: --goal curve:1=1e: '1e' is not a number"
+                  constraints example:l-block --goal curve:1=1e)
+iastudio_cli_test(constraints_zero_direction 1 "error: --sweep-direction 0,0,0: expected a finite, non-zero X,Y,Z"
+                  constraints example:l-block --sweep-direction 0,0,0)
 
 # sweeps: linking sets, paths, volume rows and the reduction; bad designations exit 1
 iastudio_cli_test(sweep_direction 0 "volume 1 \\(through hole, linking set 2 vs 1\\): curve 14 = curve 2.*linking set 1 \\(outer shell\\).*linking set 2 \\(through hole\\).*reduction: 16 equalities, 9 independent"
@@ -186,6 +194,14 @@ iastudio_cli_test(solve_infeasible_bounds 1 "error: infeasible; these rows and b
 set(PROBLEMS "${CMAKE_SOURCE_DIR}/bench/problems/cubit")
 iastudio_cli_test(solve_problem_infeasible 1 "infeasible in .*error: infeasible; these rows and bounds have no integer solution together:\nrow 1\nx2 bounds \\[0, inf\\]"
                   solve-problem ${PROBLEMS}/1583197819390.json.gz)
+iastudio_cli_test(solve_problem_nan_time_limit 2 "--time-limit: expected seconds, more than 0 and at most 1e6, got 'nan'"
+                  solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz --time-limit nan)
+iastudio_cli_test(solve_problem_huge_time_limit 2 "--time-limit: expected seconds, more than 0 and at most 1e6, got '9.3e9'"
+                  solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz --time-limit 9.3e9)
+iastudio_cli_test(solve_problem_empty 1 "error: [^\n]*empty-problem.json: no variables: nothing to solve"
+                  solve-problem ${DATA}/empty-problem.json)
+iastudio_cli_test(solve_problem_device 1 "error: /dev/zero: not a regular file \\(the problem file must be a file\\)"
+                  solve-problem /dev/zero)
 iastudio_cli_test(solve_problem_pave1 0 "scale_fin_pave1_AA: optimal in [^\n]*max f 1, sum f 1266, violations 0 rows 0 bounds"
                   solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz)
 

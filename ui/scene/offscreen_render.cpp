@@ -1,5 +1,7 @@
 #include "offscreen_render.h"
 
+#include "iastudio/files.h"
+
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -26,12 +28,15 @@ void writePng(vtkRenderWindow* window, const std::string& output) {
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     throw std::runtime_error("cannot write " + output + ": directory " + parent.string() +
                              " does not exist");
+  // Written beside the output and renamed over it: never a truncated PNG (files.h).
+  iastudio::PendingFile file(output);
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(output.c_str());
+  writer->SetFileName(file.temporary().c_str());
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(output))
+  if (writer->GetErrorCode() != 0 || std::filesystem::file_size(file.temporary()) == 0)
     throw std::runtime_error("cannot write " + output);
+  file.commit();
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "iastudio/files.h"
+
 #include "iastudio/topology.h"
 
 namespace iastudio {
@@ -17,11 +19,14 @@ namespace iastudio {
 /// @throws InputError for an unknown example, ImportError for a bad file.
 [[nodiscard]] Model loadModel(const std::string& spec);
 
-/// Writes the model's exact geometry as STEP (AP214). @throws Error when writing fails.
+/// Writes the model's exact geometry as STEP (AP214), atomically (files.h: the old file or the
+/// new one, never part of one). @throws Error when writing fails.
 void writeStep(const Model& model, const std::string& path);
+/// The same into a pending file, committed by the caller (a STEP written with its journal).
+void writeStep(const Model& model, const PendingFile& file);
 
-/// Writes the model's exact geometry in OpenCASCADE's BREP format. @throws Error when writing
-/// fails.
+/// Writes the model's exact geometry in OpenCASCADE's BREP format, atomically. @throws Error
+/// when writing fails.
 void writeBrep(const Model& model, const std::string& path);
 
 }  // namespace iastudio

@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/json_input.h"
 #include "iastudio/constraint.h"
 #include "iastudio/error.h"
+#include "iastudio/files.h"
 
 namespace iastudio {
 
@@ -208,21 +210,11 @@ void checkSize(const std::string& who, const std::optional<double>& size) {
 }  // namespace
 
 Settings parseSettingsJson(const std::string& text, const std::string& origin) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(origin + ": not valid JSON (" + e.what() + ")");
-  }
-  return SettingsReader(origin).read(doc);
+  return SettingsReader(origin).read(parseJsonInput(text, origin + ": not valid JSON"));
 }
 
 Settings readSettingsFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the settings file");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return parseSettingsJson(content.str(), path);
+  return parseSettingsJson(readFileMaybeGzipped(path, "settings file"), path);
 }
 
 std::string settingsToJson(const Settings& s) {

@@ -184,29 +184,38 @@ Model loadModel(const std::string& spec) {
   return importModel(spec);
 }
 
-void writeStep(const Model& model, const std::string& path) {
+void writeStep(const Model& model, const PendingFile& file) {
   silenceKernelMessages();
+  const std::string& path = file.path();
   if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
   try {
     STEPControl_Writer writer;
     Interface_Static::SetCVal("write.step.schema", "AP214IS");
     if (writer.Transfer(model.kernel()->shape, STEPControl_AsIs) != IFSelect_RetDone)
       throw Error("cannot write " + path + ": the STEP writer refused the shape");
-    if (writer.Write(path.c_str()) != IFSelect_RetDone)
+    if (writer.Write(file.temporary().c_str()) != IFSelect_RetDone)
       throw Error("cannot write " + path + ": the file could not be written");
   } catch (const Standard_Failure& failure) {
     throw Error("cannot write " + path + ": " + failure.GetMessageString());
   }
 }
 
+void writeStep(const Model& model, const std::string& path) {
+  PendingFile file(path);
+  writeStep(model, file);
+  file.commit();
+}
+
 void writeBrep(const Model& model, const std::string& path) {
   if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
+  PendingFile file(path);
   try {
-    if (!BRepTools::Write(model.kernel()->shape, path.c_str()))
+    if (!BRepTools::Write(model.kernel()->shape, file.temporary().c_str()))
       throw Error("cannot write " + path + ": the file could not be written");
   } catch (const Standard_Failure& failure) {
     throw Error("cannot write " + path + ": " + failure.GetMessageString());
   }
+  file.commit();
 }
 
 }  // namespace iastudio

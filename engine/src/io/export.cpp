@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 namespace iastudio {
@@ -192,15 +193,23 @@ void exportIntervals(const Model& model, const ConstraintSystem& system,
     throw InputError(model.source() + ": " + solveStatusName(solution.result.status) +
                      ", no intervals to export");
   std::string step = std::filesystem::absolute(model.source()).string();
+  // The STEP copy and the file that names it are written as a pair: both complete on disk before
+  // either replaces an old one, then renamed one after the other.
+  std::optional<PendingFile> stepCopy;
   if (!plainStepFile(model.source()) && format != "json") {
     step = std::filesystem::absolute(output + ".step").string();
-    writeFileAtomically(step, "");  // fails early, naming the path, when it cannot be written
-    writeStep(model, step);
+    stepCopy.emplace(step);  // fails early, naming the path, when it cannot be written
+    writeStep(model, *stepCopy);
   }
   const std::string text = format == "gmsh"    ? gmshGeo(model, system, intervals, step)
                            : format == "cubit" ? cubitJournal(model, system, intervals, step)
                                                : solutionJson(model, system, solution);
-  writeFileAtomically(output, text);
+  PendingFile out(output);
+  writeWhole(out, text);
+  if (stepCopy) stepCopy->flush();
+  out.flush();
+  if (stepCopy) stepCopy->commit();
+  out.commit();
 }
 
 }  // namespace iastudio

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "common/json_input.h"
 #include "iastudio/error.h"
 #include "iastudio/files.h"
 
@@ -107,13 +108,7 @@ class ProblemReader {
 }  // namespace
 
 Problem parseProblemJson(const std::string& text, const std::string& origin) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(origin + ": not valid JSON (" + e.what() + ")");
-  }
-  return ProblemReader(origin).read(doc);
+  return ProblemReader(origin).read(parseJsonInput(text, origin + ": not valid JSON"));
 }
 
 Problem readProblemFile(const std::string& path) {
@@ -123,7 +118,7 @@ Problem readProblemFile(const std::string& path) {
 std::vector<long> readSolutionFile(const std::string& path) {
   const std::string text = readFileMaybeGzipped(path, "solution file");
   try {
-    return json::parse(text).get<std::vector<long>>();
+    return parseJsonInput(text, path + ": not valid JSON").get<std::vector<long>>();
   } catch (const json::exception& e) {
     throw InputError(path + ": expected a JSON array of integers (" + e.what() + ")");
   }

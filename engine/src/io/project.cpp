@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/json_input.h"
 #include "iastudio/error.h"
+#include "iastudio/files.h"
 #include "iastudio/model_io.h"
 
 namespace iastudio {
@@ -50,16 +52,8 @@ std::string projectToJson(const Project& p) {
 }
 
 Project readProject(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the project file");
-  std::ostringstream content;
-  content << in.rdbuf();
-  json doc;
-  try {
-    doc = json::parse(content.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not a project file (not valid JSON: " + e.what() + ")");
-  }
+  const json doc = parseJsonInput(readFileMaybeGzipped(path, "project file"),
+                                  path + ": not a project file (not valid JSON");
   if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
     throw InputError(path + ": not a project file (no \"format\")");
   const std::string format = doc["format"].get<std::string>();

@@ -10,6 +10,7 @@
 
 #include "solve/equality_elimination.h"
 #include "solve/feasibility_dive.h"
+#include "solve/feasibility_jump.h"
 #include "solve/goal_ratios.h"
 #include "solve/level_bound.h"
 #include "solve/lexicographic_search.h"
@@ -52,6 +53,16 @@ constexpr long kDiveNodesPerVariable = 1;
 // A first dive's time: fixed, plus per variable.
 constexpr double kDiveSeconds = 0.25;
 constexpr double kDiveSecondsPerVariable = 2.5e-4;
+// lp_solve runs on parts up to this size only: beyond it, building its model and its first
+// factorisation take seconds before it first looks at the time (10.8 s past a 1.3 s share on
+// 46,897 variables), and its relaxation alone takes 20 s on 6,821 (bench/results-solver.md).
+constexpr size_t kLpVariables = 5000;
+// The local search eliminates rows up to this long (feasibility_jump.h).
+constexpr size_t kLongPivotRow = 64;
+// The first local search: at most this many steps per variable (6,821 variables needed 2,900).
+constexpr long kJumpStepsPerVariable = 200;
+// A repair under a cap by the local search: at most this many steps per variable.
+constexpr long kRepairStepsPerVariable = 20;
 // Bisection steps on the largest ratio by capped dives (the last tries just under the best).
 constexpr int kCapSteps = 14;
 
@@ -127,6 +138,13 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   if (reduced.infeasible) return infeasible("elimination");
   trace.step("elimination");
   const LevelBound floor = provedLevelBound(p, INFINITY, limits);
+  // Every equality eliminated, long ones too (a local search cannot keep an equality); made once,
+  // when first needed.
+  std::optional<Eliminated> forJump;
+  auto jumpSystem = [&]() -> const Eliminated& {
+    if (!forJump) forJump = eliminateEqualities(p, false, kLongPivotRow);
+    return *forJump;
+  };
   SearchLimits dive = limits;
   dive.nodes = kDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 1000;
   const std::vector<long> idealHints = extendPoint(p, ideal);
@@ -152,7 +170,8 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   };
   if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
   trace.step("dive", point ? largestRatio(p, *point) : 0);
-  if (!point && !limits.stop()) {
+  const bool lpFits = p.vars.size() <= kLpVariables;
+  if (!point && !limits.stop() && lpFits) {
     // lp_solve on a large part can take most of the time (15.8 s of 20 on 6,821 variables):
     // a quarter of what is left, so the dives after it keep the rest.
     const LpRelaxation lp = lpRelaxation(p, quarterOfTimeLeft(limits));
@@ -161,6 +180,19 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (!lp.hints.empty())
       tryDive(INFINITY, extendPoint(p, lp.hints), "dive from the LP relaxation");
     trace.step("dive from the LP", point ? largestRatio(p, *point) : 0);
+  }
+  if (!point && !limits.stop()) {
+    // The dive thrashed (and lp_solve, where it runs, neither refuted nor led to a point): local
+    // search over whole points, then a dive from where it got to. Steps are budgeted by size as
+    // well, so a part with no point does not spend a quarter of the time here.
+    SearchLimits jumpLimits = quarterOfTimeLeft(limits);
+    jumpLimits.nodes = kJumpStepsPerVariable * static_cast<long>(p.vars.size()) + 20000;
+    const JumpResult jump = feasibilityJump(jumpSystem(), idealHints, INFINITY, jumpLimits);
+    if (jump.point && satisfies(p, *jump.point)) point = jump.point, method = "feasibility jump";
+    trace.step("feasibility jump", point ? largestRatio(p, *point) : 0);
+    if (!point && !jump.hints.empty())
+      tryDive(INFINITY, jump.hints, "dive from the feasibility jump");
+    trace.step("dive from the jump", point ? largestRatio(p, *point) : 0);
   }
   tryDive(std::max(8.0, 8 * floor.value), idealHints, "capped dive");
   trace.step("capped dive", point ? largestRatio(p, *point) : 0);
@@ -173,7 +205,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (r.best) point = r.best, method = "exact search (stopped)";
     trace.step("exact search (stopped)", point ? largestRatio(p, *point) : 0);
   }
-  if (!point && !limits.stop()) {
+  if (!point && !limits.stop() && lpFits) {
     LpPoint lp = lpSolvePoint(p, quarterOfTimeLeft(limits));
     if (lp.provedInfeasible) return infeasible("lp_solve");
     if (lp.x) point = std::move(lp.x), method = "lp_solve";
@@ -204,7 +236,17 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
       attempt.deadline =
           std::min(limits.deadline, SolveClock::now() + (limits.deadline - SolveClock::now()) / 10);
       const std::vector<long> hints = extendPoint(p, *point);
-      const SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
+      SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
+      if (!r.best && r.status != SearchStatus::Infeasible && !limits.stop()) {
+        // The dive neither found nor refuted: repair the best point under the cap instead.
+        SearchLimits repair = attempt;
+        repair.deadline = std::min(limits.deadline,
+                                   SolveClock::now() + (limits.deadline - SolveClock::now()) / 10);
+        // A step budget by size too: under a cap with no point the search would use all its time.
+        repair.nodes = kRepairStepsPerVariable * static_cast<long>(p.vars.size()) + 2000;
+        const JumpResult jump = feasibilityJump(jumpSystem(), hints, cap, repair);
+        if (jump.point && satisfies(p, *jump.point)) r.best = jump.point;
+      }
       if (r.best) {
         point = r.best;
         hi = largestRatio(p, *point);

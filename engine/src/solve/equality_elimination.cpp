@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace iastudio {
@@ -10,8 +11,6 @@ namespace {
 
 // Coefficients past this stop the elimination (the rest stays as it is).
 constexpr long kLargestCoefficient = 1L << 20;
-// Rows this long are not pivoted on (they would fill every row they touch).
-constexpr size_t kLongestPivotRow = 16;
 
 struct Row {
   std::map<int, long> terms;
@@ -24,7 +23,8 @@ bool open(__int128 b) { return b <= -kOpenRow || b >= kOpenRow; }
 
 }  // namespace
 
-Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows) {
+Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
+                               size_t longestPivotRow) {
   Eliminated out;
   out.problem.vars = p.vars;
   out.originalVariables = p.vars.size();
@@ -62,9 +62,26 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows) {
     return rows[static_cast<size_t>(a)].terms.size() < rows[static_cast<size_t>(b)].terms.size();
   });
   bool growing = true;
-  for (int r : order) {
+  std::vector<char> settled(rows.size(), 0);
+  // Pivots on row r when it has a unit coefficient and is at most `longest` long; true when the
+  // row needs nothing more (pivoted on, emptied or divided into a contradiction).
+  auto pivotOn = [&](int r, size_t longest) {
     Row& pivotRow = rows[static_cast<size_t>(r)];
-    if (!growing || pivotRow.terms.size() > kLongestPivotRow) continue;
+    if (pivotRow.terms.empty()) return true;
+    // An equality's integer points are those of the row divided by its coefficients' gcd (none
+    // when the gcd does not divide the right-hand side): a paved face's "2 a + 2 b - 2 k = 0",
+    // after its curves are eliminated, becomes a + b - k = 0 with unit pivots.
+    long g = 0;
+    for (const auto& [k, a] : pivotRow.terms) g = std::gcd(g, a < 0 ? -a : a);
+    if (g > 1) {
+      if (pivotRow.lo % g != 0) {
+        out.infeasible = true;
+        return true;
+      }
+      for (auto& [k, a] : pivotRow.terms) a /= g;
+      pivotRow.lo /= g, pivotRow.hi = pivotRow.lo;
+    }
+    if (pivotRow.terms.size() > longest) return false;
     int pivot = -1;
     size_t fewest = 0;
     for (const auto& [k, a] : pivotRow.terms) {
@@ -72,7 +89,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows) {
       const size_t uses = rowsOf[static_cast<size_t>(k)].size();
       if (pivot < 0 || uses < fewest) pivot = k, fewest = uses;
     }
-    if (pivot < 0) continue;
+    if (pivot < 0) return false;
     const long s = pivotRow.terms.at(pivot);
     const __int128 b = pivotRow.lo;
     out.dependent[static_cast<size_t>(pivot)] = 1;
@@ -99,7 +116,15 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows) {
       if (!open(row.hi)) row.hi -= shift;
       if (row.even) row.residue ^= static_cast<int>(shift & 1);
     }
-  }
+    return true;
+  };
+  // Short rows first; then, their fill settled, the rows left: those that grew long, and those
+  // whose unit coefficients appeared only after a division by the gcd.
+  for (const size_t longest : {std::min(kShortPivotRow, longestPivotRow), longestPivotRow})
+    for (int r : order) {
+      if (settled[static_cast<size_t>(r)] || !growing || out.infeasible) continue;
+      settled[static_cast<size_t>(r)] = pivotOn(r, longest);
+    }
   // The rows as they were stay too, as redundant copies: bound propagation reads bounds off a row
   // directly, and elimination can spread one row's direct bound over two unbounded variables
   // (a parity row's helper against another's), where propagation no longer finds it.

@@ -17,6 +17,7 @@
 // are left to search. The result is an equivalent system over the same variables followed by
 // those new ones (no goals): a point of the problem extends to exactly one point of it.
 
+#include <cstddef>
 #include <vector>
 
 #include "solve/search_problem.h"
@@ -30,10 +31,16 @@ struct Eliminated {
   bool infeasible = false;       ///< the equalities combine into 0 = k (k != 0): no point
 };
 
+/// Rows longer than this are pivoted on only after the shorter ones (fewer, long rows fill every
+/// row they touch: dearer propagation in a dive, but fewer equalities left to search).
+constexpr size_t kShortPivotRow = 16;
+
 /// Without `keepOriginalRows` only the eliminated rows are returned (each dependent then appears
-/// in its defining row alone).
+/// in its defining row alone). Rows still longer than `longestPivotRow` when their turn comes
+/// stay equalities over the free variables.
 [[nodiscard]] Eliminated eliminateEqualities(const SearchProblem& problem,
-                                             bool keepOriginalRows = true);
+                                             bool keepOriginalRows = true,
+                                             size_t longestPivotRow = kShortPivotRow);
 
 /// A point of `problem` with the values of the new variables (each parity row's k) appended.
 [[nodiscard]] std::vector<long> extendPoint(const SearchProblem& problem,

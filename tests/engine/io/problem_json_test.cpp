@@ -137,3 +137,23 @@ TEST(Problem, NamesSurviveAWriteAndReadAndDefaultsStayImplicit) {
   EXPECT_EQ(back.rows[0].name, "surface 4 (map, i)");
   EXPECT_EQ(back.rows[0].terms, r.terms);
 }
+
+TEST(Problem, HostileNumbersAndNestingAreClearInputErrors) {
+  // A number beyond double's range: nlohmann reports an overflow, which is the user's input.
+  EXPECT_NE(readFailure(R"({"format": "ia-problem/1", "variables": [{"goal": 1e999}]})")
+                .find("p.json: not valid JSON (["),
+            std::string::npos);
+  // Deep nesting is refused before anything recurses over it.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_NE(readFailure(deep).find("p.json: not valid JSON (nested more than 64 levels deep)"),
+            std::string::npos);
+}
+
+TEST(Problem, DevicesAreRefusedBeforeTheyAreOpened) {
+  try {
+    (void)readProblemFile("/dev/zero");
+    FAIL() << "read /dev/zero";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: not a regular file (the problem file must be a file)");
+  }
+}

@@ -53,3 +53,42 @@ TEST(EqualityElimination, EqualitiesThatCombineIntoZeroEqualsKAreInfeasible) {
   p.rows.push_back({{{0, 1}, {1, 1}}, 4, 4, false, 0});
   EXPECT_TRUE(eliminateEqualities(p).infeasible);
 }
+
+TEST(EqualityElimination, ARowIsDividedByTheGcdOfItsCoefficientsBeforeItsPivot) {
+  // 2a + 4b = 6 has no unit coefficient; divided by 2 it is a + 2b = 3, pivoting on a.
+  SearchProblem p;
+  p.vars = {domain(-20, 20), domain(-20, 20)};
+  p.rows.push_back({{{0, 2}, {1, 4}}, 6, 6, false, 0});
+  const Eliminated e = eliminateEqualities(p);
+  ASSERT_FALSE(e.infeasible);
+  EXPECT_EQ(e.dependent[0], 1);
+  EXPECT_EQ(e.dependent[1], 0);
+  for (long a = -20; a <= 20; ++a)
+    for (long b = -20; b <= 20; ++b)
+      EXPECT_EQ(satisfies(e.problem, {a, b}), a + 2 * b == 3) << a << " " << b;
+}
+
+TEST(EqualityElimination, ARowWhoseGcdDoesNotDivideItsRightHandSideIsInfeasible) {
+  // After a = b is eliminated, the paved face a + b even becomes 2b - 2k = 1: no integer point.
+  SearchProblem p;
+  p.vars = {domain(1, 50), domain(1, 50)};
+  p.rows.push_back({{{0, 1}, {1, -1}}, 0, 0, false, 0});
+  p.rows.push_back({{{0, 1}, {1, 1}}, 4, kOpenRow, true, 1});
+  EXPECT_TRUE(eliminateEqualities(p).infeasible);
+}
+
+TEST(EqualityElimination, LongRowsArePivotedOnWhenAsked) {
+  // One row over 20 variables: an equality left to search by default, a dependent when asked.
+  SearchProblem p;
+  SearchRow row;
+  for (int k = 0; k < 20; ++k) p.vars.push_back(domain(1, 9)), row.terms.push_back({k, 1});
+  row.lo = row.hi = 60;
+  p.rows.push_back(row);
+  auto dependents = [](const Eliminated& e) {
+    int n = 0;
+    for (char d : e.dependent) n += d;
+    return n;
+  };
+  EXPECT_EQ(dependents(eliminateEqualities(p)), 0);
+  EXPECT_EQ(dependents(eliminateEqualities(p, false, 64)), 1);
+}
