@@ -198,6 +198,10 @@ iastudio_cli_test(solve_problem_nan_time_limit 2 "--time-limit: expected seconds
                   solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz --time-limit nan)
 iastudio_cli_test(solve_problem_huge_time_limit 2 "--time-limit: expected seconds, more than 0 and at most 1e6, got '9.3e9'"
                   solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz --time-limit 9.3e9)
+iastudio_cli_test(import_crashing_step 1 "error: [^\n]*vector-direction-is-a-point.step: the STEP file holds no shape the reader could transfer"
+                  info ${DATA}/fuzz/vector-direction-is-a-point.step)
+iastudio_cli_test(import_crashing_step_missing_reference 1 "error: [^\n]*vector-direction-missing.step: the STEP file holds no shape the reader could transfer"
+                  info ${DATA}/fuzz/vector-direction-missing.step)
 iastudio_cli_test(solve_problem_empty 1 "error: [^\n]*empty-problem.json: no variables: nothing to solve"
                   solve-problem ${DATA}/empty-problem.json)
 iastudio_cli_test(solve_problem_device 1 "error: /dev/zero: not a regular file \\(the problem file must be a file\\)"

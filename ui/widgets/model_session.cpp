@@ -36,16 +36,24 @@ ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, QO
 
 std::optional<QString> ModelSession::edit(const QString& text, const Settings& settings) {
   try {
-    (void)buildConstraintSystem(model_, settings);
+    pending_ = buildConstraintSystem(model_, settings);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
+  // push() runs the command's redo() at once, which takes the system just built: one build per
+  // edit, validation and application alike.
   undo_.push(new SettingsEdit(this, settings_, settings, text));
+  pending_.reset();
   return std::nullopt;
 }
 
 void ModelSession::restore(const Settings& settings) {
-  system_ = buildConstraintSystem(model_, settings);  // validated when the edit was made
+  if (pending_) {
+    system_ = std::move(*pending_);
+    pending_.reset();
+  } else {
+    system_ = buildConstraintSystem(model_, settings);  // validated when the edit was made
+  }
   settings_ = settings;
   emit changed();
 }

@@ -43,6 +43,7 @@ class ModelSession : public QObject {
   QString spec_;
   Settings settings_;
   ConstraintSystem system_;
+  std::optional<ConstraintSystem> pending_;  ///< built by edit(), taken by the redo it pushes
   QUndoStack undo_;
 };
 

@@ -35,7 +35,9 @@ struct Reduction {
 };
 
 /// Reduces the rows in their order (earlier rows are preferred as pivots, so surface rows given
-/// first stay before volume rows) and stops at the first inconsistent combination.
+/// first stay before volume rows) and stops at the first inconsistent combination. Each kept row
+/// pivots on a variable chosen for sparsity (a unit coefficient, then the fewest rows): that
+/// decides the cost only, never which rows are kept or what a conflict combines.
 /// @throws Error when coefficients outgrow 64 bits (never seen on real models).
 [[nodiscard]] Reduction reduceEqualities(const std::vector<SparseRow>& rows);
 

@@ -1,9 +1,11 @@
 #include "iastudio/reduction.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <optional>
+#include <tuple>
 
 #include "iastudio/error.h"
 
@@ -82,28 +84,54 @@ struct Outcome {
   std::optional<WideRow> conflict;
 };
 
+Wide coefficientOf(const WideRow& r, int variable) {
+  const auto it = std::lower_bound(r.terms.begin(), r.terms.end(), variable,
+                                   [](const auto& t, int v) { return t.first < v; });
+  return it != r.terms.end() && it->first == variable ? it->second : 0;
+}
+
+/// Forward elimination with a sparse pivot per row: among a row's variables the one with a unit
+/// coefficient, then in the fewest rows, then the smallest (the first variable every time fills
+/// a plate with 3,000 holes to 0.8 s). A pivot row holds no variable of an earlier pivot, so a
+/// new row is reduced against the pivots in the order they were made and each step brings in
+/// only later pivots' variables.
 Outcome run(const std::vector<SparseRow>& rows, bool track) {
   Outcome outcome;
-  std::map<int, WideRow> pivots;  // pivot variable -> row (its first variable)
+  std::map<int, size_t> uses;  // variable -> rows holding it
+  for (const SparseRow& row : rows)
+    for (const auto& [v, a] : row.terms) ++uses[v];
+  struct Pivot {
+    int variable;
+    WideRow row;
+  };
+  std::vector<Pivot> pivots;
+  std::map<int, size_t> pivotOf;  // variable -> index in pivots
+  std::vector<size_t> due;        // pivots to apply to the row, a min-heap by index
+  std::vector<char> queued;
   for (size_t index = 0; index < rows.size(); ++index) {
     WideRow r;
     for (const auto& [v, a] : rows[index].terms) r.terms.push_back({v, a});
     r.rhs = rows[index].rhs;
     if (track) r.combination[index] = 1;
-    for (size_t k = 0; k < r.terms.size();) {
-      auto it = pivots.find(r.terms[k].first);
-      if (it == pivots.end()) {
-        ++k;
-        continue;
-      }
-      const Wide b = r.terms[k].second;
-      const Wide a = it->second.terms.front().second;
-      const int pivot = r.terms[k].first;
-      eliminate(r, it->second, a, b, track);
-      // Variables below the pivot are unchanged; continue from the first one above it.
-      k = static_cast<size_t>(std::lower_bound(r.terms.begin(), r.terms.end(), pivot,
-                                               [](const auto& t, int v) { return t.first < v; }) -
-                              r.terms.begin());
+    queued.assign(pivots.size(), 0);
+    due.clear();
+    auto queuePivotsIn = [&](const WideRow& w) {
+      for (const auto& [v, a] : w.terms)
+        if (const auto it = pivotOf.find(v); it != pivotOf.end() && !queued[it->second]) {
+          queued[it->second] = 1;
+          due.push_back(it->second);
+          std::push_heap(due.begin(), due.end(), std::greater<>());
+        }
+    };
+    queuePivotsIn(r);
+    while (!due.empty()) {
+      std::pop_heap(due.begin(), due.end(), std::greater<>());
+      const Pivot& p = pivots[due.back()];
+      due.pop_back();
+      const Wide b = coefficientOf(r, p.variable);
+      if (b == 0) continue;
+      eliminate(r, p.row, coefficientOf(p.row, p.variable), b, track);
+      queuePivotsIn(p.row);
     }
     if (r.terms.empty()) {
       if (r.rhs == 0) {
@@ -114,7 +142,14 @@ Outcome run(const std::vector<SparseRow>& rows, bool track) {
       return outcome;
     }
     outcome.independent.push_back(index);
-    pivots.emplace(r.terms.front().first, std::move(r));
+    int best = r.terms.front().first;
+    auto rank = [&](const std::pair<int, Wide>& t) {
+      return std::make_tuple(absWide(t.second) == 1 ? 0 : 1, uses[t.first], t.first);
+    };
+    for (const auto& t : r.terms)
+      if (rank(t) < rank({best, coefficientOf(r, best)})) best = t.first;
+    pivotOf[best] = pivots.size();
+    pivots.push_back({best, std::move(r)});
   }
   return outcome;
 }

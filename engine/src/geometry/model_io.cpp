@@ -1,23 +1,34 @@
 // STEP and BREP reading (plain or gzipped) and STEP writing, with messages that name the file
 // and the reason for every failure the user can cause.
 
+// OCC_CATCH_SIGNALS below turns a signal inside the kernel into a Standard_Failure (on Linux it
+// is a setjmp that OCCT's signal handler jumps back to); the macro exists only with this defined.
+#ifndef OCC_CONVERT_SIGNALS
+#define OCC_CONVERT_SIGNALS
+#endif
+
 #include <zlib.h>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <Interface_Static.hxx>
+#include <OSD.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
+#include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 
+#include <signal.h>
 #include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "geometry/geometry_kernel.h"
@@ -125,12 +136,42 @@ void checkStepText(const std::string& path, const std::string& content) {
     throw ImportError(path, "not a STEP file (no DATA section)");
 }
 
+/// OCCT's signal handlers for the length of one read, the process's own ones put back after: a
+/// malformed STEP entity (VECTOR('', #12, 1.) naming a point for its direction) makes the STEP
+/// reader dereference a null handle, and the SIGSEGV becomes an exception naming the file
+/// instead of the end of the process (and of the user's GUI session). Reads are serialised: the
+/// handlers are the process's, not the thread's.
+class KernelSignals {
+ public:
+  KernelSignals() : lock_(mutex()) {
+    for (size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], nullptr, &saved_[i]);
+    OSD::SetSignal(Standard_False);  // no floating-point traps, only the fatal signals
+  }
+  ~KernelSignals() {
+    for (size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], &saved_[i], nullptr);
+  }
+  KernelSignals(const KernelSignals&) = delete;
+  KernelSignals& operator=(const KernelSignals&) = delete;
+
+ private:
+  static constexpr int kSignals[] = {SIGSEGV, SIGBUS,  SIGFPE, SIGILL,  SIGINT,  SIGQUIT,
+                                     SIGHUP,  SIGABRT, SIGSYS, SIGTERM, SIGUSR1, SIGUSR2};
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  struct sigaction saved_[std::size(kSignals)];
+};
+
 TopoDS_Shape readStep(const std::string& path, const std::string& kernelPath) {
   STEPControl_Reader reader;
   if (reader.ReadFile(kernelPath.c_str()) != IFSelect_RetDone)
     throw ImportError(path, "the STEP reader could not parse the file");
   if (reader.TransferRoots() == 0 || reader.NbShapes() == 0)
-    throw ImportError(path, "the STEP file holds no shape");
+    throw ImportError(path,
+                      "the STEP file holds no shape the reader could transfer (malformed or "
+                      "unsupported entities)");
   return reader.OneShape();
 }
 
@@ -163,6 +204,8 @@ Model importModel(const std::string& path) {
   TopoDS_Shape shape;
   try {
     const TempFile copy(content, format == Format::Step ? ".step" : ".brep");
+    const KernelSignals signals;
+    OCC_CATCH_SIGNALS
     shape = format == Format::Step ? readStep(path, copy.path()) : readBrep(path, copy.path());
   } catch (const Standard_Failure& failure) {
     throw ImportError(

@@ -191,3 +191,32 @@ TEST(Import, FlatSplineFacesAreRecognisedAsPlanes) {
   EXPECT_EQ(flats, 6);
   EXPECT_EQ(planar, 7);  // and one end face
 }
+
+TEST(Import, AMalformedEntityThatCrashesTheStepReaderIsAnErrorAndLeavesNoTemporary) {
+  // VECTOR('', #12, 1.): its direction names a point, and OCCT's reader dereferences a null
+  // handle (SIGSEGV in StepGeom_Vector::Orientation, found by mutating the assets). The kernel's
+  // signal handlers turn it into a failure; the temporary copy is removed on the way out.
+  const std::string asset = readFile(fs::path(IASTUDIO_ASSETS_DIR) / "blind-hole-block.step");
+  const std::string good = "#29 = VECTOR('',#30,1.);";
+  ASSERT_NE(asset.find(good), std::string::npos);
+  std::string mutant = asset;
+  mutant.replace(mutant.find(good), good.size(), "#29 = VECTOR('',#12,1.);");
+  const fs::path file = tempDir() / "vector-direction-is-a-point.step";
+  writeFile(file, mutant);
+  auto temporaries = [] {
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+      n += e.path().filename().string().rfind("iastudio-", 0) == 0 &&
+           e.path().extension() == ".step";
+    return n;
+  };
+  const size_t before = temporaries();
+  EXPECT_NE(importFailure(file).find("holds no shape the reader could transfer"),
+            std::string::npos);
+  EXPECT_EQ(temporaries(), before);
+  // The process's own handlers are back: the next good file reads as before.
+  EXPECT_EQ(importModel((fs::path(IASTUDIO_ASSETS_DIR) / "blind-hole-block.step").string())
+                .volumes()
+                .size(),
+            1u);
+}
