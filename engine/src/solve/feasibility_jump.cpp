@@ -46,11 +46,14 @@ class JumpSearch {
       }
       std::tie(lo, hi) = withParity(lo, hi, p_.vars[k].parity);
       domains_.push_back({lo, hi});
-      if (lo > hi) empty_ = true;
+      if (lo > hi) {  // no value under the cap: nothing to search
+        empty_ = true;
+        return;
+      }
       if (reduced.dependent[k]) continue;
       freeIndex_[k] = static_cast<int>(freeVars_.size());
       freeVars_.push_back(static_cast<int>(k));
-      const long s = std::clamp(start[k], lo, hi);
+      const long s = std::clamp(k < start.size() ? start[k] : 0L, lo, hi);
       value_.push_back(fitParity(static_cast<int>(k), s));
     }
     definition_.assign(n, -1);
