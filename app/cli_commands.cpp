@@ -93,14 +93,8 @@ std::optional<ui::PickedEntity> parseHighlight(const std::string& text) {
 /// rather than wrapped into a deadline in the past).
 const CLI::Validator kSeconds(
     [](std::string& text) -> std::string {
-      size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || !(v > 0) || v > 1e6)
+      const std::optional<double> v = wholeReal(text);
+      if (!v || !(*v > 0) || *v > 1e6)
         return "expected seconds, more than 0 and at most 1e6, got '" + text + "'";
       return {};
     },

@@ -29,6 +29,18 @@ void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
   command.add_flag("--auto-sweep", autoSweep_, "find a sweep direction for every volume");
 }
 
+std::optional<double> wholeReal(const std::string& text) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size()) return std::nullopt;
+  return v;
+}
+
 namespace {
 /// An entity id or count from an option value: digits the regex already matched, but maybe too
 /// many for an int.
@@ -45,16 +57,9 @@ int wholeNumber(const std::string& option, const std::string& value, const std::
 }
 /// A real number from an option value (the regex matched its characters, not its form).
 double realNumber(const std::string& option, const std::string& value, const std::string& text) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() && text != "nan")
-    throw InputError(option + " " + value + ": '" + text + "' is not a number");
-  return used == text.size() ? v : std::nan("");
+  const std::optional<double> v = wholeReal(text);
+  if (!v) throw InputError(option + " " + value + ": '" + text + "' is not a number");
+  return *v;
 }
 std::smatch expect(const std::string& option, const std::string& value, const std::regex& form,
                    const std::string& shape) {
@@ -69,13 +74,9 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
   const size_t volumes_ = volumes;
   Settings s = file_.empty() ? base : readSettingsFile(file_);
   if (!size_.empty()) {
-    size_t used = 0;
-    try {
-      s.size = std::stod(size_, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != size_.size()) throw InputError("--size " + size_ + ": expected a number");
+    const std::optional<double> size = wholeReal(size_);
+    if (!size) throw InputError("--size " + size_ + ": expected a number");
+    s.size = *size;
   }
   static const std::regex scheme(R"(surface:(\d+)=(\w+))");
   for (const std::string& v : schemes_) {

@@ -5,6 +5,7 @@
 // --auto-sweep. Command-line values
 // override the settings file.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ class App;
 }
 
 namespace iastudio::cli {
+
+/// The whole of `text` as a real number (std::stod's forms, "nan" and "inf" among them), or
+/// nothing when any of it is left over or it is not a number at all.
+[[nodiscard]] std::optional<double> wholeReal(const std::string& text);
 
 class SettingsOptions {
  public:

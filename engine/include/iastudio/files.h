@@ -31,13 +31,15 @@ class PendingFile {
 
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] const std::string& temporary() const { return temporary_; }
-  /// Flushes the temporary to disk (call it for each of a pair before committing either).
+  /// Flushes the temporary to disk (call it for each of a pair before committing either; the
+  /// file must not be written after).
   void flush() const;
   /// Flushes and renames the temporary over `path`. @throws InputError naming `path`.
   void commit();
 
  private:
   std::string path_, temporary_;
+  mutable bool flushed_ = false;  ///< commit() after flush() does not sync a second time
   bool committed_ = false;
 };
 

@@ -142,12 +142,13 @@ Outcome run(const std::vector<SparseRow>& rows, bool track) {
       return outcome;
     }
     outcome.independent.push_back(index);
-    int best = r.terms.front().first;
     auto rank = [&](const std::pair<int, Wide>& t) {
       return std::make_tuple(absWide(t.second) == 1 ? 0 : 1, uses[t.first], t.first);
     };
-    for (const auto& t : r.terms)
-      if (rank(t) < rank({best, coefficientOf(r, best)})) best = t.first;
+    const int best =
+        std::min_element(r.terms.begin(), r.terms.end(), [&](const auto& a, const auto& b) {
+          return rank(a) < rank(b);
+        })->first;
     pivotOf[best] = pivots.size();
     pivots.push_back({best, std::move(r)});
   }

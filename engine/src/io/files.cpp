@@ -92,12 +92,14 @@ PendingFile::~PendingFile() {
 }
 
 void PendingFile::flush() const {
+  if (flushed_) return;
   const int fd = ::open(temporary_.c_str(), O_RDONLY);
   if (fd < 0) cannotWrite(path_, std::strerror(errno));
   const bool synced = ::fsync(fd) == 0;
   const std::string why = std::strerror(errno);
   ::close(fd);
   if (!synced) cannotWrite(path_, why);
+  flushed_ = true;
 }
 
 void PendingFile::commit() {
