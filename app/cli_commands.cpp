@@ -13,6 +13,7 @@
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
 #include "iastudio/export.h"
+#include "iastudio/gmsh_check.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
 #include "iastudio/model_solve.h"
@@ -148,6 +149,19 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
       ->check(kSeconds);
   settings_.addTo(*export_);
 
+  checkMesh_ = app.add_subcommand(
+      "check-mesh", "Solve, mesh every face with Gmsh from the export and compare (all quads?)");
+  checkMesh_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  checkMesh_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
+  checkMesh_->add_option("--gmsh", gmsh_, "the gmsh executable")->capture_default_str();
+  checkMesh_->add_option("--gmsh-time-limit", gmshTimeLimit_, "seconds for gmsh")
+      ->capture_default_str()
+      ->check(kSeconds);
+  checkMesh_->add_option("--time-limit", timeLimit_, "seconds for the solve")
+      ->capture_default_str()
+      ->check(kSeconds);
+  settings_.addTo(*checkMesh_);
+
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
   render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
   render_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
@@ -180,6 +194,7 @@ int Commands::run() {
   if (*solveProblem_) return runSolveProblem();
   if (*solve_) return runSolve();
   if (*export_) return runExport();
+  if (*checkMesh_) return runCheckMesh();
   return 2;
 }
 
@@ -289,6 +304,7 @@ int Commands::runSolve() {
     std::cout << model.source() << ": " << solveStatusName(r.status) << " in " << r.seconds << " s";
     if (!r.ratios.empty()) std::cout << ", max f " << r.ratios.front();
     std::cout << "\n";
+    for (const std::string& reason : system.unswept) std::cout << "  unswept: " << reason << "\n";
     for (const Curve& c : model.curves())
       if (!r.x.empty())
         std::cout << "  " << displayName(EntityKind::Curve, c.id) << ": " << intervalOf(r.x, c.id)
@@ -311,6 +327,31 @@ int Commands::runExport() {
   exportIntervals(model, system, solution, format_, output_);
   std::cout << "wrote " << output_ << " (" << format_ << ")\n";
   return 0;
+}
+
+int Commands::runCheckMesh() {
+  const auto [model, base] = modelAndBase();
+  const ConstraintSystem system =
+      buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
+  if (reportedInconsistent(system)) return 1;
+  const ModelSolution solution = solveModel(model, system, timeLimit_);
+  if (solution.result.x.empty()) {
+    std::cerr << "error: " << solveStatusName(solution.result.status) << "; nothing to mesh\n"
+              << solution.result.explanation;
+    return 1;
+  }
+  GmshCheckOptions options;
+  options.gmsh = gmsh_;
+  options.timeLimitSeconds = gmshTimeLimit_;
+  const GmshCheckResult check = checkWithGmsh(model, system, solution, options);
+  std::cout << model.source() << ": " << gmshCheckSummary(check) << "\n";
+  for (const std::string& p : check.problems) std::cout << "  " << p << "\n";
+  for (const std::string& p : check.gmshShortfalls)
+    std::cout << "  gmsh's shortfall: " << p << "\n";
+  if (!check.passed())
+    std::cerr << "error: the Gmsh mesh differs from the assignment in " << check.problems.size()
+              << " ways\n";
+  return check.passed() ? 0 : 1;
 }
 
 int Commands::runExportStep() {

@@ -29,6 +29,7 @@ class Commands {
   int runSolveProblem();
   int runSolve();
   int runExport();
+  int runCheckMesh();
 
   CLI::App& app_;
   int argc_;
@@ -41,6 +42,9 @@ class Commands {
   CLI::App* solveProblem_ = nullptr;
   CLI::App* solve_ = nullptr;
   CLI::App* export_ = nullptr;
+  CLI::App* checkMesh_ = nullptr;
+  std::string gmsh_ = "gmsh";
+  double gmshTimeLimit_ = 300;
   std::string format_ = "json";
   double timeLimit_ = 60;
   SettingsOptions settings_;

@@ -21,6 +21,8 @@ void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
                      "curve:N=LO:HI bounds curve N (either side may be empty)");
   command.add_option("--loop-min", loopMins_,
                      "surface:N=M: every loop of surface N has >= M intervals");
+  command.add_option("--closed-curve-min", closedCurveMin_,
+                     "N: every closed curve (full circle) gets >= N intervals (default 3)");
   command.add_option("--entity-size", sizes_, "volume:N=S, surface:N=S or curve:N=S sets a size");
   command.add_option("--sweep", sweeps_, "volume:N:source=A,B:target=C sweeps volume N");
   command.add_option("--sweep-direction", sweepDirection_,
@@ -77,6 +79,12 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
     const std::optional<double> size = wholeReal(size_);
     if (!size) throw InputError("--size " + size_ + ": expected a number");
     s.size = *size;
+  }
+  if (!closedCurveMin_.empty()) {
+    static const std::regex digits(R"(\d+)");
+    s.closedCurveMinimum =
+        wholeNumber("--closed-curve-min", closedCurveMin_,
+                    expect("--closed-curve-min", closedCurveMin_, digits, "a whole number")[0]);
   }
   static const std::regex scheme(R"(surface:(\d+)=(\w+))");
   for (const std::string& v : schemes_) {

@@ -34,6 +34,7 @@ class SettingsOptions {
  private:
   std::string file_;
   std::string size_;
+  std::string closedCurveMin_;
   std::vector<std::string> schemes_, fixes_, goals_, vertexTypes_, constraints_, sweeps_, bounds_,
       loopMins_, sizes_;
   std::string sweepDirection_;

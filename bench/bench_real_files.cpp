@@ -1,8 +1,10 @@
 // Every STEP/BREP solid on the machine (or the files given), as a user would bring it: its
-// volumes and curves, whether the automatic sweep finds a sweep for every volume (else the
-// first refusal), and the solve's status, time and largest ratio, with the sweep when there is
-// one and on the surface schemes alone otherwise. A Markdown table.
-// Usage: iastudio-bench-real-files [--time-limit S] [--output results.md] [--root DIR] [FILE...]
+// volumes and curves, how many volumes the automatic sweep sweeps (and the first unswept
+// volume's reason), the solve's status, time and largest ratio with those sweeps (the other
+// volumes on their surface schemes), and Gmsh's verdict on the answer (gmsh_check.h:
+// every curve our intervals, every face quads). A Markdown table.
+// Usage: iastudio-bench-real-files [--time-limit S] [--gmsh-time-limit S] [--no-gmsh]
+//                                  [--output results.md] [--root DIR] [FILE...]
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -13,6 +15,7 @@
 
 #include "iastudio/constraint_system.h"
 #include "iastudio/error.h"
+#include "iastudio/gmsh_check.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_solve.h"
 #include "timing.h"
@@ -47,14 +50,33 @@ std::string cell(std::string text) {  // one Markdown cell
   return text.size() > 220 ? text.substr(0, 217) + "..." : text;
 }
 
+/// "all quads (160 faces, 2,188 quads)", or the count of faces Gmsh left with triangles although
+/// their boundaries are even, or the first way the mesh breaks the assignment.
+std::string gmshVerdict(const GmshCheckResult& c) {
+  std::ostringstream s;
+  if (!c.passed()) {
+    s << "fails (" << c.problems.size() << "): " << c.problems.front();
+  } else if (!c.gmshShortfalls.empty()) {
+    s << "curves agree; " << c.facesAllQuads << " of " << c.faces << " faces quads, "
+      << c.gmshShortfalls.size() << " with " << c.triangles
+      << " triangles though even (Gmsh's recombination)";
+  } else {
+    s << "all quads (" << c.faces << " faces, " << c.quads << " quads)";
+  }
+  return cell(s.str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Every STEP/BREP solid on the machine: sweepable, solve status and time"};
-  double limit = 5;
+  double limit = 5, gmshLimit = 120;
+  bool noGmsh = false;
   std::string output, root = "/usr/share";
   std::vector<std::string> files;
   app.add_option("--time-limit", limit, "solver time limit per model, seconds");
+  app.add_option("--gmsh-time-limit", gmshLimit, "gmsh's time limit per model, seconds");
+  app.add_flag("--no-gmsh", noGmsh, "skip the Gmsh check");
   app.add_option("--output", output, "write the Markdown table here");
   app.add_option("--root", root, "folder searched when no file is given");
   app.add_option("FILE", files, "model files");
@@ -71,8 +93,10 @@ int main(int argc, char** argv) {
   std::ostringstream table;
   table
       << "| file | volumes | curves | import s | automatic sweep | solved with | status | max f | "
-         "solve s |\n| --- | ---: | ---: | ---: | --- | --- | --- | ---: | ---: |\n";
-  int sweepable = 0, solved = 0, read = 0;
+         "solve s | gmsh check | gmsh s |\n| --- | ---: | ---: | ---: | --- | --- | --- | ---: | "
+         "---: | --- | ---: |\n";
+  int sweepable = 0, solved = 0, read = 0, agreed = 0, allQuads = 0;
+  size_t volumes = 0, sweptVolumes = 0;
   for (const std::string& file : files) {
     const std::string shown = fs::path(file).lexically_relative(root).string();
     table << "| " << (shown.empty() || shown.rfind("..", 0) == 0 ? file : shown) << " | ";
@@ -82,27 +106,30 @@ int main(int argc, char** argv) {
       ++read;
       table << model.volumes().size() << " | " << model.curves().size() << " | " << t << " | ";
     } catch (const std::exception& e) {
-      table << "- | - | - | not read: " << cell(firstLine(e.what())) << " | - | - | - | - |\n";
+      table << "- | - | - | not read: " << cell(firstLine(e.what()))
+            << " | - | - | - | - | - | - |\n";
       continue;
     }
     Settings settings;
     for (const Volume& v : model.volumes()) settings.sweeps[v.id].automatic = true;
     ConstraintSystem system;
-    std::string how = "sweep";
     try {
       system = buildConstraintSystem(model, settings);
-      ++sweepable;
-      table << "yes | ";
     } catch (const InputError& e) {
-      table << "no: " << cell(firstLine(e.what())) << " | ";
-      how = "surface schemes";
-      try {
-        system = buildConstraintSystem(model, Settings{});
-      } catch (const InputError& e2) {
-        table << "- | refused: " << cell(firstLine(e2.what())) << " | - | - |\n";
-        continue;
-      }
+      table << "- | refused: " << cell(firstLine(e.what())) << " | - | - | - | - | - |\n";
+      continue;
     }
+    const size_t swept = system.sweeps.size();
+    sweptVolumes += swept;
+    volumes += model.volumes().size();
+    if (system.unswept.empty()) {
+      ++sweepable;
+      table << "every volume | ";
+    } else {
+      table << swept << " of " << model.volumes().size()
+            << " volumes; first unswept: " << cell(firstLine(system.unswept.front())) << " | ";
+    }
+    const std::string how = swept == 0 ? "surface schemes" : "sweeps";
     const ModelSolution s = solveModel(model, system, limit);
     const SolveStatus st = s.result.status;
     solved += st == SolveStatus::Optimal || st == SolveStatus::Feasible;
@@ -110,13 +137,29 @@ int main(int argc, char** argv) {
           << (s.result.x.empty()
                   ? std::string("-")
                   : std::to_string(s.result.ratios.empty() ? 1 : s.result.ratios.front()))
-          << " | " << s.result.seconds << " |\n";
+          << " | " << s.result.seconds << " | ";
+    if (s.result.x.empty() || noGmsh) {
+      table << "- | - |\n";
+    } else {
+      GmshCheckOptions options;
+      options.timeLimitSeconds = gmshLimit;
+      try {
+        const GmshCheckResult check = checkWithGmsh(model, system, s, options);
+        agreed += check.passed();
+        allQuads += check.allQuads();
+        table << gmshVerdict(check) << " | " << check.seconds << " |\n";
+      } catch (const std::exception& e) {
+        table << "not run: " << cell(firstLine(e.what())) << " | - |\n";
+      }
+    }
     std::cerr << file << ": " << solveStatusName(st) << "\n";
   }
   table << "\n"
         << files.size() << " files, " << read << " read, " << sweepable
-        << " swept automatically (every volume), " << solved
-        << " with a checked answer (optimal or feasible).\n";
+        << " swept automatically in every volume (" << sweptVolumes << " of " << volumes
+        << " volumes swept), " << solved
+        << " with a checked answer (optimal or feasible); Gmsh: " << agreed
+        << " meshed with every curve's intervals and no odd face, " << allQuads << " all quads.\n";
   std::cout << table.str();
   if (!output.empty()) std::ofstream(output) << table.str();
 }

@@ -63,6 +63,7 @@ add_library(iastudio_engine STATIC
   src/solve/solver.cpp
   src/io/constraint_json.cpp
   src/io/export.cpp
+  src/io/gmsh_check.cpp
   src/io/files.cpp
   src/io/model_json.cpp
   src/io/problem_json.cpp

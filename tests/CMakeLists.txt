@@ -60,7 +60,8 @@ foreach(suite IN LISTS suites_on_disk)
 endforeach()
 target_compile_definitions(iastudio_engine_tests PRIVATE
   IASTUDIO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
-  IASTUDIO_BENCH_PROBLEMS_DIR="${CMAKE_SOURCE_DIR}/bench/problems")
+  IASTUDIO_BENCH_PROBLEMS_DIR="${CMAKE_SOURCE_DIR}/bench/problems"
+  IASTUDIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Suites of private engine pieces (union-find, lp_solve wrapper, refutation) include engine/src.
 target_include_directories(iastudio_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine
                                                          ${CMAKE_SOURCE_DIR}/engine/src)
@@ -214,7 +215,20 @@ iastudio_cli_test(export_gmsh 0 "wrote [^\n]*cam.geo \\(gmsh\\)" export example:
                   --format gmsh --output ${CMAKE_CURRENT_BINARY_DIR}/cam.geo)
 iastudio_cli_test(export_cubit 0 "wrote [^\n]*cam.jou \\(cubit\\)" export example:cam-shaft --sweep-direction 0,0,-1
                   --format cubit --output ${CMAKE_CURRENT_BINARY_DIR}/cam.jou)
-iastudio_cli_test(export_unwritable 1 "error: /nonexistent-dir/cam.geo.step: cannot write"
+# closed curves: at least 3 intervals by default; the minimum is the user's to change
+iastudio_cli_test(closed_curve_min_zero 1 "error: closed curve minimum must be at least 1 \\(got 0\\)"
+                  solve example:through-hole-block --closed-curve-min 0)
+iastudio_cli_test(closed_curve_min_word 1 "error: --closed-curve-min three: expected a whole number"
+                  solve example:through-hole-block --closed-curve-min three)
+# --auto-sweep sweeps every volume it can and names the others with the reason
+iastudio_cli_test(auto_sweep_per_volume 0 "optimal in [^\n]*\n  unswept: volume 2: no sweep direction fits \\(no planar surface to sweep from\\)"
+                  solve ${DATA}/box-and-sphere.step --auto-sweep)
+# check-mesh: Gmsh meshes the export; every curve carries our intervals, every face is quads
+iastudio_cli_test(check_mesh 0 "example:cam-shaft: 18 of 18 curves agree; 9 of 9 faces all quads \\(4 structured checked\\); [0-9,]+ quads, 0 triangles"
+                  check-mesh example:cam-shaft --auto-sweep)
+iastudio_cli_test(check_mesh_no_gmsh 1 "gmsh not found \\('/nonexistent/gmsh'\\): install gmsh"
+                  check-mesh example:through-hole-block --gmsh /nonexistent/gmsh)
+iastudio_cli_test(export_unwritable 1 "error: /nonexistent-dir/cam.geo.brep: cannot write"
                   export example:cam-shaft --format gmsh --output /nonexistent-dir/cam.geo)
 
 # --- headless render regression tests (OSMesa unless said otherwise) ---

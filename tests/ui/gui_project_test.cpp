@@ -141,7 +141,7 @@ TEST_F(GuiTest, IntervalsAreExportedForCubitGmshAndJson) {
     EXPECT_TRUE(f.open(QIODevice::ReadOnly));
     return QString::fromUtf8(f.readAll());
   };
-  EXPECT_TRUE(text("cam.geo").contains(QString("Transfinite Curve{ia(ia_i)} = %1;").arg(x[0] + 1)));
+  EXPECT_TRUE(text("cam.geo").contains(QString("Transfinite Curve{ia_c1} = %1;").arg(x[0] + 1)));
   EXPECT_TRUE(text("cam.jou").contains(QString("curve 1 interval %1\n").arg(x[0])));
   EXPECT_TRUE(
       text("cam.jou").contains("volume 1 scheme sweep source surface 5 9 target surface 4"));
@@ -155,7 +155,8 @@ TEST_F(GuiTest, IntervalsAreExportedForCubitGmshAndJson) {
   for (const QJsonValue row : json["constraints"].toArray())
     EXPECT_TRUE(row.toObject()["satisfied"].toBool())
         << row.toObject()["text"].toString().toStdString();
-  EXPECT_TRUE(QFile::exists(dir.filePath("cam.geo.step")));  // the example's geometry for Gmsh
+  EXPECT_TRUE(QFile::exists(dir.filePath("cam.geo.brep")));  // the example's geometry for Gmsh
+  EXPECT_TRUE(QFile::exists(dir.filePath("cam.jou.step")));  // and for Cubit
   EXPECT_FALSE(window_->exportIntervalsTo("/nonexistent-dir/cam.geo"));
   EXPECT_TRUE(window_->messages()->latest().contains("cannot write"))
       << window_->messages()->latest().toStdString();

@@ -269,6 +269,9 @@ bool MainWindow::applySettings(const QString& text, const Settings& settings) {
     refreshSelection();  // the panels show the settings that stayed
     return false;
   }
+  // An automatic sweep that fits no direction leaves that volume unswept, not the edit refused.
+  for (const std::string& reason : session_->system().unswept)
+    messages_->report(tr("left unswept: %1").arg(QString::fromStdString(reason)));
   return true;
 }
 

@@ -27,7 +27,11 @@ struct ConstraintSystem {
   std::vector<ConstraintRow> rows;  ///< row id N at position N - 1 (see row())
   ById<CurveGoal> curves;           ///< one per curve
   std::vector<VolumeSweep> sweeps;  ///< one per swept volume
-  Reduction reduction;              ///< of every equality row and fixed curve
+  /// Volumes asked to sweep automatically that no direction fits, each with the reason ("volume
+  /// 10: no sweep direction fits: ..."): left unswept (their faces meshed by their schemes), so
+  /// one such volume never refuses the others.
+  std::vector<std::string> unswept;
+  Reduction reduction;  ///< of every equality row and fixed curve
 
   /// The row with id `id` (1-based). @throws Error when there is none.
   [[nodiscard]] const ConstraintRow& row(int id) const {
@@ -40,8 +44,8 @@ struct ConstraintSystem {
 /// Validates the settings, analyses every surface, builds every designated sweep, collects all
 /// rows (surface, user, volume) and reduces the equalities. An inconsistent system is not an
 /// exception: see `reduction.consistent()`.
-/// @throws InputError for invalid settings, an impossible scheme override or a sweep that does
-///         not fit its volume.
+/// @throws InputError for invalid settings, an impossible scheme override or a designated sweep
+///         (by surfaces or direction) that does not fit its volume.
 [[nodiscard]] ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings);
 
 }  // namespace iastudio

@@ -10,14 +10,18 @@
 
 namespace iastudio {
 
-/// Gmsh: merges `stepPath` (OpenCASCADE kernel); for every curve, the Gmsh curve whose bounding
-/// box equals ours gets `Transfinite Curve = intervals + 1`; every mapped surface (and every
-/// submapped one with four corners) found the same way is transfinite and recombined into quads,
-/// except periodic faces (a seam used twice), which Gmsh cannot make transfinite.
-/// Gmsh finds the corners of a transfinite face itself only when its boundary has 3 or 4
-/// vertices; on a face with side vertices the export names our 4 corners (found by position).
+/// Gmsh: merges `geometryPath` (BREP or STEP, OpenCASCADE kernel) and finds every curve by
+/// geometry: the Gmsh curves between our end vertices (within our curve's own volume where
+/// several volumes touch), not already taken, nearest our box (Gmsh's boxes of B-splines and
+/// tolerant edges are loose, so they are never required to equal ours); it gets `Transfinite
+/// Curve = intervals + 1`. Every mapped surface (and every submapped one with four corners) is
+/// found as the surface bounded by exactly those curves and made transfinite, except periodic
+/// faces (a seam used twice), which Gmsh cannot make transfinite; on a face with side vertices
+/// the export names our 4 corners. Every face is asked for quads: Blossom recombination, which
+/// keeps the curves' counts. An Error names how many curves were not found.
 [[nodiscard]] std::string gmshGeo(const Model& model, const ConstraintSystem& system,
-                                  const std::vector<long>& intervals, const std::string& stepPath);
+                                  const std::vector<long>& intervals,
+                                  const std::string& geometryPath);
 
 /// Cubit: imports `stepPath`, then `curve N interval K` (+ firmness), surface schemes and sweep
 /// designations. Cubit numbers entities of a STEP import in file order, as we do for faces; the
@@ -32,10 +36,12 @@ namespace iastudio {
 [[nodiscard]] std::string solutionJson(const Model& model, const ConstraintSystem& system,
                                        const ModelSolution& solution);
 
-/// Writes `format` ("cubit", "gmsh" or "json") to `output` atomically. The meshers read the
-/// geometry from STEP: a plain STEP model's own (absolute) path; for a built-in example, a BREP
-/// file or a gzipped STEP, a STEP written beside the output (output + ".step"). @throws InputError
-/// naming the path that cannot be written; nothing is then overwritten.
+/// Writes `format` ("cubit", "gmsh" or "json") to `output` atomically. Gmsh reads the model's
+/// own shape as BREP written beside the output (output + ".brep": the same shape, so the same
+/// ids, whatever the model came from). Cubit reads STEP: a plain STEP model's own (absolute)
+/// path; for a built-in example, a BREP file or a gzipped STEP, a STEP written beside the output
+/// (output + ".step"). @throws InputError naming the path that cannot be written; nothing is
+/// then overwritten.
 /// @throws InputError too when the solution has no intervals.
 void exportIntervals(const Model& model, const ConstraintSystem& system,
                      const ModelSolution& solution, const std::string& format,

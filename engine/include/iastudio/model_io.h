@@ -28,5 +28,9 @@ void writeStep(const Model& model, const PendingFile& file);
 /// Writes the model's exact geometry in OpenCASCADE's BREP format, atomically. @throws Error
 /// when writing fails.
 void writeBrep(const Model& model, const std::string& path);
+/// The same into a pending file, committed by the caller (a BREP written with its .geo). BREP is
+/// OpenCASCADE's own format: read back, it is the same shape, so every id is the same. A STEP
+/// round trip is not always (a sphere's seams and pole edges can be rebuilt differently).
+void writeBrep(const Model& model, const PendingFile& file);
 
 }  // namespace iastudio

@@ -1,11 +1,12 @@
 #pragma once
 // What the user controls, as in Cubit: sizes (default, per volume, surface, curve), explicit
-// interval counts with a firmness, bounds, loop minimums, schemes, vertex types and extra
-// constraints between curve sums. One settings file (JSON) serves the CLI and the GUI.
+// interval counts with a firmness, bounds, loop and closed-curve minimums, schemes, vertex types
+// and extra constraints between curve sums. One settings file (JSON) serves the CLI and the GUI.
 //
 // {
 //   "format": "iastudio-settings/1",
 //   "size": 0.5,                                     // default size (else bounding box / 25)
+//   "closed_curve_min": 3,                           // fewest intervals on a full circle
 //   "volumes":  {"1": {"size": 0.4}},
 //   "surfaces": {"4": {"size": 0.3, "scheme": "pave", "loop_min": 4,
 //                      "vertex_types": {"7": "corner"}}},
@@ -50,9 +51,14 @@ struct VolumeSettings {
   std::optional<double> size;
 };
 
+/// The fewest intervals a closed curve (a full circle) gets unless the user sets its count or
+/// lower bound: 1 is an edge from a node to itself, 2 two edges on one chord.
+constexpr long kClosedCurveMinimum = 3;
+
 struct Settings {
   std::optional<double> size;
-  std::map<Id, SweepSpec> sweeps;  ///< by volume (each spec's volume is its key)
+  std::optional<long> closedCurveMinimum;  ///< none: kClosedCurveMinimum
+  std::map<Id, SweepSpec> sweeps;          ///< by volume (each spec's volume is its key)
   std::map<Id, VolumeSettings> volumes;
   std::map<Id, SurfaceSettings> surfaces;
   std::map<Id, CurveSettings> curves;

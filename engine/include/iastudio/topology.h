@@ -167,4 +167,9 @@ class Model {
   std::shared_ptr<const GeometryKernel> kernel_;
 };
 
+/// The tight box of a volume: the union of its surfaces' boxes.
+[[nodiscard]] BoundingBox volumeBox(const Model& model, const Volume& volume);
+/// The curves bounding a surface, every loop's, ascending, each once.
+[[nodiscard]] std::vector<Id> surfaceCurves(const Model& model, const Surface& surface);
+
 }  // namespace iastudio

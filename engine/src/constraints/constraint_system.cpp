@@ -53,7 +53,13 @@ ConstraintSystem buildConstraintSystem(const Model& model, const Settings& setti
   for (const auto& [volume, request] : settings.sweeps) {
     SweepSpec spec = request;
     spec.volume = volume;
-    spec = resolveSweep(model, spec, system.surfaces);
+    try {
+      spec = resolveSweep(model, spec, system.surfaces);
+    } catch (const InputError& e) {
+      if (!request.automatic) throw;
+      system.unswept.push_back(e.what());
+      continue;
+    }
     for (Id t : spec.targets) projectedTargets[t] = volume;
     specs.push_back(spec);
   }

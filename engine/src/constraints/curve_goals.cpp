@@ -36,6 +36,15 @@ ById<CurveGoal> curveGoals(const Model& model, const Settings& settings) {
     } else if (cs && cs->firmness) {
       g.firmness = *cs->firmness;
     }
+    // A closed curve of 1 or 2 intervals has no sound mesh: one edge from a node to itself, or
+    // two edges on the same chord. Unless the user says otherwise, it gets at least
+    // closedCurveMinimum (3, as meshers expect), and a goal no lower, so the minimum costs no
+    // ratio.
+    if (c.closed && !(cs && (cs->lo || cs->intervals))) {
+      const long minimum = settings.closedCurveMinimum.value_or(kClosedCurveMinimum);
+      g.lo = std::max(g.lo, minimum);
+      g.goal = std::max(g.goal, static_cast<double>(minimum));
+    }
     if (cs && cs->lo) g.lo = *cs->lo;
     if (cs && cs->hi) g.hi = *cs->hi;
     if (g.firmness == Firmness::Hard) {

@@ -88,11 +88,14 @@ class SettingsReader {
   Settings read(const json& doc) const {
     object(doc, "document");
     known(doc, "document",
-          {"format", "size", "volumes", "surfaces", "curves", "constraints", "sweeps"});
+          {"format", "size", "closed_curve_min", "volumes", "surfaces", "curves", "constraints",
+           "sweeps"});
     if (doc.contains("format") && text(doc["format"], "format") != "iastudio-settings/1")
       fail("format", "expected \"iastudio-settings/1\", got " + doc["format"].dump());
     Settings s;
     if (doc.contains("size")) s.size = number(doc["size"], "size");
+    if (doc.contains("closed_curve_min"))
+      s.closedCurveMinimum = whole(doc["closed_curve_min"], "closed_curve_min");
     if (doc.contains("volumes")) {
       object(doc["volumes"], "volumes");
       for (auto it = doc["volumes"].begin(); it != doc["volumes"].end(); ++it) {
@@ -221,6 +224,7 @@ std::string settingsToJson(const Settings& s) {
   json doc;
   doc["format"] = "iastudio-settings/1";
   if (s.size) doc["size"] = *s.size;
+  if (s.closedCurveMinimum) doc["closed_curve_min"] = *s.closedCurveMinimum;
   for (const auto& [id, v] : s.volumes)
     if (v.size) doc["volumes"][std::to_string(id)]["size"] = *v.size;
   for (const auto& [id, v] : s.surfaces) {
@@ -255,6 +259,9 @@ std::string settingsToJson(const Settings& s) {
 
 void validateSettings(const Model& model, const Settings& s) {
   checkSize("default size", s.size);
+  if (s.closedCurveMinimum && *s.closedCurveMinimum < 1)
+    throw InputError("closed curve minimum must be at least 1 (got " +
+                     std::to_string(*s.closedCurveMinimum) + ")");
   for (const auto& [id, v] : s.volumes) {
     (void)model.volume(id);
     checkSize(displayName(EntityKind::Volume, id), v.size);

@@ -63,4 +63,22 @@ const std::vector<Id>& Model::surfacesOfCurve(Id curveId) const { return curve(c
 
 const std::vector<Id>& Model::curvesOfVertex(Id vertexId) const { return vertex(vertexId).curves; }
 
+BoundingBox volumeBox(const Model& model, const Volume& volume) {
+  BoundingBox box;
+  for (Id s : volume.surfaces) {
+    box.add(model.surface(s).box.min);
+    box.add(model.surface(s).box.max);
+  }
+  return box;
+}
+
+std::vector<Id> surfaceCurves(const Model& model, const Surface& surface) {
+  std::vector<Id> curves;
+  for (Id loopId : surface.loops)
+    for (const CurveUse& u : model.loop(loopId).uses) curves.push_back(u.curve);
+  std::sort(curves.begin(), curves.end());
+  curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
+  return curves;
+}
+
 }  // namespace iastudio

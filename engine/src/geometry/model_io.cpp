@@ -249,15 +249,20 @@ void writeStep(const Model& model, const std::string& path) {
   file.commit();
 }
 
-void writeBrep(const Model& model, const std::string& path) {
+void writeBrep(const Model& model, const PendingFile& file) {
+  const std::string& path = file.path();
   if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
-  PendingFile file(path);
   try {
     if (!BRepTools::Write(model.kernel()->shape, file.temporary().c_str()))
       throw Error("cannot write " + path + ": the file could not be written");
   } catch (const Standard_Failure& failure) {
     throw Error("cannot write " + path + ": " + failure.GetMessageString());
   }
+}
+
+void writeBrep(const Model& model, const std::string& path) {
+  PendingFile file(path);
+  writeBrep(model, file);
   file.commit();
 }
 

@@ -61,6 +61,7 @@ json sweepParts(const ConstraintSystem& system) {
   out["linking_sets"] = sets;
   out["groups"] = groups;
   out["paths"] = paths;
+  out["unswept"] = system.unswept;
   return out;
 }
 
@@ -118,7 +119,7 @@ std::string constraintSystemToJson(const Model& model, const ConstraintSystem& s
                       {"size", g.size}});
   out["curves"] = curves;
   const json sweeps = sweepParts(system);
-  for (const char* key : {"linking_sets", "groups", "paths"}) out[key] = sweeps.at(key);
+  for (const char* key : {"linking_sets", "groups", "paths", "unswept"}) out[key] = sweeps.at(key);
   const Reduction& r = system.reduction;
   out["reduction"] = {{"equality_rows", r.equalityRows},
                       {"independent", r.independent},
@@ -170,6 +171,7 @@ std::string constraintSystemSummary(const Model& model, const ConstraintSystem& 
     }
     for (const std::string& note : sweep.notes) s << v << " note: " << note << "\n";
   }
+  for (const std::string& reason : system.unswept) s << "unswept: " << reason << "\n";
   const Reduction& r = system.reduction;
   s << "reduction: " << r.equalityRows << " equalities, " << r.independent.size()
     << " independent, " << r.redundant.size() << " redundant";

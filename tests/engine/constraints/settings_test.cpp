@@ -17,13 +17,14 @@ using namespace iastudio;
 using namespace iastudio::test;
 
 TEST(Settings, JsonRoundTripAndFieldErrors) {
-  const std::string text = R"({"format": "iastudio-settings/1", "size": 0.5,
+  const std::string text = R"({"format": "iastudio-settings/1", "size": 0.5, "closed_curve_min": 4,
     "volumes": {"1": {"size": 0.4}},
     "surfaces": {"4": {"size": 0.3, "scheme": "pave", "loop_min": 4, "vertex_types": {"7": "corner"}}},
     "curves": {"3": {"intervals": 8, "firmness": "hard", "lo": 2, "hi": 20}},
     "constraints": ["c2 + c3 >= c4 + c5 + 4"]})";
   const Settings s = parseSettingsJson(text, "a.json");
   EXPECT_EQ(*s.size, 0.5);
+  EXPECT_EQ(*s.closedCurveMinimum, 4);
   EXPECT_EQ(*s.surfaces.at(4).scheme, Scheme::Pave);
   EXPECT_EQ(s.surfaces.at(4).vertexTypes.at(7), VertexType::Corner);
   EXPECT_EQ(*s.curves.at(3).firmness, Firmness::Hard);
@@ -46,5 +47,7 @@ TEST(Settings, JsonRoundTripAndFieldErrors) {
       error(R"({"surfaces": {"2": {"scheme": "hexagon"}}})"),
       "s.json: surfaces.2.scheme: unknown scheme 'hexagon' (map, submap, pave, triprimitive)");
   EXPECT_EQ(error(R"({"sizes": 3})"), "s.json: document.sizes: unknown field");
+  EXPECT_EQ(error(R"({"closed_curve_min": 2.5})"),
+            "s.json: closed_curve_min: expected a whole number, got 2.5");
   EXPECT_NE(error("{not json").find("s.json: not valid JSON"), std::string::npos);
 }

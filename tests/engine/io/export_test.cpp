@@ -89,7 +89,7 @@ TEST(Export, AnUnknownFormatOrNoSolutionIsRefusedAndNothingIsWritten) {
 
 // A gzipped STEP (or a BREP) is no file gmsh or Cubit can read: the export writes the model as
 // STEP beside its output and points there (gmsh used to parse the .gz as a script and never end).
-TEST(Export, AGzippedStepModelIsExportedOverAPlainStepCopy) {
+TEST(Export, AGzippedStepModelIsExportedOverACopyEachMesherReads) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("ia-export-gz-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -101,7 +101,8 @@ TEST(Export, AGzippedStepModelIsExportedOverAPlainStepCopy) {
   settings.sweeps[1].direction = Vec3{0, 0, -1};
   const ConstraintSystem system = buildConstraintSystem(m, settings);
   const ModelSolution solution = solveModel(m, system);
-  for (const char* format : {"gmsh", "cubit"}) {
+  // Gmsh reads a BREP of our own shape, Cubit a plain STEP.
+  for (const auto& [format, ext] : {std::pair{"gmsh", ".brep"}, std::pair{"cubit", ".step"}}) {
     const std::string out = (dir / (std::string("cam.") + format)).string();
     exportIntervals(m, system, solution, format, out);
     std::ifstream in(out);
@@ -109,9 +110,9 @@ TEST(Export, AGzippedStepModelIsExportedOverAPlainStepCopy) {
     text << in.rdbuf();
     // The header comment names the source; what the mesher reads is the copy.
     EXPECT_EQ(text.str().find(gz.string() + "\""), std::string::npos) << format;
-    EXPECT_NE(text.str().find("\"" + out + ".step\""), std::string::npos) << format;
-    ASSERT_TRUE(std::filesystem::exists(out + ".step")) << format;
-    EXPECT_EQ(importModel(out + ".step").curves().size(), m.curves().size()) << format;
+    EXPECT_NE(text.str().find("\"" + out + ext + "\""), std::string::npos) << format;
+    ASSERT_TRUE(std::filesystem::exists(out + ext)) << format;
+    EXPECT_EQ(importModel(out + ext).curves().size(), m.curves().size()) << format;
   }
   std::filesystem::remove_all(dir);
 }

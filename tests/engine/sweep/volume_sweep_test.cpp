@@ -11,6 +11,8 @@
 #include "iastudio/constraint_system.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
+#include "iastudio/model_io.h"
+#include "iastudio/model_solve.h"
 #include "support/test_solids.h"
 
 using namespace iastudio;
@@ -330,4 +332,44 @@ TEST(Sweep, ContradictoryFixedCurvesAreTracedToTheVolumeRow) {
   EXPECT_NE(text.find("curve " + std::to_string(seam) + " fixed = 6"), std::string::npos) << text;
   EXPECT_NE(text.find("curve " + std::to_string(corner) + " fixed = 5"), std::string::npos) << text;
   EXPECT_NE(text.find("volume 1 (through hole"), std::string::npos) << text;
+}
+
+TEST(Sweep, AnAutomaticSweepThatFitsNoDirectionLeavesOnlyThatVolumeUnswept) {
+  // A box and a sphere (made by gmsh: Box {0,0,0,1,1,1}, Sphere {3,0.5,0.5,0.5}): the sphere has
+  // no planar face to sweep from. Asked to sweep every volume automatically, the box sweeps, the
+  // sphere is left unswept with its reason, and the model solves.
+  const Model m = importModel(std::string(IASTUDIO_DATA_DIR) + "/box-and-sphere.step");
+  ASSERT_EQ(m.volumes().size(), 2u);
+  Settings settings;
+  for (const Volume& v : m.volumes()) settings.sweeps[v.id].automatic = true;
+  const ConstraintSystem system = buildConstraintSystem(m, settings);
+  ASSERT_EQ(system.sweeps.size(), 1u);
+  EXPECT_EQ(system.sweeps[0].spec.volume, 1);
+  ASSERT_EQ(system.unswept.size(), 1u);
+  EXPECT_EQ(system.unswept[0],
+            "volume 2: no sweep direction fits (no planar surface to sweep from)");
+  const ModelSolution solution = solveModel(m, system);
+  ASSERT_EQ(solution.result.status, SolveStatus::Optimal);
+  for (const ConstraintRow& r : system.rows)
+    EXPECT_TRUE(r.satisfiedBy(solution.result.x)) << r.text;
+  // The box's four edges along its sweep carry one layer count.
+  const Vec3 d = *system.sweeps[0].spec.direction;
+  std::set<long> layers;
+  for (Id s : m.volume(1).surfaces)
+    for (Id loopId : m.surface(s).loops)
+      for (const CurveUse& u : m.loop(loopId).uses) {
+        const Curve& c = m.curve(u.curve);
+        if (std::abs(std::abs(dot(normalized(c.endPoint - c.startPoint), d)) - 1) < 1e-9)
+          layers.insert(intervalOf(solution.result.x, c.id));
+      }
+  EXPECT_EQ(layers.size(), 1u);
+  // A sweep the user designates (by direction) that cannot fit is still refused, by name.
+  settings.sweeps[2] = {};
+  settings.sweeps[2].direction = Vec3{1, 0, 0};
+  try {
+    (void)buildConstraintSystem(m, settings);
+    ADD_FAILURE() << "the sphere's designated sweep was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("volume 2"), std::string::npos) << e.what();
+  }
 }
