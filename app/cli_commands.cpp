@@ -313,33 +313,32 @@ int Commands::runSolve() {
   return solveExitCode(r);
 }
 
-int Commands::runExport() {
-  const auto [model, base] = modelAndBase();
-  const ConstraintSystem system =
+std::optional<Commands::Solved> Commands::solvedWithIntervals(const std::string& nothing) const {
+  auto [model, base] = modelAndBase();
+  ConstraintSystem system =
       buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
-  if (reportedInconsistent(system)) return 1;
-  const ModelSolution solution = solveModel(model, system, timeLimit_);
+  if (reportedInconsistent(system)) return std::nullopt;
+  ModelSolution solution = solveModel(model, system, timeLimit_);
   if (solution.result.x.empty()) {
-    std::cerr << "error: " << solveStatusName(solution.result.status) << "; nothing exported\n"
+    std::cerr << "error: " << solveStatusName(solution.result.status) << "; " << nothing << "\n"
               << solution.result.explanation;
-    return 1;
+    return std::nullopt;
   }
-  exportIntervals(model, system, solution, format_, output_);
+  return Solved{std::move(model), std::move(system), std::move(solution)};
+}
+
+int Commands::runExport() {
+  const auto solved = solvedWithIntervals("nothing exported");
+  if (!solved) return 1;
+  exportIntervals(solved->model, solved->system, solved->solution, format_, output_);
   std::cout << "wrote " << output_ << " (" << format_ << ")\n";
   return 0;
 }
 
 int Commands::runCheckMesh() {
-  const auto [model, base] = modelAndBase();
-  const ConstraintSystem system =
-      buildConstraintSystem(model, settings_.resolve(model.volumes().size(), base));
-  if (reportedInconsistent(system)) return 1;
-  const ModelSolution solution = solveModel(model, system, timeLimit_);
-  if (solution.result.x.empty()) {
-    std::cerr << "error: " << solveStatusName(solution.result.status) << "; nothing to mesh\n"
-              << solution.result.explanation;
-    return 1;
-  }
+  const auto solved = solvedWithIntervals("nothing to mesh");
+  if (!solved) return 1;
+  const auto& [model, system, solution] = *solved;
   GmshCheckOptions options;
   options.gmsh = gmsh_;
   options.timeLimitSeconds = gmshTimeLimit_;

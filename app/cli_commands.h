@@ -1,8 +1,11 @@
 #pragma once
 // The subcommands of iastudio-cli, declared once on a CLI11 app and run from parsed options.
 
+#include <optional>
 #include <string>
 
+#include "iastudio/constraint_system.h"
+#include "iastudio/model_solve.h"
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
 #include "settings_options.h"
@@ -53,6 +56,14 @@ class Commands {
   std::string project_;
   /// The model and the settings base: from --project when given, else MODEL and none.
   std::pair<Model, Settings> modelAndBase() const;
+  struct Solved {
+    Model model;
+    ConstraintSystem system;
+    ModelSolution solution;
+  };
+  /// The model, its system and a solution with intervals (export, check-mesh); nullopt once the
+  /// reason there is none (an inconsistent system, no solution: "...; `nothing`") is printed.
+  std::optional<Solved> solvedWithIntervals(const std::string& nothing) const;
   bool json_ = false;
   std::string output_;
   std::string size_ = "480x360";
