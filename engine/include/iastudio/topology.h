@@ -171,5 +171,7 @@ class Model {
 [[nodiscard]] BoundingBox volumeBox(const Model& model, const Volume& volume);
 /// The curves bounding a surface, every loop's, ascending, each once.
 [[nodiscard]] std::vector<Id> surfaceCurves(const Model& model, const Surface& surface);
+/// Whether a loop of the surface walks a curve twice (a seam: a cylinder's side, a sphere).
+[[nodiscard]] bool periodicSurface(const Model& model, const Surface& surface);
 
 }  // namespace iastudio

@@ -81,4 +81,14 @@ std::vector<Id> surfaceCurves(const Model& model, const Surface& surface) {
   return curves;
 }
 
+bool periodicSurface(const Model& model, const Surface& surface) {
+  for (Id loopId : surface.loops) {
+    const auto& uses = model.loop(loopId).uses;
+    for (size_t i = 0; i < uses.size(); ++i)
+      for (size_t k = i + 1; k < uses.size(); ++k)
+        if (uses[i].curve == uses[k].curve) return true;
+  }
+  return false;
+}
+
 }  // namespace iastudio

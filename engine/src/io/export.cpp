@@ -80,16 +80,6 @@ void findVolume(std::ostringstream& g, const Model& model, const Volume& v, doub
     << "EndIf\n";
 }
 
-bool periodic(const Model& model, const Surface& s) {
-  for (Id loopId : s.loops) {
-    const auto& uses = model.loop(loopId).uses;
-    for (size_t i = 0; i < uses.size(); ++i)
-      for (size_t k = i + 1; k < uses.size(); ++k)
-        if (uses[i].curve == uses[k].curve) return true;
-  }
-  return false;
-}
-
 /// Finds our curve among Gmsh's: the candidates are the curves whose box lies in ours grown by
 /// the curve's own size, and when none of those fits, every curve (Gmsh's boxes of arcs,
 /// B-splines and tolerant edges are loose, so a box test alone misses them); of those whose end
@@ -216,7 +206,7 @@ std::string gmshGeo(const Model& model, const ConstraintSystem& system,
     const Surface& s = model.surface(a.surface);
     // Gmsh cannot make a periodic face (a seam walked twice in its loop) transfinite: it sees the
     // two rims as a face with a hole. Blossom recombination still makes it quads.
-    if (periodic(model, s)) {
+    if (periodicSurface(model, s)) {
       g << "// surface " << s.id << ": " << schemeName(a.scheme)
         << " but periodic (seam): recombined, not transfinite in Gmsh\n";
       continue;

@@ -280,12 +280,12 @@ std::map<int, Id> matchCurves(const Model& model, const GmshMesh& mesh, double t
 /// For a mapped face without a seam: the quads a structured mesh has, (sum i) x (sum j).
 std::optional<long> structuredQuads(const Model& model, const SurfaceAnalysis& a,
                                     const std::vector<long>& x) {
-  if (a.scheme != Scheme::Map || a.loops.size() != 1) return std::nullopt;
+  if (a.scheme != Scheme::Map || a.loops.size() != 1 ||
+      periodicSurface(model, model.surface(a.surface)))
+    return std::nullopt;
   const Loop& loop = model.loop(a.loops[0].loop);
   long ni = 0, nj = 0;
   for (size_t k = 0; k < loop.uses.size(); ++k) {
-    for (size_t m = k + 1; m < loop.uses.size(); ++m)
-      if (loop.uses[k].curve == loop.uses[m].curve) return std::nullopt;
     const long n = intervalOf(x, loop.uses[k].curve);
     if (a.loops[0].labels[k] == Label::PlusI) ni += n;
     if (a.loops[0].labels[k] == Label::PlusJ) nj += n;
