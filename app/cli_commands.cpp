@@ -14,6 +14,7 @@
 #include "iastudio/examples.h"
 #include "iastudio/export.h"
 #include "iastudio/gmsh_check.h"
+#include "iastudio/merge.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
 #include "iastudio/model_solve.h"
@@ -90,6 +91,9 @@ std::optional<ui::PickedEntity> parseHighlight(const std::string& text) {
   return ui::PickedEntity{kind == "curve" ? EntityKind::Curve : EntityKind::Surface, id};
 }
 
+constexpr const char* kMergeHelp =
+    "imprint and merge touching volumes first (shared surfaces and curves; see `merge`)";
+
 /// --time-limit: finite, positive seconds, at most a million (NaN, inf and negatives are refused
 /// rather than wrapped into a deadline in the past).
 const CLI::Validator kSeconds(
@@ -109,14 +113,26 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   info_ = app.add_subcommand("info", "Print the topology of a model");
   info_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
   info_->add_flag("--json", json_, "Print JSON");
+  info_->add_flag("--merge", mergeFlag_, kMergeHelp);
+
+  merge_ = app.add_subcommand(
+      "merge", "Imprint and merge touching volumes; write the merged model (STEP or BREP)");
+  merge_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
+  merge_
+      ->add_option("--output,-o", output_,
+                   "file to write: .brep keeps the shared surfaces; .step/.stp holds the "
+                   "volumes apart, imprinted (read it with --merge)")
+      ->required();
 
   exportStep_ = app.add_subcommand("export-step", "Write a model (e.g. an example) as STEP");
   exportStep_->add_option("MODEL", model_, "STEP/BREP file or example:NAME")->required();
   exportStep_->add_option("--output,-o", output_, "STEP file to write")->required();
+  exportStep_->add_flag("--merge", mergeFlag_, kMergeHelp);
 
   constraints_ = app.add_subcommand(
       "constraints", "Print schemes, vertex types, i-j labels, constraint rows and curve goals");
   constraints_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  constraints_->add_flag("--merge", mergeFlag_, kMergeHelp);
   constraints_->add_option("--project", project_,
                            "a project file (.iaproj): its model and settings");
   constraints_->add_flag("--json", json_, "Print JSON");
@@ -131,6 +147,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
 
   solve_ = app.add_subcommand("solve", "Assign intervals to every curve of a model");
   solve_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  solve_->add_flag("--merge", mergeFlag_, kMergeHelp);
   solve_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   solve_->add_flag("--json", json_, "Print JSON");
   solve_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str()->check(kSeconds);
@@ -139,6 +156,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   export_ =
       app.add_subcommand("export", "Solve and write the intervals for Cubit, Gmsh or as JSON");
   export_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  export_->add_flag("--merge", mergeFlag_, kMergeHelp);
   export_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   export_->add_option("--format", format_, "cubit, gmsh or json")
       ->check(CLI::IsMember({"cubit", "gmsh", "json"}))
@@ -152,6 +170,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   checkMesh_ = app.add_subcommand(
       "check-mesh", "Solve, mesh every face with Gmsh from the export and compare (all quads?)");
   checkMesh_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  checkMesh_->add_flag("--merge", mergeFlag_, kMergeHelp);
   checkMesh_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   checkMesh_->add_option("--gmsh", gmsh_, "the gmsh executable")->capture_default_str();
   checkMesh_->add_option("--gmsh-time-limit", gmshTimeLimit_, "seconds for gmsh")
@@ -164,6 +183,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
 
   render_ = app.add_subcommand("render", "Render a model to a PNG without a window");
   render_->add_option("MODEL", model_, "STEP/BREP file or example:NAME (or --project)");
+  render_->add_flag("--merge", mergeFlag_, kMergeHelp);
   render_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   render_->add_option("--output,-o", output_, "PNG file to write")->required();
   render_->add_option("--size", size_, "WIDTHxHEIGHT")->capture_default_str();
@@ -182,6 +202,7 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
                       "constraint row N, or the first row of a kind (sweep-order, map-i, ...): "
                       "draw its curves thick");
   render_->add_flag("--solve", solve_flag_, "solve and draw each curve's intervals");
+  render_->add_option("--hide-volume", hiddenVolumes_, "a volume not to draw (repeatable)");
   settings_.addTo(*render_, "--interval-size");
 }
 
@@ -195,6 +216,7 @@ int Commands::run() {
   if (*solve_) return runSolve();
   if (*export_) return runExport();
   if (*checkMesh_) return runCheckMesh();
+  if (*merge_) return runMerge();
   return 2;
 }
 
@@ -203,10 +225,66 @@ int Commands::runExamples() {
   return 0;
 }
 
+Model Commands::modelArgument() const {
+  Model model = loadModel(model_);
+  return mergeFlag_ ? imprintAndMerge(model).model : model;
+}
+
 int Commands::runInfo() {
-  const Model model = loadModel(model_);
+  const Model model = modelArgument();
   const auto sweeps = intendedSweeps(model);
-  std::cout << (json_ ? modelToJson(model, sweeps) + "\n" : modelSummary(model, sweeps));
+  // The readiness check of an assembly: touching surfaces a merge would share.
+  const std::vector<SurfaceContact> contacts = unmergedContacts(model);
+  const SharedEntities shared = sharedEntities(model);
+  if (json_) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::parse(modelToJson(model, sweeps));
+    out["shared"] = {{"surfaces", shared.surfaces}, {"curves", shared.curves}};
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const SurfaceContact& c : contacts)
+      list.push_back({{"surface", c.surface},
+                      {"volume", c.volume},
+                      {"other_surface", c.otherSurface},
+                      {"other_volume", c.otherVolume},
+                      {"text", contactText(c)}});
+    out["unmerged_contacts"] = list;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << modelSummary(model, sweeps);
+  if (model.volumes().size() > 1)
+    std::cout << "  merged: " << shared.surfaces.size() << " surfaces and " << shared.curves.size()
+              << " curves shared between volumes\n";
+  for (const SurfaceContact& c : contacts) std::cout << "  not merged: " << contactText(c) << "\n";
+  if (!contacts.empty())
+    std::cout << "  " << contacts.size()
+              << (contacts.size() == 1 ? " touching surface pair is"
+                                       : " touching surface pairs are")
+              << " not merged: run with --merge (or `merge`) for a conformal mesh\n";
+  return 0;
+}
+
+int Commands::runMerge() {
+  const Model model = loadModel(model_);
+  const MergeResult merged = imprintAndMerge(model);
+  const SharedEntities shared = sharedEntities(merged.model);
+  std::string ext = std::filesystem::path(output_).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".brep" || ext == ".brp")
+    writeBrep(merged.model, output_);
+  else if (ext == ".step" || ext == ".stp")
+    writeStep(merged.model, output_);
+  else
+    throw InputError(output_ + ": expected a .step, .stp or .brep file to write");
+  std::cout << model.source() << ": " << model.volumes().size() << " volumes, "
+            << merged.contacts.size()
+            << (merged.contacts.size() == 1 ? " touching surface pair" : " touching surface pairs")
+            << " merged in " << merged.seconds << " s: " << merged.model.surfaces().size()
+            << " surfaces (" << shared.surfaces.size() << " shared), "
+            << merged.model.curves().size() << " curves (" << shared.curves.size() << " shared)\n"
+            << "wrote " << output_ << "\n";
+  if (ext != ".brep" && ext != ".brp")
+    std::cout << "note: STEP holds the volumes apart (their faces imprinted): read it with "
+                 "--merge to share them again, or write .brep to keep them shared\n";
   return 0;
 }
 
@@ -215,9 +293,10 @@ std::pair<Model, Settings> Commands::modelAndBase() const {
   if (project_.empty() && model_.empty()) throw InputError("MODEL or --project is required");
   if (model_.empty()) {
     Project project = readProject(project_);
+    project.merge = project.merge || mergeFlag_;
     return {loadProjectModel(project), project.settings};
   }
-  return {loadModel(model_), Settings{}};
+  return {modelArgument(), Settings{}};
 }
 
 int Commands::runConstraints() {
@@ -354,7 +433,7 @@ int Commands::runCheckMesh() {
 }
 
 int Commands::runExportStep() {
-  writeStep(loadModel(model_), output_);
+  writeStep(modelArgument(), output_);
   std::cout << "wrote " << output_ << "\n";
   return 0;
 }
@@ -378,6 +457,7 @@ int Commands::runRender() {
   options.osMesaContext = ui::createOsMesaContext;
 #endif
   const auto [model, base] = modelAndBase();
+  for (Id v : hiddenVolumes_) options.hiddenVolumes.insert(model.volume(v).id);
   const Settings settings = settings_.resolve(model.volumes().size(), base);
   const bool surfaceSelected = options.highlight && options.highlight->kind == EntityKind::Surface;
   if (surfaceSelected) (void)model.surface(options.highlight->id);

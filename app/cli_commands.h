@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "iastudio/constraint_system.h"
 #include "iastudio/model_solve.h"
@@ -33,6 +34,9 @@ class Commands {
   int runSolve();
   int runExport();
   int runCheckMesh();
+  int runMerge();
+  /// MODEL, imprinted and merged with --merge.
+  Model modelArgument() const;
 
   CLI::App& app_;
   int argc_;
@@ -46,6 +50,8 @@ class Commands {
   CLI::App* solve_ = nullptr;
   CLI::App* export_ = nullptr;
   CLI::App* checkMesh_ = nullptr;
+  CLI::App* merge_ = nullptr;
+  bool mergeFlag_ = false;
   std::string gmsh_ = "gmsh";
   double gmshTimeLimit_ = 300;
   std::string format_ = "json";
@@ -74,6 +80,7 @@ class Commands {
   std::string highlight_;
   std::string emphasizeRow_;  ///< "N" (a row id) or "KIND" (its first row, e.g. sweep-order)
   bool solve_flag_ = false;
+  std::vector<int> hiddenVolumes_;
 };
 
 }  // namespace iastudio::cli

@@ -16,6 +16,7 @@ add_library(iastudio_engine STATIC
   src/geometry/examples.cpp
   src/geometry/model.cpp
   src/geometry/model_builder.cpp
+  src/geometry/merge.cpp
   src/geometry/model_io.cpp
   src/surface/scheme.cpp
   src/surface/scheme_rows.cpp

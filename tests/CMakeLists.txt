@@ -11,6 +11,7 @@ add_executable(iastudio_engine_tests
   engine/common/ratio_test.cpp
   engine/common/sense_test.cpp
   engine/common/union_find_test.cpp
+  engine/geometry/merge_test.cpp
   engine/geometry/model_io_test.cpp
   engine/geometry/topology_test.cpp
   engine/surface/scheme_rows_test.cpp
@@ -223,6 +224,19 @@ iastudio_cli_test(closed_curve_min_word 1 "error: --closed-curve-min three: expe
 # --auto-sweep sweeps every volume it can and names the others with the reason
 iastudio_cli_test(auto_sweep_per_volume 0 "optimal in [^\n]*\n  unswept: volume 2: no sweep direction fits \\(no planar surface to sweep from\\)"
                   solve ${DATA}/box-and-sphere.step --auto-sweep)
+# Imprint and merge: the readiness report names the touching pair; merge shares it
+iastudio_cli_test(info_not_merged 0 "not merged: surface 2 of volume 1 overlaps surface 7 of volume 2 but is not merged\n  1 touching surface pair is not merged"
+                  info ${DATA}/two-touching-boxes.step)
+iastudio_cli_test(info_merge 0 "surface 2 \\(plane, merged between volumes 1 and 2\\)[^\n]*\n.*merged: 1 surfaces and 4 curves shared between volumes\n$"
+                  info ${DATA}/two-touching-boxes.step --merge)
+iastudio_cli_test(merge_brep 0 "2 volumes, 1 touching surface pair merged in [0-9.e-]+ s: 11 surfaces \\(1 shared\\), 20 curves \\(4 shared\\)\nwrote [^\n]*merged.brep"
+                  merge ${DATA}/two-touching-boxes.step --output ${CMAKE_CURRENT_BINARY_DIR}/merged.brep)
+iastudio_cli_test(merge_overlapping 1 "error: volume 1 overlaps another volume: the merge would split it into 2 volumes"
+                  merge ${DATA}/two-overlapping-boxes.step --output ${CMAKE_CURRENT_BINARY_DIR}/never.step)
+iastudio_cli_test(merge_bad_extension 1 "error: [^\n]*merged.txt: expected a .step, .stp or .brep file to write"
+                  merge ${DATA}/two-touching-boxes.step --output ${CMAKE_CURRENT_BINARY_DIR}/merged.txt)
+iastudio_cli_test(solve_merged_assembly 0 "example:bolted-plates: optimal in"
+                  solve example:bolted-plates --auto-sweep)
 # check-mesh: Gmsh meshes the export; every curve carries our intervals, every face is quads
 iastudio_cli_test(check_mesh 0 "example:cam-shaft: 18 of 18 curves agree; 9 of 9 faces all quads \\(4 structured checked\\); [0-9,]+ quads, 0 triangles"
                   check-mesh example:cam-shaft --auto-sweep)
@@ -233,7 +247,7 @@ iastudio_cli_test(export_unwritable 1 "error: /nonexistent-dir/cam.geo.brep: can
 
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole
-                fig11-a fig11-b fig11-c l-block)
+                fig11-a fig11-b fig11-c l-block bolted-plates stacked-blocks-4)
   iastudio_render_test(${example} example:${example})
 endforeach()
 iastudio_render_test(cam-shaft-top example:cam-shaft VIEW top)
@@ -251,6 +265,10 @@ iastudio_render_test(cam-shaft-solved example:cam-shaft SIZE 480x360 ARGS --swee
 # A selected constraint row's curves drawn thick (the blind hole's order row).
 iastudio_render_test(blind-hole-block-row example:blind-hole-block SIZE 480x360
                      ARGS --sweep-direction 0,0,-1 --row sweep-order)
+# An assembly with its outer volumes hidden: the stud's linking set through both plates and the
+# nut, the lower plate's sweep, curves merged between volumes in their own colour.
+iastudio_render_test(bolted-plates-inside example:bolted-plates SIZE 480x360
+                     ARGS --hide-volume 1 --hide-volume 4 --sweep-direction 0,0,-1 --solve)
 # EGL gives the same pixels as OSMesa: the same baseline serves.
 iastudio_render_test(cam-shaft-egl example:cam-shaft BACKEND egl BASELINE cam-shaft)
 # The comparison can fail: a highlighted curve, a different solid, another view.
@@ -259,6 +277,8 @@ iastudio_render_test(mismatch-highlighted-curve example:cam-shaft BASELINE cam-s
 iastudio_render_test(mismatch-other-solid example:through-hole-block BASELINE blind-hole-block
                      EXPECT_MISMATCH)
 iastudio_render_test(mismatch-other-view example:l-block VIEW right BASELINE l-block EXPECT_MISMATCH)
+iastudio_render_test(mismatch-hidden-volume example:bolted-plates BASELINE bolted-plates
+                     EXPECT_MISMATCH ARGS --hide-volume 1)
 
 # --- GUI under Xvfb (one ctest entry: the suite needs an X server to start) ---
 if(IASTUDIO_BUILD_GUI)

@@ -1,6 +1,7 @@
 // Work that must not be lost: undo/redo with save and reopen, bad projects and unwritable paths,
 // exported images and intervals, and crash recovery of a killed GUI process.
 #include "gui_fixture.h"
+#include "model_scene.h"
 
 using namespace iastudio;
 using namespace iastudio::ui;
@@ -193,4 +194,53 @@ TEST(GuiRecovery, EditsOfAKilledProcessAreOfferedBackAndRestored) {
   EXPECT_FALSE(QFile::exists(autosave));
   qunsetenv("IASTUDIO_AUTOSAVE_DIR");
   qunsetenv("IASTUDIO_AUTOSAVE_MS");
+}
+
+TEST_F(GuiTest, ImprintAndMergeIsOneUndoableStepAndAMergedProjectReopensMerged) {
+  const QString boxes = QString(IASTUDIO_DATA_DIR) + "/two-touching-boxes.step";
+  ASSERT_TRUE(window_->openModel(boxes));
+  EXPECT_EQ(window_->session()->model().surfaces().size(), 12u);
+  Settings s = window_->session()->settings();
+  s.curves[3].intervals = 5;  // a curve id the merge renumbers: dropped with the old model
+  s.sweeps[2].direction = Vec3{0, 0, -1};  // by volume: kept
+  ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  menuAction(*window_, "Imprint and &merge volumes")->trigger();
+  ASSERT_TRUE(window_->session()->merged()) << window_->messages()->latest().toStdString();
+  const Model& merged = window_->session()->model();
+  EXPECT_EQ(merged.surfaces().size(), 11u);
+  EXPECT_EQ(window_->session()->settings().curves.count(3), 0u);
+  EXPECT_EQ(window_->session()->settings().sweeps.count(2), 1u);
+  EXPECT_EQ(window_->view()->scene()->hiddenVolumes().size(), 0u);
+  // The view and the tree draw the merged model: selecting its shared surface works.
+  Id shared = 0;
+  for (const Surface& f : merged.surfaces())
+    if (f.volumes.size() == 2) shared = f.id;
+  ASSERT_NE(shared, 0);
+  window_->select(PickedEntity{EntityKind::Surface, shared});
+  EXPECT_TRUE(window_->properties()->toPlainText().contains("volume 1, volume 2 (merged)"))
+      << window_->properties()->toPlainText().toStdString();
+  // Isolating the selection's volume hides the other one; show all brings it back.
+  menuAction(*window_, "&Isolate the selection's volume")->trigger();
+  EXPECT_EQ(window_->view()->scene()->hiddenVolumes(), (std::set<Id>{2}));
+  menuAction(*window_, "Show &all volumes")->trigger();
+  EXPECT_TRUE(window_->view()->scene()->hiddenVolumes().empty());
+  // Undo brings the unmerged model back with its curve setting; redo merges again.
+  menuAction(*window_, "&Undo")->trigger();
+  EXPECT_FALSE(window_->session()->merged());
+  EXPECT_EQ(window_->session()->model().surfaces().size(), 12u);
+  EXPECT_EQ(window_->session()->settings().curves.at(3).intervals, 5);
+  menuAction(*window_, "&Redo")->trigger();
+  ASSERT_TRUE(window_->session()->merged());
+  // Saved and reopened: merged again, the same solution.
+  QTemporaryDir dir;
+  const QString project = dir.filePath("boxes.iaproj");
+  const std::vector<long> solved = waitForSolution(*window_).result.x;
+  ASSERT_TRUE(window_->saveProject(project));
+  EXPECT_TRUE(readProject(project.toStdString()).merge);
+  MainWindow reopened;
+  reopened.setErrorReporter([](const QString& m) { ADD_FAILURE() << m.toStdString(); });
+  ASSERT_TRUE(reopened.openProject(project));
+  EXPECT_TRUE(reopened.session()->merged());
+  EXPECT_EQ(reopened.session()->model().surfaces().size(), 11u);
+  EXPECT_EQ(waitForSolution(reopened).result.x, solved);
 }

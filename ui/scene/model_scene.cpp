@@ -24,6 +24,8 @@
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+
 namespace iastudio::ui {
 
 namespace {
@@ -67,11 +69,17 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, bool scalars) {
   return actor;
 }
 
-vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model) {
+bool allHidden(const std::vector<Id>& volumes, const std::set<Id>& hidden) {
+  return !volumes.empty() &&
+         std::all_of(volumes.begin(), volumes.end(), [&](Id v) { return hidden.count(v) > 0; });
+}
+
+vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model, const std::set<Id>& hidden) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   auto ids = idArray();
   for (const Surface& s : model.surfaces()) {
+    if (allHidden(s.volumes, hidden)) continue;
     const vtkIdType base = points->GetNumberOfPoints();
     for (const Vec3& p : s.display.points) points->InsertNextPoint(p.x, p.y, p.z);
     for (const auto& t : s.display.triangles) {
@@ -97,11 +105,12 @@ vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model) {
   return result;
 }
 
-vtkSmartPointer<vtkPolyData> buildCurves(const Model& model) {
+vtkSmartPointer<vtkPolyData> buildCurves(const Model& model, const std::set<Id>& hidden) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   auto ids = idArray();
   for (const Curve& c : model.curves()) {
+    if (!hidden.empty() && allHidden(curveVolumes(model, c), hidden)) continue;
     lines->InsertNextCell(static_cast<int>(c.polyline.size()));
     for (const Vec3& p : c.polyline) lines->InsertCellPoint(points->InsertNextPoint(p.x, p.y, p.z));
     ids->InsertNextValue(c.id);
@@ -134,14 +143,12 @@ vtkSmartPointer<vtkPolyData> buildVertices(const Model& model) {
 ModelScene::ModelScene(const Model& model, SceneStyle style) : style_(style), model_(&model) {
   // Lines lie exactly on the surfaces' boundaries: push the polygons back, never the lines.
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
-  surfaces_ = buildSurfaces(model);
-  curves_ = buildCurves(model);
+  surfaces_ = buildSurfaces(model, hidden_);
+  curves_ = buildCurves(model, hidden_);
   vertices_ = buildVertices(model);
-  for (vtkPolyData* data : {surfaces_.Get(), curves_.Get()}) {
-    auto colors = colorArray();
-    colors->SetNumberOfTuples(data->GetNumberOfCells());
-    data->GetCellData()->SetScalars(colors);
-  }
+  addColorArrays();
+  for (const Curve& c : model.curves())
+    if (curveVolumes(model, c).size() > 1) sharedCurves_.insert(c.id);
   surfaceActor_ = actorFor(surfaces_, true);
   surfaceActor_->GetProperty()->SetAmbient(0.15);
   surfaceActor_->GetProperty()->SetDiffuse(0.85);
@@ -167,6 +174,25 @@ ModelScene::ModelScene(const Model& model, SceneStyle style) : style_(style), mo
 }
 
 ModelScene::~ModelScene() = default;
+
+void ModelScene::addColorArrays() {
+  for (vtkPolyData* data : {surfaces_.Get(), curves_.Get()}) {
+    auto colors = colorArray();
+    colors->SetNumberOfTuples(data->GetNumberOfCells());
+    data->GetCellData()->SetScalars(colors);
+  }
+}
+
+void ModelScene::setHiddenVolumes(const std::set<Id>& volumes) {
+  if (volumes == hidden_ || !model_) return;
+  hidden_ = volumes;
+  surfaces_ = buildSurfaces(*model_, hidden_);
+  curves_ = buildCurves(*model_, hidden_);
+  addColorArrays();
+  vtkPolyDataMapper::SafeDownCast(surfaceActor_->GetMapper())->SetInputData(surfaces_);
+  vtkPolyDataMapper::SafeDownCast(curveActor_->GetMapper())->SetInputData(curves_);
+  recolor();
+}
 
 vtkActor* ModelScene::surfaceActor() const { return surfaceActor_; }
 vtkActor* ModelScene::curveActor() const { return curveActor_; }
@@ -431,16 +457,22 @@ void ModelScene::setHighlight(std::optional<PickedEntity> entity) {
 }
 
 void ModelScene::recolor() {
-  auto paint = [this](vtkPolyData* data, EntityKind kind, const Rgb& normal, const Rgb& lit) {
+  // Several volumes: each its own tint, and curves merged between volumes in their own colour.
+  const bool assembly = model_ && model_->volumes().size() > 1;
+  auto paint = [&](vtkPolyData* data, EntityKind kind, const Rgb& normal, const Rgb& lit) {
     auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityId));
     auto* colors = vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars());
     for (vtkIdType i = 0; i < data->GetNumberOfCells(); ++i) {
       const Id id = ids->GetValue(i);
       const bool on = highlight_ && highlight_->kind == kind && highlight_->id == id;
-      const Rgb* base = &normal;
-      if (kind == EntityKind::Surface)
-        if (auto it = surfaceColors_.find(id); it != surfaceColors_.end()) base = &it->second;
-      setColor(colors, i, on ? lit : *base);
+      Rgb base = normal;
+      if (kind == EntityKind::Surface) {
+        if (assembly) base = volumeTint(model_->surface(id).volume);
+        if (auto it = surfaceColors_.find(id); it != surfaceColors_.end()) base = it->second;
+      } else if (sharedCurves_.count(id)) {
+        base = style_.sharedCurve;
+      }
+      setColor(colors, i, on ? lit : base);
     }
     colors->Modified();
     data->Modified();

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "iastudio/topology.h"
@@ -48,6 +49,10 @@ class ModelScene {
   /// curves) the count at its middle. nullptr removes them. intervals[c - 1] is curve c's.
   void setIntervals(const std::vector<long>* intervals);
   [[nodiscard]] size_t intervalPropCount() const { return intervalProps_.size(); }
+  /// Volumes not drawn (their surfaces, and curves on no shown volume); empty shows all. For
+  /// looking inside an assembly (a stud in its plates).
+  void setHiddenVolumes(const std::set<Id>& volumes);
+  [[nodiscard]] const std::set<Id>& hiddenVolumes() const { return hidden_; }
   /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
@@ -60,6 +65,7 @@ class ModelScene {
 
  private:
   void recolor();
+  void addColorArrays();
 
   SceneStyle style_;
   vtkSmartPointer<vtkPolyData> surfaces_, curves_, vertices_;
@@ -74,6 +80,8 @@ class ModelScene {
   const Model* model_ = nullptr;     // the model the scene was built from (outlives the scene)
   std::map<Id, Rgb> surfaceColors_;  // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
+  std::set<Id> hidden_;
+  std::set<Id> sharedCurves_;  // curves on more than one volume (a merged assembly)
 };
 
 }  // namespace iastudio::ui

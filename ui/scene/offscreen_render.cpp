@@ -78,6 +78,7 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   if (options.overlay) scene.setSurfaceOverlay(&*options.overlay);
   if (options.sweep) scene.setSweepOverlay(&*options.sweep);
   if (!options.emphasizedCurves.empty()) scene.setEmphasizedCurves(options.emphasizedCurves);
+  if (!options.hiddenVolumes.empty()) scene.setHiddenVolumes(options.hiddenVolumes);
   if (!options.intervals.empty()) scene.setIntervals(&options.intervals);
   window->AddRenderer(renderer);
   if (options.camera)

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "camera_view.h"
@@ -23,6 +24,7 @@ struct RenderOptions {
   std::optional<SurfaceOverlay> overlay;  ///< vertex types and labels of one surface
   std::optional<SweepOverlay> sweep;      ///< linking sets, super-vertices, paths
   std::vector<Id> emphasizedCurves;       ///< drawn thick (a constraint row's curves)
+  std::set<Id> hiddenVolumes;             ///< not drawn (to see inside an assembly)
   std::vector<long> intervals;            ///< solved intervals per curve (node marks, counts)
   /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
   std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;

@@ -14,11 +14,21 @@ struct SceneStyle {
   Rgb surface{0.70, 0.76, 0.84};
   Rgb curve{0.08, 0.09, 0.12};
   Rgb vertex{0.55, 0.10, 0.10};
+  Rgb sharedCurve{0.62, 0.05, 0.45};       ///< a curve merged between volumes (on more than one)
   Rgb highlight{1.00, 0.55, 0.05};         ///< a selected curve
   Rgb highlightSurface{1.00, 0.90, 0.55};  ///< a selected surface (pale: its labels stay legible)
   double curveWidth = 2.0;
   double highlightCurveWidth = 5.0;
   double vertexSize = 7.0;
 };
+
+/// The plain colour of volume `id` in a model of several (muted tints, distinct from the sweep
+/// overlay's saturated linking-set colours); a single volume keeps SceneStyle::surface.
+[[nodiscard]] inline Rgb volumeTint(int id) {
+  static const Rgb tints[] = {{0.70, 0.76, 0.84}, {0.84, 0.78, 0.66}, {0.72, 0.83, 0.72},
+                              {0.83, 0.72, 0.80}, {0.70, 0.82, 0.84}, {0.84, 0.74, 0.70},
+                              {0.78, 0.78, 0.70}, {0.76, 0.72, 0.86}};
+  return tints[(id - 1) % 8];
+}
 
 }  // namespace iastudio::ui

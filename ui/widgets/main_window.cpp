@@ -3,21 +3,26 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFileDialog>
+#include <QFutureWatcher>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTimer>
 #include <QUndoView>
+#include <QtConcurrent/QtConcurrent>
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
 #include "iastudio/by_id.h"
 #include "iastudio/examples.h"
+#include "iastudio/merge.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
 #include "message_panel.h"
@@ -303,6 +308,12 @@ void MainWindow::buildMenus() {
     if (!path.isEmpty()) saveProject(path);
   });
   file->addSeparator();
+  QAction* merge =
+      file->addAction(tr("Imprint and &merge volumes"), this, [this] { imprintAndMergeVolumes(); });
+  merge->setStatusTip(
+      tr("Share the surfaces and curves where volumes touch, as Cubit's "
+         "imprint all; merge all (undoable)"));
+  file->addSeparator();
   file->addAction(tr("Load settings..."), this, [this] {
     if (!session_) return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Load settings"), QString(),
@@ -353,6 +364,7 @@ void MainWindow::buildMenus() {
   for (const ExampleInfo& info : listExamples()) {
     QString name = QString::fromStdString(info.name);
     if (name == "plate-holes-N") name = "plate-holes-16";
+    if (name == "stacked-blocks-N") name = "stacked-blocks-4";
     QAction* action =
         examples->addAction(name, this, [this, name] { openModel("example:" + name); });
     action->setToolTip(QString::fromStdString(info.description));
@@ -396,6 +408,61 @@ void MainWindow::buildMenus() {
   }
   viewMenu->addSeparator();
   viewMenu->addAction(tr("Clear selection"), this, [this] { select(std::nullopt); });
+  viewMenu->addSeparator();
+  viewMenu->addAction(tr("&Hide the selection's volume"), this, [this] {
+    for (Id v : selectedVolumes()) hidden_.insert(v);
+    view_->setHiddenVolumes(hidden_);
+  });
+  viewMenu->addAction(tr("&Isolate the selection's volume"), this, [this] {
+    const std::vector<Id> keep = selectedVolumes();
+    if (!session_ || keep.empty()) return;
+    hidden_.clear();
+    for (const Volume& v : session_->model().volumes())
+      if (std::find(keep.begin(), keep.end(), v.id) == keep.end()) hidden_.insert(v.id);
+    view_->setHiddenVolumes(hidden_);
+  });
+  viewMenu->addAction(tr("Show &all volumes"), this, [this] {
+    hidden_.clear();
+    view_->setHiddenVolumes(hidden_);
+  });
+}
+
+bool MainWindow::imprintAndMergeVolumes() {
+  if (!session_) return false;
+  if (session_->model().volumes().size() < 2) {
+    reportError(tr("%1 has one volume: nothing to merge").arg(session_->modelSpec()));
+    return false;
+  }
+  QProgressDialog progress(
+      tr("Imprinting and merging %1 volumes...").arg(session_->model().volumes().size()), QString(),
+      0, 0, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  QFutureWatcher<MergeResult> watcher;
+  QEventLoop wait;
+  connect(&watcher, &QFutureWatcher<MergeResult>::finished, &wait, &QEventLoop::quit);
+  const Model model = session_->model();  // the job's own copy (the exact geometry is shared)
+  watcher.setFuture(QtConcurrent::run([model] { return imprintAndMerge(model); }));
+  if (!watcher.isFinished()) wait.exec();  // repaints and menus stay live meanwhile
+  progress.reset();
+  try {
+    MergeResult merged = watcher.result();
+    const size_t contacts = merged.contacts.size();
+    const SharedEntities shared = sharedEntities(merged.model);
+    if (auto refusal = session_->adoptMerged(tr("Imprint and merge"), std::move(merged.model))) {
+      reportError(*refusal);
+      return false;
+    }
+    statusBar()->showMessage(tr("merged %1 touching surface pairs: %2 surfaces and %3 curves "
+                                "shared between volumes")
+                                 .arg(contacts)
+                                 .arg(shared.surfaces.size())
+                                 .arg(shared.curves.size()));
+    return true;
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
 }
 
 bool MainWindow::openModel(const QString& spec) {
@@ -422,6 +489,16 @@ bool MainWindow::openModel(const QString& spec) {
 void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& projectPath) {
   session_ = std::move(session);
   projectPath_ = projectPath;
+  connect(session_.get(), &ModelSession::modelReplaced, this, [this] {
+    // The old model is gone: every view takes the new one before anything draws.
+    selection_.reset();
+    draft_.clear();
+    emphasized_.clear();
+    solution_.reset();
+    hidden_.clear();
+    view_->setModel(session_->model());
+    tree_->setModel(&session_->model());
+  });
   connect(session_.get(), &ModelSession::changed, this, [this] {
     refreshModelViews();
     refreshSelection();
@@ -442,6 +519,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   emphasized_.clear();
   const Model& model = session_->model();
   selection_.reset();
+  hidden_.clear();
   view_->setModel(model);
   tree_->setModel(&model);
   refreshModelViews();
@@ -456,6 +534,21 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
                                .arg(model.curves().size())
                                .arg(model.vertices().size()));
   offerRecovery();
+}
+
+std::vector<Id> MainWindow::selectedVolumes() const {
+  if (!session_ || !selection_) return {};
+  const Model& m = session_->model();
+  switch (selection_->kind) {
+    case EntityKind::Volume:
+      return {m.volume(selection_->id).id};
+    case EntityKind::Surface:
+      return {m.surface(selection_->id).volume};  // a merged surface: its first volume
+    case EntityKind::Curve:
+      return {curveVolumes(m, m.curve(selection_->id)).front()};
+    default:
+      return {};
+  }
 }
 
 void MainWindow::select(std::optional<PickedEntity> entity) {
@@ -490,7 +583,7 @@ void MainWindow::refreshModelViews() {
 
 void MainWindow::refreshSelection() {
   if (!session_) {
-    properties_->show(nullptr, std::nullopt);
+    properties_->show(nullptr, nullptr, std::nullopt);
     editors_->setCurrentIndex(0);
     return;
   }
@@ -499,7 +592,7 @@ void MainWindow::refreshSelection() {
   const bool drawable =
       entity && (entity->kind == EntityKind::Surface || entity->kind == EntityKind::Curve);
   view_->setHighlight(drawable ? entity : std::nullopt);
-  properties_->show(&model, entity);
+  properties_->show(&model, &session_->system(), entity);
   if (entity && entity->kind == EntityKind::Surface) {
     const SurfaceAnalysis& a = session_->system().surfaces[entity->id];
     const SurfaceOverlay overlay = makeSurfaceOverlay(model, a);

@@ -7,6 +7,8 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
+#include <vector>
 
 class QStackedWidget;
 class QAction;
@@ -49,6 +51,10 @@ class MainWindow : public QMainWindow {
   bool applySettings(const QString& text, const Settings& settings);
   /// Opens a project (.iaproj): its model (refused when the file changed) and settings.
   bool openProject(const QString& path);
+  /// File > Imprint and merge: the merge runs off the GUI thread behind a progress dialog, then
+  /// replaces the model as one undoable step (ModelSession::adoptMerged). False with the reason
+  /// in the Messages panel when the engine refuses (overlapping volumes).
+  bool imprintAndMergeVolumes();
   /// Saves the project atomically; the history becomes clean and the autosave is removed.
   bool saveProject(const QString& path);
   /// Writes the autosave now if there are edits since the last one (the timer calls it).
@@ -109,6 +115,9 @@ class MainWindow : public QMainWindow {
   void refreshSelection();
   void refreshModelViews();
   void sweepAll(std::optional<Vec3> direction);
+  /// The volume(s) of the selected entity, for hide and isolate.
+  [[nodiscard]] std::vector<Id> selectedVolumes() const;
+  std::set<Id> hidden_;  // volumes not drawn
 
   std::unique_ptr<ModelSession> session_;
   std::optional<PickedEntity> selection_;

@@ -106,8 +106,9 @@ bool MainWindow::openProject(const QString& path) {
   QApplication::setOverrideCursor(Qt::WaitCursor);
   try {
     const Project project = readProject(path.toStdString());
-    loaded = std::make_unique<ModelSession>(
-        loadProjectModel(project), QString::fromStdString(project.modelSpec), project.settings);
+    loaded = std::make_unique<ModelSession>(loadProjectModel(project),
+                                            QString::fromStdString(project.modelSpec),
+                                            project.settings, project.merge);
   } catch (const std::exception& e) {
     QApplication::restoreOverrideCursor();
     reportError(QString::fromStdString(e.what()));
@@ -138,6 +139,7 @@ Project MainWindow::currentProject() const {
   p.modelSpec = spec;
   p.modelHash = contentHash(spec);
   p.settings = session_->settings();
+  p.merge = session_->merged();
   // The intervals on screen, when they answer these settings (not a solve still running).
   if (solution_ && solver_->current()) p.solution = solution_->result.x;
   return p;
@@ -194,6 +196,8 @@ void MainWindow::offerRecovery() {
   }
   try {
     const Project saved = readProject(path.toStdString());
+    // Edits made after a merge name the merged ids: merge first.
+    if (saved.merge && !session_->merged() && !imprintAndMergeVolumes()) return;
     if (auto refusal = session_->edit(tr("Restore autosaved edits"), saved.settings))
       messages_->report(*refusal);
   } catch (const std::exception& e) {

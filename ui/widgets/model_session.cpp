@@ -25,14 +25,67 @@ class SettingsEdit : public QUndoCommand {
   Settings before_, after_;
 };
 
+/// Replaces the model with its settings (a merge); undo puts the old model and settings back.
+class ModelSwap : public QUndoCommand {
+ public:
+  struct State {
+    Model model;
+    Settings settings;
+    bool merged;
+  };
+  ModelSwap(ModelSession* session, State before, State after, const QString& text)
+      : QUndoCommand(text),
+        session_(session),
+        before_(std::move(before)),
+        after_(std::move(after)) {}
+  void redo() override { session_->restoreModel(after_.model, after_.settings, after_.merged); }
+  void undo() override { session_->restoreModel(before_.model, before_.settings, before_.merged); }
+
+ private:
+  ModelSession* session_;
+  State before_, after_;
+};
+
+/// What survives a merge: the settings keyed by volume (volume ids stay).
+Settings volumeLevelSettings(const Settings& s) {
+  Settings kept;
+  kept.size = s.size;
+  kept.closedCurveMinimum = s.closedCurveMinimum;
+  kept.volumes = s.volumes;
+  for (const auto& [volume, sweep] : s.sweeps)
+    if (sweep.automatic || sweep.direction) kept.sweeps[volume] = sweep;
+  return kept;
+}
+
 }  // namespace
 
-ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, QObject* parent)
+ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, bool merged,
+                           QObject* parent)
     : QObject(parent),
       model_(std::move(model)),
       spec_(std::move(modelSpec)),
       settings_(std::move(settings)),
-      system_(buildConstraintSystem(model_, settings_)) {}
+      system_(buildConstraintSystem(model_, settings_)),
+      merged_(merged) {}
+
+std::optional<QString> ModelSession::adoptMerged(const QString& text, Model merged) {
+  const Settings kept = volumeLevelSettings(settings_);
+  try {
+    (void)buildConstraintSystem(merged, kept);
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
+  undo_.push(
+      new ModelSwap(this, {model_, settings_, merged_}, {std::move(merged), kept, true}, text));
+  return std::nullopt;
+}
+
+void ModelSession::restoreModel(const Model& model, const Settings& settings, bool merged) {
+  model_ = model;
+  merged_ = merged;
+  emit modelReplaced();
+  restore(settings);
+}
 
 std::optional<QString> ModelSession::edit(const QString& text, const Settings& settings) {
   try {

@@ -19,7 +19,8 @@ class ModelSession : public QObject {
 
  public:
   /// @throws InputError when `settings` already fail on this model.
-  ModelSession(Model model, QString modelSpec, Settings settings = {}, QObject* parent = nullptr);
+  ModelSession(Model model, QString modelSpec, Settings settings = {}, bool merged = false,
+               QObject* parent = nullptr);
 
   [[nodiscard]] const Model& model() const { return model_; }
   [[nodiscard]] const QString& modelSpec() const { return spec_; }
@@ -34,7 +35,21 @@ class ModelSession : public QObject {
   /// Sets validated settings without history (used by the undo commands).
   void restore(const Settings& settings);
 
+  /// Whether the model is imprinted and merged (a project saved from it merges on loading).
+  [[nodiscard]] bool merged() const { return merged_; }
+  /// Replaces the model by its imprinted and merged form as one undoable step named `text`.
+  /// Volume ids stay, so volume sizes and sweeps by direction or automatic stay; surface and
+  /// curve settings, user rows and sweeps by surface ids refer to ids the merge renumbers and
+  /// are dropped (undo brings them back with the old model). Returns the engine's message when
+  /// the settings kept fail on the merged model; then nothing changes.
+  std::optional<QString> adoptMerged(const QString& text, Model merged);
+  /// Sets a model, its settings and merge state without history (used by the undo commands).
+  void restoreModel(const Model& model, const Settings& settings, bool merged);
+
  signals:
+  /// The model itself was replaced (merge, or its undo): views holding it must take the new one.
+  /// Emitted before changed().
+  void modelReplaced();
   /// The settings and the constraint system changed.
   void changed();
 
@@ -45,6 +60,7 @@ class ModelSession : public QObject {
   ConstraintSystem system_;
   std::optional<ConstraintSystem> pending_;  ///< built by edit(), taken by the redo it pushes
   QUndoStack undo_;
+  bool merged_ = false;
 };
 
 }  // namespace iastudio::ui

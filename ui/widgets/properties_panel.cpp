@@ -26,22 +26,26 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QTextBrowser(parent) {
   setPlaceholderText(tr("Click a surface or curve in the view or the tree."));
 }
 
-void PropertiesPanel::show(const Model* model, std::optional<PickedEntity> entity) {
+void PropertiesPanel::show(const Model* model, const ConstraintSystem* system,
+                           std::optional<PickedEntity> entity) {
   if (!model || !entity) {
     clear();
     return;
   }
-  setHtml(describeEntity(*model, *entity));
+  setHtml(describeEntity(*model, system, *entity));
 }
 
-QString describeEntity(const Model& model, PickedEntity entity) {
+QString describeEntity(const Model& model, const ConstraintSystem* system, PickedEntity entity) {
   QString html = QString("<h3>%1</h3><table cellspacing=4>")
                      .arg(QString::fromStdString(displayName(entity.kind, entity.id)));
   switch (entity.kind) {
     case EntityKind::Surface: {
       const Surface& s = model.surface(entity.id);
       html += row("geometry", QString::fromStdString(s.geometry));
-      html += row("volume", QString::number(s.volume));
+      if (s.volumes.size() > 1)
+        html += row("volumes", idList(EntityKind::Volume, s.volumes) + " (merged)");
+      else
+        html += row("volume", QString::number(s.volume));
       html += row("area", num(s.area));
       html += row("centroid", point(s.centroid));
       if (s.planar) html += row("outward normal", point(s.planeNormal));
@@ -71,6 +75,8 @@ QString describeEntity(const Model& model, PickedEntity entity) {
       html += row("end", QString("vertex %1 %2").arg(c.end).arg(point(c.endPoint)));
       html += row("midpoint", point(c.midpoint));
       html += row("surfaces", idList(EntityKind::Surface, c.surfaces));
+      if (const std::vector<Id> volumes = curveVolumes(model, c); volumes.size() > 1)
+        html += row("volumes", idList(EntityKind::Volume, volumes) + " (shared)");
       if (c.closed) html += row("closed", "yes (one vertex)");
       break;
     }
@@ -78,6 +84,34 @@ QString describeEntity(const Model& model, PickedEntity entity) {
       const Volume& v = model.volume(entity.id);
       html += row("surfaces", idList(EntityKind::Surface, v.surfaces));
       html += row("shells", QString::number(v.shells.size()));
+      std::set<Id> neighbours;  // volumes it shares surfaces with
+      for (Id s : v.surfaces)
+        for (Id other : model.surface(s).volumes)
+          if (other != v.id) neighbours.insert(other);
+      if (!neighbours.empty())
+        html +=
+            row("merged with", idList(EntityKind::Volume, {neighbours.begin(), neighbours.end()}));
+      if (!system) break;
+      const std::string prefix = displayName(EntityKind::Volume, v.id) + ":";
+      bool described = false;
+      for (const VolumeSweep& sweep : system->sweeps) {
+        if (sweep.spec.volume != v.id) continue;
+        described = true;
+        html += row("sweep", "sources " + idList(EntityKind::Surface, sweep.spec.sources) +
+                                 "<br>targets " + idList(EntityKind::Surface, sweep.spec.targets));
+        html += row("linking sets", QString::number(sweep.linkingSets.size()));
+        if (!sweep.spec.choice.empty())
+          html += row("why", QString::fromStdString(sweep.spec.choice).toHtmlEscaped());
+      }
+      for (const std::string& reason : system->unswept)
+        if (reason.rfind(prefix, 0) == 0) {
+          described = true;
+          html += row("unswept", QString::fromStdString(reason.substr(prefix.size()))
+                                     .trimmed()
+                                     .toHtmlEscaped()
+                                     .replace("\n", "<br>"));
+        }
+      if (!described) html += row("sweep", "none designated");
       break;
     }
     case EntityKind::Vertex: {

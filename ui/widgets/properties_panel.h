@@ -4,6 +4,7 @@
 #include <QTextBrowser>
 #include <optional>
 
+#include "iastudio/constraint_system.h"
 #include "iastudio/topology.h"
 #include "picked_entity.h"
 
@@ -14,10 +15,12 @@ class PropertiesPanel : public QTextBrowser {
 
  public:
   explicit PropertiesPanel(QWidget* parent = nullptr);
-  void show(const Model* model, std::optional<PickedEntity> entity);
+  /// `system` (may be null) adds what the engine decided: a volume's sweep or why it has none.
+  void show(const Model* model, const ConstraintSystem* system, std::optional<PickedEntity> entity);
 };
 
 /// The panel's HTML for one entity (also used by tests).
-[[nodiscard]] QString describeEntity(const Model& model, PickedEntity entity);
+[[nodiscard]] QString describeEntity(const Model& model, const ConstraintSystem* system,
+                                     PickedEntity entity);
 
 }  // namespace iastudio::ui

@@ -158,6 +158,12 @@ void VtkViewWidget::setEmphasizedCurves(const std::vector<Id>& curves) {
   update();
 }
 
+void VtkViewWidget::setHiddenVolumes(const std::set<Id>& volumes) {
+  if (!scene_) return;
+  scene_->setHiddenVolumes(volumes);
+  update();
+}
+
 CameraState VtkViewWidget::cameraState() const { return cameraStateOf(vtk_->renderer); }
 
 void VtkViewWidget::setCameraView(CameraView view) {

@@ -6,6 +6,7 @@
 #include <QPoint>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "camera_view.h"
 #include "iastudio/topology.h"
@@ -44,6 +45,8 @@ class VtkViewWidget : public QOpenGLWidget {
   void setIntervals(const std::vector<long>* intervals);
   /// Curves drawn thick (a selected constraint row's).
   void setEmphasizedCurves(const std::vector<Id>& curves);
+  /// Volumes not drawn (to look inside an assembly); empty shows all.
+  void setHiddenVolumes(const std::set<Id>& volumes);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).
   [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
   /// Widget position (logical pixels) where a model point is drawn; for tests and tooltips.

@@ -20,7 +20,9 @@ namespace iastudio {
 [[nodiscard]] Model loadModel(const std::string& spec);
 
 /// Writes the model's exact geometry as STEP (AP214), atomically (files.h: the old file or the
-/// new one, never part of one). @throws Error when writing fails.
+/// new one, never part of one). A merged model's volumes are written apart, their faces
+/// imprinted: read back, they touch unmerged until merged again (merge.h); BREP keeps the
+/// sharing. @throws Error when writing fails.
 void writeStep(const Model& model, const std::string& path);
 /// The same into a pending file, committed by the caller (a STEP written with its journal).
 void writeStep(const Model& model, const PendingFile& file);

@@ -3,7 +3,7 @@
 // versioned ("iastudio-project/1"), saved atomically so a crash never leaves half a file.
 //
 // {"format": "iastudio-project/1", "model": {"spec": "/abs/part.step", "hash":
-// "crc32:1a2b3c4d:20480"},
+// "crc32:1a2b3c4d:20480", "merge": true},   (merge optional, false when absent)
 //  "settings": {...the settings document...}, "solution": [8, 26, ...]}   (solution optional)
 // An example model's spec is "example:NAME" and its hash "example" (built in, nothing to compare).
 
@@ -19,6 +19,7 @@ namespace iastudio {
 struct Project {
   std::string modelSpec;  ///< a file path (absolute) or "example:NAME"
   std::string modelHash;  ///< contentHash(modelSpec) when saved
+  bool merge = false;     ///< the model is imprinted and merged after loading (merge.h)
   Settings settings;
   std::vector<long> solution;  ///< the last intervals per curve (curve id - 1), when solved
 };

@@ -82,7 +82,11 @@ struct TriangleMesh {
 
 struct Surface {
   Id id = 0;
-  Id volume = 0;          ///< the first volume whose boundary holds it
+  Id volume = 0;  ///< the first volume whose boundary holds it (= volumes.front())
+  /// Every volume whose boundary holds it, ascending: two for a surface merged between touching
+  /// volumes (merge.h). Loops and normals are stored as seen from `volume`; from the second
+  /// owner the surface faces the other way (outwardSense).
+  std::vector<Id> volumes;
   std::vector<Id> loops;  ///< outer loop first
   std::string geometry;   ///< "plane", "cylinder", "cone", "sphere", "torus", "bspline", ...
   double area = 0;
@@ -171,6 +175,13 @@ class Model {
 [[nodiscard]] BoundingBox volumeBox(const Model& model, const Volume& volume);
 /// The curves bounding a surface, every loop's, ascending, each once.
 [[nodiscard]] std::vector<Id> surfaceCurves(const Model& model, const Surface& surface);
+/// +1 when the surface's stored loops and normals face out of `volume` (its first owner), -1 for
+/// the second owner of a merged surface (the same face seen from the other side).
+[[nodiscard]] int outwardSense(const Surface& surface, Id volume);
+/// Whether any surface is merged between two volumes (merge.h).
+[[nodiscard]] bool anyMergedSurface(const Model& model);
+/// The volumes whose boundaries hold a curve, ascending, each once.
+[[nodiscard]] std::vector<Id> curveVolumes(const Model& model, const Curve& curve);
 /// Whether a loop of the surface walks a curve twice (a seam: a cylinder's side, a sphere).
 [[nodiscard]] bool periodicSurface(const Model& model, const Surface& surface);
 

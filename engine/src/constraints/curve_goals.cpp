@@ -25,8 +25,9 @@ ById<CurveGoal> curveGoals(const Model& model, const Settings& settings) {
           takeSmallest(it->second.size);
     if (size == 0)
       for (Id s : c.surfaces)
-        if (auto it = settings.volumes.find(model.surface(s).volume); it != settings.volumes.end())
-          takeSmallest(it->second.size);
+        for (Id v : model.surface(s).volumes)  // a merged curve: the smallest of its volumes'
+          if (auto it = settings.volumes.find(v); it != settings.volumes.end())
+            takeSmallest(it->second.size);
     g.size = size > 0 ? size : fallback;
     g.goal = std::max(1.0, c.length / g.size);
     if (cs && cs->intervals) {

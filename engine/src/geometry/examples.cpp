@@ -10,9 +10,11 @@
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRep_Builder.hxx>
 #include <GC_MakeArcOfCircle.hxx>
 #include <Standard_Failure.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Wire.hxx>
 #include <cmath>
 #include <functional>
@@ -23,6 +25,7 @@
 #include "geometry/geometry_kernel.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
+#include "iastudio/merge.h"
 
 namespace iastudio {
 
@@ -147,6 +150,45 @@ TopoDS_Shape lBlock() {
                  2);
 }
 
+/// A compound of separate solids, in this order (the volume ids): the assembly examples, merged
+/// by imprintAndMerge after building.
+TopoDS_Shape assembly(const std::vector<TopoDS_Shape>& solids) {
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const TopoDS_Shape& solid : solids) builder.Add(compound, solid);
+  return compound;
+}
+
+/// Two 6 x 4 plates, a stud (a headless bolt, so it sweeps in one piece, as Cubit users webcut a
+/// bolt's head off) through both and a hex nut under the lower plate. Volumes: 1 upper plate,
+/// 2 lower plate, 3 stud, 4 nut. Holes fit the stud exactly, so that the merge shares the hole
+/// walls with it.
+TopoDS_Shape boltedPlates() {
+  const double cx = 3, cy = 2, r = 0.5;
+  auto plate = [&](double z0, double z1) {
+    return extrude(polygonWire({{0, 0}, {6, 0}, {6, 4}, {0, 4}}, z0), {circleWire(cx, cy, z0, r)},
+                   z0, z1 - z0);
+  };
+  std::vector<std::pair<double, double>> hexagon;
+  for (int k = 0; k < 6; ++k)
+    hexagon.push_back({cx + 0.9 * std::cos(M_PI / 3 * k), cy + 0.9 * std::sin(M_PI / 3 * k)});
+  const TopoDS_Shape nut =
+      extrude(polygonWire(hexagon, -0.5), {circleWire(cx, cy, -0.5, r)}, -0.5, 0.5);
+  return assembly({plate(1, 2), plate(0, 1), cylinderZ(cx, cy, r, -0.8, 2.6), nut});
+}
+
+/// N 4 x 3 x 1 blocks stacked along z, each with a through hole, alternately at x = 1 and x = 3
+/// (so every contact imprints two holes on the faces between blocks). Volume k is the k-th from
+/// the bottom.
+TopoDS_Shape stackedBlocks(int n) {
+  std::vector<TopoDS_Shape> blocks;
+  for (int k = 0; k < n; ++k)
+    blocks.push_back(extrude(polygonWire({{0, 0}, {4, 0}, {4, 3}, {0, 3}}, k),
+                             {circleWire(k % 2 == 0 ? 1.0 : 3.0, 1.5, k, 0.4)}, k, 1));
+  return assembly(blocks);
+}
+
 struct Entry {
   ExampleInfo info;
   std::function<TopoDS_Shape()> build;
@@ -182,11 +224,24 @@ const std::vector<Entry>& fixedExamples() {
         "potential overlap (paper Fig. 11C)"},
        [] { return fig11(2.6, 3.4, 1.2, 1.2); }},
       {{"l-block", "extruded L profile; submapped caps with a 270 degree corner"}, lBlock},
+      {{"bolted-plates",
+        "assembly, merged: two plates, a stud through both and a hex nut; the hole walls are "
+        "shared with the stud"},
+       boltedPlates},
   };
   return entries;
 }
 
 const char* const kPlatePrefix = "plate-holes-";
+const char* const kStackPrefix = "stacked-blocks-";
+
+/// N of a parametric name ("plate-holes-12": 12), 0 when the rest is not a whole number.
+int parameterOf(const std::string& name, const std::string& prefix) {
+  const std::string digits = name.substr(prefix.size());
+  const bool numeric = !digits.empty() && digits.size() <= 5 &&
+                       digits.find_first_not_of("0123456789") == std::string::npos;
+  return numeric ? std::stoi(digits) : 0;
+}
 
 }  // namespace
 
@@ -196,6 +251,9 @@ std::vector<ExampleInfo> listExamples() {
   result.insert(result.begin() + 3, {"plate-holes-N",
                                      "plate with N cylindrical through holes in a grid (e.g. "
                                      "plate-holes-16); for scaling studies"});
+  result.push_back({"stacked-blocks-N",
+                    "assembly, merged: N blocks stacked, each with a through hole shifted from "
+                    "its neighbours' (e.g. stacked-blocks-4); for scaling"});
   return result;
 }
 
@@ -204,15 +262,17 @@ Model buildExample(const std::string& name) {
   std::function<TopoDS_Shape()> build;
   for (const Entry& e : fixedExamples())
     if (e.info.name == name) build = e.build;
-  const std::string prefix = kPlatePrefix;
-  if (!build && name.rfind(prefix, 0) == 0) {
-    const std::string digits = name.substr(prefix.size());
-    const bool numeric = !digits.empty() && digits.size() <= 5 &&
-                         digits.find_first_not_of("0123456789") == std::string::npos;
-    const int n = numeric ? std::stoi(digits) : 0;
+  if (!build && name.rfind(kPlatePrefix, 0) == 0) {
+    const int n = parameterOf(name, kPlatePrefix);
     if (n < 1 || n > 10000)
       throw InputError("example " + name + ": N must be a whole number from 1 to 10000");
     build = [n] { return plateHoles(n); };
+  }
+  if (!build && name.rfind(kStackPrefix, 0) == 0) {
+    const int n = parameterOf(name, kStackPrefix);
+    if (n < 1 || n > 1000)
+      throw InputError("example " + name + ": N must be a whole number from 1 to 1000");
+    build = [n] { return stackedBlocks(n); };
   }
   if (!build) {
     std::string known;
@@ -220,7 +280,9 @@ Model buildExample(const std::string& name) {
     throw InputError("unknown example '" + name + "' (known: " + known + ")");
   }
   try {
-    return ModelBuilder::build(build(), "example:" + name);
+    Model model = ModelBuilder::build(build(), "example:" + name);
+    // The assemblies come merged, as they would be meshed (a single volume is left as built).
+    return model.volumes().size() > 1 ? imprintAndMerge(model).model : model;
   } catch (const Standard_Failure& failure) {
     throw GeometryError("example " + name + ": " + failure.GetMessageString());
   }

@@ -81,6 +81,22 @@ std::vector<Id> surfaceCurves(const Model& model, const Surface& surface) {
   return curves;
 }
 
+int outwardSense(const Surface& surface, Id volume) { return volume == surface.volume ? 1 : -1; }
+
+bool anyMergedSurface(const Model& model) {
+  return std::any_of(model.surfaces().begin(), model.surfaces().end(),
+                     [](const Surface& s) { return s.volumes.size() > 1; });
+}
+
+std::vector<Id> curveVolumes(const Model& model, const Curve& curve) {
+  std::vector<Id> volumes;
+  for (Id s : curve.surfaces)
+    for (Id v : model.surface(s).volumes) volumes.push_back(v);
+  std::sort(volumes.begin(), volumes.end());
+  volumes.erase(std::unique(volumes.begin(), volumes.end()), volumes.end());
+  return volumes;
+}
+
 bool periodicSurface(const Model& model, const Surface& surface) {
   for (Id loopId : surface.loops) {
     const auto& uses = model.loop(loopId).uses;

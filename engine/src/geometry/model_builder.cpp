@@ -181,8 +181,11 @@ struct Builder {
             Surface surface;
             surface.id = index;
             surface.volume = volume.id;
+            surface.volumes = {volume.id};
             surfaces.push_back(surface);
             kernel->faces.push_back(TopoDS::Face(fx.Current()));
+          } else {
+            addOwner(index, volume.id, fx.Current());
           }
           if (std::find(shell.surfaces.begin(), shell.surfaces.end(), index) ==
               shell.surfaces.end())
@@ -197,6 +200,24 @@ struct Builder {
                             volume.surfaces.end());
       volumes.push_back(volume);
     }
+  }
+
+  /// A face already met in an earlier volume: merged between the two (merge.h). Only two
+  /// volumes can meet at a face, from opposite sides; anything else no hex mesh can follow.
+  void addOwner(int index, Id volume, const TopoDS_Shape& face) {
+    Surface& surface = surfaces[static_cast<size_t>(index - 1)];
+    if (surface.volumes.back() == volume) return;  // a face used twice by one volume's shells
+    const std::string name = displayName(EntityKind::Surface, surface.id);
+    if (surface.volumes.size() >= 2)
+      throw GeometryError(name + " is shared by volumes " + std::to_string(surface.volumes[0]) +
+                          ", " + std::to_string(surface.volumes[1]) + " and " +
+                          std::to_string(volume) +
+                          ": non-manifold (at most two volumes can meet at a surface)");
+    if (face.Orientation() == kernel->faces[static_cast<size_t>(index - 1)].Orientation())
+      throw GeometryError(name + " is shared by volumes " + std::to_string(surface.volumes[0]) +
+                          " and " + std::to_string(volume) +
+                          " from the same side: the volumes overlap there");
+    surface.volumes.push_back(volume);
   }
 
   Id curveIdOf(const TopoDS_Edge& edge) {

@@ -234,6 +234,10 @@ void writeStep(const Model& model, const PendingFile& file) {
   try {
     STEPControl_Writer writer;
     Interface_Static::SetCVal("write.step.schema", "AP214IS");
+    // Solids apart, also for a merged model: OCCT's non-manifold STEP form (shared faces) does
+    // not read back as the same solids (4 stacked blocks came back as 1 solid), and other tools
+    // read manifold solids. The faces stay imprinted; a merge after reading shares them again.
+    Interface_Static::SetIVal("write.step.nonmanifold", 0);
     if (writer.Transfer(model.kernel()->shape, STEPControl_AsIs) != IFSelect_RetDone)
       throw Error("cannot write " + path + ": the STEP writer refused the shape");
     if (writer.Write(file.temporary().c_str()) != IFSelect_RetDone)

@@ -61,7 +61,9 @@ std::string near(const char* q, const Vec3& p, double tol) {
 
 /// Where volumes touch without being merged, their curves coincide: each volume is found in Gmsh
 /// first (nearest box) and its curves listed in ia_v<id>(), so a curve is sought among its own
-/// volume's only.
+/// volume's only. A merged model has no such pairs (a merge shares every contact), and Gmsh's
+/// loose boxes of spline solids nested in holes (a bolt in a plate) can pick the wrong volume:
+/// it is not split by volume (volumesApart).
 void findVolume(std::ostringstream& g, const Model& model, const Volume& v, double pointTol) {
   const BoundingBox box = volumeBox(model, v);
   g << "// volume " << v.id << "\n"
@@ -85,9 +87,10 @@ void findVolume(std::ostringstream& g, const Model& model, const Volume& v, doub
 /// B-splines and tolerant edges are loose, so a box test alone misses them); of those whose end
 /// points are our end vertices and not taken by an earlier curve, the one whose box is nearest
 /// ours. Leaves its tag in ia_c<id> (-1: none) and marks it taken.
-void findCurve(std::ostringstream& g, const Model& model, const Curve& c, double pointTol) {
+void findCurve(std::ostringstream& g, const Model& model, const Curve& c, double pointTol,
+               bool volumesApart) {
   const Vec3 a = model.vertex(c.start).point, b = model.vertex(c.end).point;
-  const bool byVolume = model.volumes().size() > 1 && !c.surfaces.empty();
+  const bool byVolume = volumesApart && !c.surfaces.empty();
   const std::string volume =
       byVolume ? "ia_v" + std::to_string(model.surface(c.surfaces.front()).volume) : "";
   const std::string name = "ia_c" + std::to_string(c.id);
@@ -124,39 +127,48 @@ void findCurve(std::ostringstream& g, const Model& model, const Curve& c, double
 }
 
 /// Finds our surface among Gmsh's as the one bounded by exactly the Gmsh curves found for ours
-/// (nearest box among several); leaves its tag in ia_s (-1: none).
+/// (nearest box among several); leaves its tag in ia_s (-1: none). Like curves, the candidates
+/// in our box first, then every surface: Gmsh's boxes of spline faces can be far larger than
+/// the face (a half cylinder's reaching 200 units past it).
 void findSurface(std::ostringstream& g, const Model& model, const Surface& s, double pointTol) {
   const std::vector<Id> curves = surfaceCurves(model, s);
+  std::ostringstream scan;
+  scan << "For ia_i In {0 : #ia() - 1}\n"
+       << "  ia_have() = Abs(Boundary{Surface{ia(ia_i)};});\n"
+       << "  ia_same = 1;\n"
+       << "  For ia_k In {0 : #ia_have() - 1}\n"
+       << "    ia_in = 0;\n"
+       << "    For ia_m In {0 : #ia_want() - 1}\n"
+       << "      ia_in = ia_in || ia_have(ia_k) == ia_want(ia_m);\n"
+       << "    EndFor\n"
+       << "    ia_same = ia_same && ia_in;\n"
+       << "  EndFor\n"
+       << "  For ia_m In {0 : #ia_want() - 1}\n"
+       << "    ia_in = 0;\n"
+       << "    For ia_k In {0 : #ia_have() - 1}\n"
+       << "      ia_in = ia_in || ia_have(ia_k) == ia_want(ia_m);\n"
+       << "    EndFor\n"
+       << "    ia_same = ia_same && ia_in;\n"
+       << "  EndFor\n"
+       << "  If (ia_same)\n"
+       << "    bb() = BoundingBox Surface{ia(ia_i)};\n"
+       << boxDistance(s.box) << "    If (ia_d < ia_best)\n"
+       << "      ia_best = ia_d;\n"
+       << "      ia_s = ia(ia_i);\n"
+       << "    EndIf\n"
+       << "  EndIf\n"
+       << "EndFor\n";
   g << "ia_want() = {";
   for (size_t k = 0; k < curves.size(); ++k) g << (k ? ", " : "") << "ia_c" << curves[k];
   g << "};\n"
     << "ia_s = -1;\n"
-    << "ia_best = 1e300;\n"
-    << candidates("Surface", s.box, s.box.diagonal() + pointTol) << "For ia_i In {0 : #ia() - 1}\n"
-    << "  ia_have() = Abs(Boundary{Surface{ia(ia_i)};});\n"
-    << "  ia_same = 1;\n"
-    << "  For ia_k In {0 : #ia_have() - 1}\n"
-    << "    ia_in = 0;\n"
-    << "    For ia_m In {0 : #ia_want() - 1}\n"
-    << "      ia_in = ia_in || ia_have(ia_k) == ia_want(ia_m);\n"
-    << "    EndFor\n"
-    << "    ia_same = ia_same && ia_in;\n"
-    << "  EndFor\n"
-    << "  For ia_m In {0 : #ia_want() - 1}\n"
-    << "    ia_in = 0;\n"
-    << "    For ia_k In {0 : #ia_have() - 1}\n"
-    << "      ia_in = ia_in || ia_have(ia_k) == ia_want(ia_m);\n"
-    << "    EndFor\n"
-    << "    ia_same = ia_same && ia_in;\n"
-    << "  EndFor\n"
-    << "  If (ia_same)\n"
-    << "    bb() = BoundingBox Surface{ia(ia_i)};\n"
-    << boxDistance(s.box) << "    If (ia_d < ia_best)\n"
-    << "      ia_best = ia_d;\n"
-    << "      ia_s = ia(ia_i);\n"
-    << "    EndIf\n"
-    << "  EndIf\n"
-    << "EndFor\n";
+    << "ia_best = 1e300;\n";
+  if (!s.box.empty() && std::isfinite(s.box.diagonal()))
+    g << "ia() = Surface In BoundingBox{" << boxArgs(s.box, s.box.diagonal() + pointTol) << "};\n"
+      << scan.str();
+  g << "If (ia_s < 0)\n"
+    << "  ia() = Surface{:};\n"
+    << scan.str() << "EndIf\n";
 }
 
 }  // namespace
@@ -188,11 +200,12 @@ std::string gmshGeo(const Model& model, const ConstraintSystem& system,
     << "For ia_i In {0 : ia_top}\n"
     << "  ia_taken() += 0;\n"
     << "EndFor\n";
-  if (model.volumes().size() > 1)
+  const bool volumesApart = model.volumes().size() > 1 && !anyMergedSurface(model);
+  if (volumesApart)
     for (const Volume& v : model.volumes()) findVolume(g, model, v, pointTol);
   for (const Curve& c : model.curves()) {
     g << "// curve " << c.id << ": " << intervalOf(intervals, c.id) << " intervals\n";
-    findCurve(g, model, c, pointTol);
+    findCurve(g, model, c, pointTol, volumesApart);
     g << "If (ia_c" << c.id << " >= 0)\n"
       << "  Transfinite Curve{ia_c" << c.id << "} = " << intervalOf(intervals, c.id) + 1 << ";\n"
       << "  ia_matched += 1;\n"
@@ -252,6 +265,11 @@ std::string cubitJournal(const Model& model, const ConstraintSystem& system,
   j << "## IA Studio: intervals for " << model.source() << "\n"
     << "reset\n"
     << "import step \"" << stepPath << "\" heal\n";
+  // A merged model: Cubit shares the surfaces and curves itself (a STEP holds the volumes
+  // apart, model_io.h); the ids below are IA Studio's, each curve's midpoint beside it.
+  if (anyMergedSurface(model))
+    j << "imprint all\n"
+      << "merge all\n";
   for (const Curve& c : model.curves()) {
     const CurveGoal& g = system.curves[c.id];
     j << std::setprecision(8) << "curve " << c.id << " interval " << intervalOf(intervals, c.id)

@@ -217,8 +217,10 @@ std::map<int, Id> nearestFirst(std::vector<Pairing> pairs) {
 
 /// Gmsh curve tag -> our volumes holding it, through Gmsh's volumes matched to ours by the
 /// nearest box (each once): touching volumes that are not merged have coincident curves, which
-/// only their volumes tell apart.
+/// only their volumes tell apart. None for a merged model: it has no coincident curves (a merge
+/// shares every contact), and nested volumes' boxes (a bolt in a plate) can mislead.
 std::map<int, std::set<Id>> volumesOfGmshCurves(const Model& model, const GmshMesh& mesh) {
+  if (anyMergedSurface(model)) return {};
   std::vector<Pairing> pairs;
   for (const Volume& v : model.volumes()) {
     const BoundingBox box = volumeBox(model, v);
@@ -244,8 +246,8 @@ std::map<int, Id> matchCurves(const Model& model, const GmshMesh& mesh, double t
   const auto sameVolume = [&](int tag, const Curve& curve) {
     const auto it = volumesOf.find(tag);
     if (it == volumesOf.end()) return true;
-    for (Id s : curve.surfaces)
-      if (it->second.count(model.surface(s).volume)) return true;
+    for (Id v : curveVolumes(model, curve))
+      if (it->second.count(v)) return true;
     return false;
   };
   std::vector<Pairing> pairs;

@@ -26,8 +26,13 @@ std::string modelToJson(const Model& model, const std::vector<SweepSpec>& sweeps
         uses.push_back({{"curve", u.curve}, {"sense", u.sense}});
       loops.push_back(uses);
     }
-    json entry = {{"id", s.id},     {"volume", s.volume}, {"geometry", s.geometry},
-                  {"loops", loops}, {"area", s.area},     {"centroid", point(s.centroid)}};
+    json entry = {{"id", s.id},
+                  {"volume", s.volume},
+                  {"volumes", s.volumes},
+                  {"geometry", s.geometry},
+                  {"loops", loops},
+                  {"area", s.area},
+                  {"centroid", point(s.centroid)}};
     if (s.planar) entry["normal"] = point(s.planeNormal);
     surfaces.push_back(entry);
   }
@@ -69,8 +74,10 @@ std::string modelSummary(const Model& model, const std::vector<SweepSpec>& sweep
     s << "  " << displayName(EntityKind::Volume, v.id) << ": " << v.surfaces.size() << " surfaces, "
       << v.shells.size() << " shells\n";
   for (const Surface& f : model.surfaces()) {
-    s << "  " << displayName(EntityKind::Surface, f.id) << " (" << f.geometry << ", volume "
-      << f.volume << "): loops";
+    s << "  " << displayName(EntityKind::Surface, f.id) << " (" << f.geometry
+      << (f.volumes.size() > 1 ? ", merged between volumes " : ", volume ");
+    for (size_t i = 0; i < f.volumes.size(); ++i) s << (i ? " and " : "") << f.volumes[i];
+    s << "): loops";
     for (Id loopId : f.loops) {
       s << " [";
       const Loop& loop = model.loop(loopId);

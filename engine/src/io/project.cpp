@@ -11,6 +11,7 @@
 #include "common/json_input.h"
 #include "iastudio/error.h"
 #include "iastudio/files.h"
+#include "iastudio/merge.h"
 #include "iastudio/model_io.h"
 
 namespace iastudio {
@@ -46,6 +47,7 @@ std::string projectToJson(const Project& p) {
   json doc;
   doc["format"] = kFormat;
   doc["model"] = {{"spec", p.modelSpec}, {"hash", p.modelHash}};
+  if (p.merge) doc["model"]["merge"] = true;
   doc["settings"] = json::parse(settingsToJson(p.settings));
   if (!p.solution.empty()) doc["solution"] = p.solution;
   return doc.dump(2) + "\n";
@@ -70,6 +72,11 @@ Project readProject(const std::string& path) {
   Project p;
   p.modelSpec = doc["model"]["spec"].get<std::string>();
   p.modelHash = doc["model"]["hash"].get<std::string>();
+  if (doc["model"].contains("merge")) {
+    if (!doc["model"]["merge"].is_boolean())
+      throw InputError(path + ": model.merge: expected true or false");
+    p.merge = doc["model"]["merge"].get<bool>();
+  }
   if (doc.contains("settings"))
     p.settings = parseSettingsJson(doc["settings"].dump(), path + " (settings)");
   if (doc.contains("solution")) {
@@ -94,7 +101,8 @@ Model loadProjectModel(const Project& p) {
       throw InputError(p.modelSpec + ": changed since the project was saved (" + p.modelHash +
                        " then, " + now + " now); open the model itself to start again from it");
   }
-  return loadModel(p.modelSpec);
+  Model model = loadModel(p.modelSpec);
+  return p.merge ? imprintAndMerge(model).model : model;
 }
 
 }  // namespace iastudio

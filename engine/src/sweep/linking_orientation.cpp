@@ -25,7 +25,15 @@ class LinkingOrienter {
  private:
   [[noreturn]] void fail(const std::string& why) const { c_.fail(why); }
 
-  Vec3 normalOf(Id surface, Vec3 at) const { return outwardNormal(m_, surface, at); }
+  /// Out of this volume: which way a source or target faces.
+  Vec3 normalOf(Id surface, Vec3 at) const {
+    return outwardNormal(m_, surface, c_.spec.volume, at);
+  }
+  /// As the surface's loops are stored: with them it tells the surface's side of a curve, the
+  /// same from either volume of a merged surface.
+  Vec3 storedNormalOf(Id surface, Vec3 at) const {
+    return outwardNormal(m_, surface, m_.surface(surface).volume, at);
+  }
 
   // ---- orientation of the linking surfaces -------------------------------------------------
 
@@ -49,7 +57,7 @@ class LinkingOrienter {
   /// Direction into the surface from the middle of a use (left of the walking direction).
   Vec3 inwardAt(Id surface, const CurveUse& use) const {
     const auto [at, walk] = walkAtMiddle(use);
-    return normalized(cross(normalOf(surface, at), walk));
+    return normalized(cross(storedNormalOf(surface, at), walk));
   }
 
   void orientLinkingSurfaces() {
@@ -188,11 +196,12 @@ class LinkingOrienter {
 
 }  // namespace
 
-Vec3 outwardNormal(const Model& model, Id surface, Vec3 at) {
+Vec3 outwardNormal(const Model& model, Id surface, Id volume, Vec3 at) {
+  const double sense = outwardSense(model.surface(surface), volume);
   try {
-    return model.surfaceNormalAt(surface, at);
+    return sense * model.surfaceNormalAt(surface, at);
   } catch (const std::exception&) {
-    return model.surface(surface).planeNormal;
+    return sense * model.surface(surface).planeNormal;
   }
 }
 

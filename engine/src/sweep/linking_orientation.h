@@ -9,8 +9,9 @@
 
 namespace iastudio {
 
-/// Outward normal of a surface near a point; the plane normal where the kernel cannot tell.
-[[nodiscard]] Vec3 outwardNormal(const Model& model, Id surface, Vec3 at);
+/// Normal of a surface near a point, out of `volume` (one of its owners: a merged surface faces
+/// out of one and into the other); the plane normal where the kernel cannot tell.
+[[nodiscard]] Vec3 outwardNormal(const Model& model, Id surface, Id volume, Vec3 at);
 
 /// Turns each linking surface's labels so that +j runs along the sweep and returns every curve's
 /// weight along its own direction (+1 along the sweep, -1 against, 0 across; 0 for curves on no

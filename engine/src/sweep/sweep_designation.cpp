@@ -20,7 +20,7 @@ SweepSpec sweepByDirection(const Model& model, Id volume, Vec3 direction) {
   for (Id s : model.volume(volume).surfaces) {
     const Surface& surface = model.surface(s);
     if (!surface.planar) continue;
-    const double c = dot(surface.planeNormal, d);
+    const double c = outwardSense(surface, volume) * dot(surface.planeNormal, d);
     if (c < -1 + 1e-6) spec.sources.push_back(s);
     if (c > 1 - 1e-6) spec.targets.push_back(s);
   }
@@ -65,7 +65,7 @@ SweepSpec autoSweep(const Model& model, Id volume, const ById<SurfaceAnalysis>& 
   for (Id s : model.volume(volume).surfaces) {
     const Surface& f = model.surface(s);
     if (!f.planar) continue;
-    const Vec3 d = -f.planeNormal;  // this surface would be a source
+    const Vec3 d = -outwardSense(f, volume) * f.planeNormal;  // this surface would be a source
     bool known = false;
     for (const Candidate& c : candidates) known = known || norm(c.direction - d) < 1e-6;
     if (known) continue;

@@ -61,10 +61,13 @@ Vec3 sweepDirection(const SweepContext& c) {
     d = normalized(*c.spec.direction);
   } else {
     Vec3 sum{};
+    const Id v = c.spec.volume;
     for (Id s : c.sources)
-      sum = sum - c.model.surface(s).area * outwardNormal(c.model, s, c.model.surface(s).centroid);
+      sum =
+          sum - c.model.surface(s).area * outwardNormal(c.model, s, v, c.model.surface(s).centroid);
     for (Id t : c.targets)
-      sum = sum + c.model.surface(t).area * outwardNormal(c.model, t, c.model.surface(t).centroid);
+      sum =
+          sum + c.model.surface(t).area * outwardNormal(c.model, t, v, c.model.surface(t).centroid);
     d = normalized(sum);
   }
   if (norm(d) < 0.5) c.fail("cannot tell the sweep direction from its sources and targets");

@@ -16,6 +16,7 @@
 
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
+#include "iastudio/merge.h"
 #include "iastudio/model_io.h"
 
 using namespace iastudio;
@@ -70,8 +71,10 @@ void expectSameModel(const Model& a, const Model& b) {
     EXPECT_LT(norm(a.curves()[i].startPoint - b.curves()[i].startPoint), 1e-6) << "curve " << i + 1;
   }
   for (size_t i = 0; i < a.loops().size(); ++i) EXPECT_EQ(a.loops()[i].uses, b.loops()[i].uses);
-  for (size_t i = 0; i < a.surfaces().size(); ++i)
+  for (size_t i = 0; i < a.surfaces().size(); ++i) {
     EXPECT_NEAR(a.surfaces()[i].area, b.surfaces()[i].area, 1e-6);
+    EXPECT_EQ(a.surfaces()[i].volumes, b.surfaces()[i].volumes) << "surface " << i + 1;
+  }
 }
 
 }  // namespace
@@ -103,10 +106,15 @@ TEST(Import, GzippedStepAndBrepReadTheSame) {
 
 TEST(Import, CommittedAssetsMatchTheBuiltInExamples) {
   for (const ExampleInfo& info : listExamples()) {
-    const std::string name = info.name == "plate-holes-N" ? "plate-holes-4" : info.name;
+    const std::string name = info.name == "plate-holes-N"      ? "plate-holes-4"
+                             : info.name == "stacked-blocks-N" ? "stacked-blocks-4"
+                                                               : info.name;
     const fs::path asset = fs::path(IASTUDIO_ASSETS_DIR) / (name + ".step");
     ASSERT_TRUE(fs::exists(asset)) << asset;
-    expectSameModel(buildExample(name), importModel(asset.string()));
+    // The assemblies' STEP holds their volumes apart (model_io.h): merged after reading.
+    const Model read = importModel(asset.string());
+    expectSameModel(buildExample(name),
+                    read.volumes().size() > 1 ? imprintAndMerge(read).model : read);
   }
 }
 

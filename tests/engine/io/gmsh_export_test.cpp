@@ -50,9 +50,9 @@ void requireGmsh() {
 
 TEST(GmshCheck, EveryExampleMeshesAllQuadsWithExactlyOurIntervals) {
   requireGmsh();
-  for (const char* name :
-       {"through-hole-block", "blind-hole-block", "cam-shaft", "plate-holes-4", "plate-holes-7",
-        "fig10-target-hole", "fig11-a", "fig11-b", "fig11-c", "l-block"}) {
+  for (const char* name : {"through-hole-block", "blind-hole-block", "cam-shaft", "plate-holes-4",
+                           "plate-holes-7", "fig10-target-hole", "fig11-a", "fig11-b", "fig11-c",
+                           "l-block", "bolted-plates", "stacked-blocks-4"}) {
     SCOPED_TRACE(name);
     const Model m = buildExample(name);
     const ConstraintSystem system = intendedSystem(m);

@@ -100,7 +100,7 @@ TEST(Project, AChangedOrMissingModelIsReportedNotApplied) {
   const fs::path dir = scratch();
   const fs::path step = dir / "part.step";
   writeStep(buildExample("l-block"), step.string());
-  Project p{step.string(), contentHash(step.string()), {}, {}};
+  Project p{step.string(), contentHash(step.string()), false, {}, {}};
   writeStep(buildExample("through-hole-block"), step.string());  // someone edits the part
   const std::string changed = failure([&] { (void)loadProjectModel(p); });
   EXPECT_NE(changed.find("part.step: changed since the project was saved"), std::string::npos)
@@ -135,5 +135,28 @@ TEST(Project, AFailedWriteLeavesTheOldFileAndNoLitter) {
   EXPECT_EQ(content(file), "old");
   writeFileAtomically(file.string(), "new");
   EXPECT_EQ(content(file), "new");
+  fs::remove_all(dir);
+}
+
+TEST(Project, AMergedProjectLoadsItsModelMergedAgain) {
+  const fs::path dir = scratch();
+  const std::string boxes = (fs::path(IASTUDIO_DATA_DIR) / "two-touching-boxes.step").string();
+  Project p{boxes, contentHash(boxes), true, {}, {}};
+  const fs::path file = dir / "merged.iaproj";
+  writeProject(p, file.string());
+  EXPECT_NE(content(file).find("\"merge\": true"), std::string::npos);
+  const Project read = readProject(file.string());
+  EXPECT_TRUE(read.merge);
+  const Model model = loadProjectModel(read);
+  EXPECT_EQ(model.surfaces().size(), 11u);  // 12 apart, the touching pair one surface
+  // Without the flag the file's volumes stay apart, and a wrong value is refused.
+  p.merge = false;
+  writeProject(p, file.string());
+  EXPECT_EQ(content(file).find("merge"), std::string::npos);
+  EXPECT_EQ(loadProjectModel(readProject(file.string())).surfaces().size(), 12u);
+  std::ofstream(file) << R"({"format": "iastudio-project/1",
+                           "model": {"spec": "example:l-block", "hash": "example", "merge": 1}})";
+  EXPECT_EQ(failure([&] { (void)readProject(file.string()); }),
+            file.string() + ": model.merge: expected true or false");
   fs::remove_all(dir);
 }

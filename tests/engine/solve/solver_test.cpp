@@ -213,7 +213,8 @@ TEST(Solver, AgreesWithBruteForceOn500RandomProblems) {
 
 TEST(Solver, EveryExampleSolvesOptimallyWithEveryRowHeld) {
   for (const char* name : {"through-hole-block", "blind-hole-block", "cam-shaft", "plate-holes-16",
-                           "fig10-target-hole", "fig11-a", "fig11-b", "fig11-c", "l-block"}) {
+                           "fig10-target-hole", "fig11-a", "fig11-b", "fig11-c", "l-block",
+                           "bolted-plates", "stacked-blocks-4"}) {
     SCOPED_TRACE(name);
     const Model m = buildExample(name);
     Settings settings;
