@@ -24,7 +24,9 @@ void SettingsOptions::addTo(CLI::App& command, const std::string& sizeOption) {
   command.add_option("--closed-curve-min", closedCurveMin_,
                      "N: every closed curve (full circle) gets >= N intervals (default 3)");
   command.add_option("--entity-size", sizes_, "volume:N=S, surface:N=S or curve:N=S sets a size");
-  command.add_option("--sweep", sweeps_, "volume:N:source=A,B:target=C sweeps volume N");
+  command.add_option("--sweep", sweeps_,
+                     "volume:N:source=A,B:target=C, volume:N:direction=X,Y,Z or volume:N:auto "
+                     "sweeps volume N (repeatable; wins over --sweep-direction/--auto-sweep)");
   command.add_option("--sweep-direction", sweepDirection_,
                      "X,Y,Z sweeps every volume along this direction (planar surfaces facing "
                      "against it are sources, along it targets)");
@@ -139,6 +141,21 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
     if (m[1] == "curve") s.curves[id].size = value;
   }
   static const std::regex sweep(R"(volume:(\d+):source=([\d,]+):target=([\d,]+))");
+  static const std::regex sweepAlong(R"(volume:(\d+):direction=(.*))");
+  static const std::regex sweepAuto(R"(volume:(\d+):auto)");
+  static const std::regex vector(R"(\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*)");
+  // X,Y,Z in `d`: finite and not zero; messages name the option's whole value.
+  auto direction = [](const std::string& option, const std::string& whole, const std::string& d) {
+    std::smatch m;
+    if (!std::regex_match(d, m, vector))
+      throw InputError(option + " " + whole + ": expected X,Y,Z for the direction");
+    const Vec3 v{realNumber(option, whole, m[1]), realNumber(option, whole, m[2]),
+                 realNumber(option, whole, m[3])};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) ||
+        (v.x == 0 && v.y == 0 && v.z == 0))
+      throw InputError(option + " " + whole + ": expected a finite, non-zero X,Y,Z");
+    return v;
+  };
   auto ids = [](const std::string& v, const std::string& text) {
     std::vector<Id> result;
     std::stringstream in(text);
@@ -147,11 +164,22 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
     return result;
   };
   for (const std::string& v : sweeps_) {
-    const auto m = expect("--sweep", v, sweep, "volume:N:source=A,B:target=C");
     SweepSpec w;
-    w.volume = wholeNumber("--sweep", v, m[1]);
-    w.sources = ids(v, m[2]);
-    w.targets = ids(v, m[3]);
+    std::smatch m;
+    if (std::regex_match(v, m, sweepAlong)) {
+      w.volume = wholeNumber("--sweep", v, m[1]);
+      const std::string d = m[2];
+      w.direction = direction("--sweep", v, d);
+    } else if (std::regex_match(v, m, sweepAuto)) {
+      w.volume = wholeNumber("--sweep", v, m[1]);
+      w.automatic = true;
+    } else {
+      m = expect("--sweep", v, sweep,
+                 "volume:N:source=A,B:target=C, volume:N:direction=X,Y,Z or volume:N:auto");
+      w.volume = wholeNumber("--sweep", v, m[1]);
+      w.sources = ids(v, m[2]);
+      w.targets = ids(v, m[3]);
+    }
     s.sweeps[w.volume] = w;
   }
   if (!sweepDirection_.empty() || autoSweep_) {
@@ -161,17 +189,7 @@ Settings SettingsOptions::resolve(size_t volumes, const Settings& base) const {
     if (autoSweep_) {
       w.automatic = true;
     } else {
-      static const std::regex vector(
-          R"(\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*)");
-      const auto m = expect("--sweep-direction", sweepDirection_, vector, "X,Y,Z");
-      const std::string& d = sweepDirection_;
-      const Vec3 v{realNumber("--sweep-direction", d, m[1]),
-                   realNumber("--sweep-direction", d, m[2]),
-                   realNumber("--sweep-direction", d, m[3])};
-      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) ||
-          (v.x == 0 && v.y == 0 && v.z == 0))
-        throw InputError("--sweep-direction " + d + ": expected a finite, non-zero X,Y,Z");
-      w.direction = v;
+      w.direction = direction("--sweep-direction", sweepDirection_, sweepDirection_);
     }
     for (Id volume = 1; volume <= static_cast<Id>(volumes_); ++volume) {
       w.volume = volume;

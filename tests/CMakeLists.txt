@@ -235,6 +235,11 @@ iastudio_cli_test(merge_overlapping 1 "error: volume 1 overlaps another volume: 
                   merge ${DATA}/two-overlapping-boxes.step --output ${CMAKE_CURRENT_BINARY_DIR}/never.step)
 iastudio_cli_test(merge_bad_extension 1 "error: [^\n]*merged.txt: expected a .step, .stp or .brep file to write"
                   merge ${DATA}/two-touching-boxes.step --output ${CMAKE_CURRENT_BINARY_DIR}/merged.txt)
+# A sweep per volume wins over the global one: the stud swept up, the rest down.
+iastudio_cli_test(sweep_per_volume 0 "volume 3 path 1 \\(linking set 1, group 1 loop 1 -> group 2\\): \\+c37 \\+c35 \\+c25 \\+c14 \\+c32"
+                  constraints example:bolted-plates --sweep-direction 0,0,-1 --sweep volume:3:direction=0,0,1)
+iastudio_cli_test(sweep_per_volume_zero 1 "error: --sweep volume:2:direction=0,0,0: expected a finite, non-zero X,Y,Z"
+                  solve example:bolted-plates --sweep volume:2:direction=0,0,0)
 iastudio_cli_test(solve_merged_assembly 0 "example:bolted-plates: optimal in"
                   solve example:bolted-plates --auto-sweep)
 # check-mesh: Gmsh meshes the export; every curve carries our intervals, every face is quads

@@ -28,7 +28,7 @@ struct SurfaceContact {
 };
 
 struct MergeResult {
-  Model model;                          ///< the merged model (the input when nothing touched)
+  Model model;                           ///< the merged model (the input when nothing touched)
   std::vector<SurfaceContact> contacts;  ///< in the input's ids, ascending
   double seconds = 0;
 };

@@ -96,8 +96,7 @@ MergeResult imprintAndMerge(const Model& model) {
         }
     }
     for (const auto& [a, b] : pairs)
-      result.contacts.push_back(
-          {a, model.surface(a).volume, b, model.surface(b).volume});
+      result.contacts.push_back({a, model.surface(a).volume, b, model.surface(b).volume});
     // The glued solids in the input's order, so that volume ids stay.
     BRep_Builder builder;
     TopoDS_Compound merged;
@@ -120,8 +119,7 @@ MergeResult imprintAndMerge(const Model& model) {
     throw GeometryError(model.source() + ": the kernel failed while merging the volumes: " +
                         failure.GetMessageString());
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -27,9 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string data(const std::string& name) {
-  return (fs::path(IASTUDIO_DATA_DIR) / name).string();
-}
+std::string data(const std::string& name) { return (fs::path(IASTUDIO_DATA_DIR) / name).string(); }
 
 /// Ids of the curves that are vertical lines through (x, y).
 std::set<Id> verticalCurvesAt(const Model& m, double x, double y) {
@@ -59,10 +57,9 @@ TEST(Merge, TouchingBoxesShareOneFaceItsFourCurvesAndVertices) {
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_EQ(contacts[0].volume, 1);
   EXPECT_EQ(contacts[0].otherVolume, 2);
-  EXPECT_EQ(contactText(contacts[0]), "surface " + std::to_string(contacts[0].surface) +
-                                          " of volume 1 overlaps surface " +
-                                          std::to_string(contacts[0].otherSurface) +
-                                          " of volume 2 but is not merged");
+  EXPECT_EQ(contactText(contacts[0]),
+            "surface " + std::to_string(contacts[0].surface) + " of volume 1 overlaps surface " +
+                std::to_string(contacts[0].otherSurface) + " of volume 2 but is not merged");
 
   const MergeResult merged = imprintAndMerge(apart);
   const Model& m = merged.model;
@@ -93,8 +90,8 @@ TEST(Merge, IsDeterministicIdempotentAndSurvivesAStepRoundTrip) {
   EXPECT_EQ(modelToJson(again.model, {}), modelToJson(a, {}));
   // BREP keeps the shared surfaces shared; STEP holds the volumes apart, imprinted, and a merge
   // after reading gives the same model again.
-  const fs::path file = fs::temp_directory_path() /
-                        ("iastudio-merge-test-" + std::to_string(::getpid()) + ".brep");
+  const fs::path file =
+      fs::temp_directory_path() / ("iastudio-merge-test-" + std::to_string(::getpid()) + ".brep");
   writeBrep(a, file.string());
   const Model read = importModel(file.string());
   fs::remove(file);
