@@ -204,9 +204,16 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   render_->add_flag("--solve", solve_flag_, "solve and draw each curve's intervals");
   render_->add_option("--hide-volume", hiddenVolumes_, "a volume not to draw (repeatable)");
   settings_.addTo(*render_, "--interval-size");
+
+  for (CLI::App* reader :
+       {info_, merge_, exportStep_, constraints_, solve_, export_, checkMesh_, render_})
+    reader->add_option("--import-timeout", importTimeout_, "seconds a STEP read may take")
+        ->capture_default_str()
+        ->check(kSeconds);
 }
 
 int Commands::run() {
+  setImportTimeout(importTimeout_);
   if (*examples_) return runExamples();
   if (*info_) return runInfo();
   if (*exportStep_) return runExportStep();

@@ -56,6 +56,7 @@ class Commands {
   double gmshTimeLimit_ = 300;
   std::string format_ = "json";
   double timeLimit_ = 60;
+  double importTimeout_ = 300;  ///< kDefaultImportTimeout
   SettingsOptions settings_;
 
   std::string model_;

@@ -224,6 +224,9 @@ iastudio_cli_test(closed_curve_min_word 1 "error: --closed-curve-min three: expe
 # --auto-sweep sweeps every volume it can and names the others with the reason
 iastudio_cli_test(auto_sweep_per_volume 0 "optimal in [^\n]*\n  unswept: volume 2: no sweep direction fits \\(no planar surface to sweep from\\)"
                   solve ${DATA}/box-and-sphere.step --auto-sweep)
+# A STEP read past --import-timeout is stopped (in its child process) and named
+iastudio_cli_test(import_timeout 1 "error: [^\n]*plate-holes-4.step: the STEP reader did not finish in 0.001 s"
+                  info ${CMAKE_SOURCE_DIR}/assets/plate-holes-4.step --import-timeout 0.001)
 # Imprint and merge: the readiness report names the touching pair; merge shares it
 iastudio_cli_test(info_not_merged 0 "not merged: surface 2 of volume 1 overlaps surface 7 of volume 2 but is not merged\n  1 touching surface pair is not merged"
                   info ${DATA}/two-touching-boxes.step)

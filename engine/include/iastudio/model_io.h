@@ -10,10 +10,19 @@
 namespace iastudio {
 
 /// Reads a STEP (.step, .stp, optionally gzipped: .step.gz, .stp.gz) or BREP (.brep, .brp) file.
-/// Every solid becomes a volume.
+/// Every solid becomes a volume. STEP is read in a child process (fork) with a time limit
+/// (setImportTimeout): a malformed file that makes OpenCASCADE's reader loop or crash is an
+/// ImportError naming the file, and the caller (the GUI) goes on.
 /// @throws ImportError naming the file and the reason: missing, unreadable, empty, not STEP/BREP,
 ///         truncated, unreadable by the kernel, or holding no solid.
 [[nodiscard]] Model importModel(const std::string& path);
+
+/// 300 s, not less: OCCT 7.6 takes about a minute on a real 6,000-curve STEP file (a plate with
+/// 2,000 holes, 9 MB), which a shorter default would refuse; a looping reader still ends.
+constexpr double kDefaultImportTimeout = 300;
+/// The time a STEP read may take before it is stopped (seconds; a process-wide setting, the
+/// CLI's --import-timeout).
+void setImportTimeout(double seconds);
 
 /// A model named by the user: "example:NAME" for a built-in example, else a file path.
 /// @throws InputError for an unknown example, ImportError for a bad file.

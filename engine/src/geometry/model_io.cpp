@@ -20,12 +20,18 @@
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 
+#include <poll.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -183,7 +189,92 @@ TopoDS_Shape readBrep(const std::string& path, const std::string& kernelPath) {
   return shape;
 }
 
+/// Reads in this process, OCCT's failures and fatal signals turned into an ImportError.
+TopoDS_Shape readKernelFile(const std::string& path, Format format, const std::string& copy) {
+  try {
+    const KernelSignals signals;
+    OCC_CATCH_SIGNALS
+    return format == Format::Step ? readStep(path, copy) : readBrep(path, copy);
+  } catch (const Standard_Failure& failure) {
+    throw ImportError(
+        path, std::string("the geometry kernel failed to read it: ") + failure.GetMessageString());
+  }
+}
+
+std::atomic<double> gImportTimeout{kDefaultImportTimeout};
+
+/// Reads a STEP copy in a forked child that hands the shape back as BREP (OCCT's own format, the
+/// same shape) and its failure as text through a pipe; the child is killed past the timeout.
+TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy) {
+  const TempFile result("", ".brep");
+  int channel[2];
+  if (::pipe(channel) != 0) throw Error("cannot create a pipe to read " + path);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(channel[0]);
+    ::close(channel[1]);
+    throw Error("cannot start a process to read " + path);
+  }
+  if (child == 0) {
+    ::close(channel[0]);
+    std::string failure;
+    try {
+      const TopoDS_Shape shape = readKernelFile(path, Format::Step, copy);
+      if (BRepTools::Write(shape, result.path().c_str())) ::_exit(0);
+      failure = "cannot hand the shape back (writing " + result.path() + " failed)";
+    } catch (const ImportError& e) {
+      failure = e.reason();
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    const ssize_t written = ::write(channel[1], failure.data(), failure.size());
+    ::_exit(written >= 0 ? 1 : 2);  // no destructors, no atexit: the parent owns the files
+  }
+  ::close(channel[1]);
+  const double limit = gImportTimeout.load();
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(limit));
+  std::string failure;
+  int status = 0;
+  bool timedOut = false;
+  for (;;) {
+    pollfd wait{channel[0], POLLIN, 0};
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timedOut = true;
+      break;
+    }
+    const int ready = ::poll(&wait, 1, static_cast<int>(std::min<long>(left.count(), 1000)));
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
+    char buffer[4096];
+    const ssize_t n = ::read(channel[0], buffer, sizeof buffer);
+    if (n > 0) failure.append(buffer, static_cast<size_t>(n));
+    if (n == 0) break;  // the child closed its end: it has ended
+    if (n < 0 && errno != EINTR) break;
+  }
+  ::close(channel[0]);
+  if (timedOut) ::kill(child, SIGKILL);
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::ostringstream seconds;
+  seconds << limit;
+  if (timedOut)
+    throw ImportError(path, "the STEP reader did not finish in " + seconds.str() +
+                                " s (stopped; a larger --import-timeout gives it longer)");
+  if (WIFSIGNALED(status))
+    throw ImportError(path, std::string("the STEP reader crashed (") +
+                                ::strsignal(WTERMSIG(status)) + "); the file is malformed");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw ImportError(path, failure.empty() ? "the STEP reader failed" : failure);
+  return readKernelFile(path, Format::Brep, result.path());
+}
+
 }  // namespace
+
+void setImportTimeout(double seconds) { gImportTimeout.store(seconds); }
 
 Model importModel(const std::string& path) {
   silenceKernelMessages();
@@ -201,16 +292,11 @@ Model importModel(const std::string& path) {
   const Format format = formatOf(path, content);
   if (format == Format::Step) checkStepText(path, content);
 
-  TopoDS_Shape shape;
-  try {
-    const TempFile copy(content, format == Format::Step ? ".step" : ".brep");
-    const KernelSignals signals;
-    OCC_CATCH_SIGNALS
-    shape = format == Format::Step ? readStep(path, copy.path()) : readBrep(path, copy.path());
-  } catch (const Standard_Failure& failure) {
-    throw ImportError(
-        path, std::string("the geometry kernel failed to read it: ") + failure.GetMessageString());
-  }
+  const TempFile copy(content, format == Format::Step ? ".step" : ".brep");
+  // A STEP file is read in a child process (a BREP is OCCT's own format, read directly): a
+  // reader that loops or crashes past the signal handlers ends the child, not the GUI.
+  TopoDS_Shape shape = format == Format::Step ? readStepIsolated(path, copy.path())
+                                              : readKernelFile(path, format, copy.path());
   TopTools_IndexedMapOfShape solids, faces;
   TopExp::MapShapes(shape, TopAbs_SOLID, solids);
   if (solids.Extent() == 0) {

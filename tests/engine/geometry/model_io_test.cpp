@@ -13,6 +13,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <optional>
 
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
@@ -48,6 +50,32 @@ void gzipFile(const fs::path& from, const fs::path& to) {
 }
 
 /// The reason part of an ImportError for `path`.
+/// TMPDIR set to a folder of this test's own for its lifetime, so counting temporaries is not
+/// disturbed by tests running beside it.
+class PrivateTemporaries {
+ public:
+  PrivateTemporaries() : dir_(tempDir() / "tmp") {
+    fs::create_directories(dir_);
+    const char* old = std::getenv("TMPDIR");
+    if (old) old_ = old;
+    ::setenv("TMPDIR", dir_.c_str(), 1);
+  }
+  ~PrivateTemporaries() {
+    if (old_)
+      ::setenv("TMPDIR", old_->c_str(), 1);
+    else
+      ::unsetenv("TMPDIR");
+  }
+  /// Files the importer left in the private folder.
+  [[nodiscard]] size_t count() const {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(dir_), {}));
+  }
+
+ private:
+  fs::path dir_;
+  std::optional<std::string> old_;
+};
+
 std::string importFailure(const fs::path& path) {
   try {
     (void)importModel(path.string());
@@ -211,20 +239,30 @@ TEST(Import, AMalformedEntityThatCrashesTheStepReaderIsAnErrorAndLeavesNoTempora
   mutant.replace(mutant.find(good), good.size(), "#29 = VECTOR('',#12,1.);");
   const fs::path file = tempDir() / "vector-direction-is-a-point.step";
   writeFile(file, mutant);
-  auto temporaries = [] {
-    size_t n = 0;
-    for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
-      n += e.path().filename().string().rfind("iastudio-", 0) == 0 &&
-           e.path().extension() == ".step";
-    return n;
-  };
-  const size_t before = temporaries();
+  const PrivateTemporaries temporaries;
   EXPECT_NE(importFailure(file).find("holds no shape the reader could transfer"),
             std::string::npos);
-  EXPECT_EQ(temporaries(), before);
+  EXPECT_EQ(temporaries.count(), 0u);
   // The process's own handlers are back: the next good file reads as before.
   EXPECT_EQ(importModel((fs::path(IASTUDIO_ASSETS_DIR) / "blind-hole-block.step").string())
                 .volumes()
                 .size(),
             1u);
+}
+
+TEST(Import, AStepReadPastTheTimeLimitIsStoppedAndTheNextReadWorks) {
+  // The reader runs in a child process: past the limit it is killed, the caller gets a clear
+  // error naming the file and nothing is left in the temporary folder.
+  const fs::path file = tempDir() / "plate-holes-200.step";
+  writeStep(buildExample("plate-holes-200"), file.string());
+  const PrivateTemporaries temporaries;
+  setImportTimeout(0.001);
+  const std::string failure = importFailure(file);
+  setImportTimeout(kDefaultImportTimeout);
+  EXPECT_EQ(failure,
+            "the STEP reader did not finish in 0.001 s (stopped; a larger --import-timeout gives "
+            "it longer)");
+  EXPECT_EQ(temporaries.count(), 0u);
+  EXPECT_EQ(importModel(file.string()).curves().size(), 612u);
+  EXPECT_EQ(temporaries.count(), 0u);
 }
