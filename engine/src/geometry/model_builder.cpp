@@ -203,20 +203,21 @@ struct Builder {
   }
 
   /// A face already met in an earlier volume: merged between the two (merge.h). Only two
-  /// volumes can meet at a face, from opposite sides; anything else no hex mesh can follow.
+  /// volumes can meet at a face, from opposite sides; anything else no hex mesh can follow, and
+  /// the file (or the merge) is refused as bad input.
   void addOwner(int index, Id volume, const TopoDS_Shape& face) {
     Surface& surface = surfaces[static_cast<size_t>(index - 1)];
     if (surface.volumes.back() == volume) return;  // a face used twice by one volume's shells
     const std::string name = displayName(EntityKind::Surface, surface.id);
     if (surface.volumes.size() >= 2)
-      throw GeometryError(name + " is shared by volumes " + std::to_string(surface.volumes[0]) +
-                          ", " + std::to_string(surface.volumes[1]) + " and " +
-                          std::to_string(volume) +
-                          ": non-manifold (at most two volumes can meet at a surface)");
+      throw InputError(model->source() + ": " + name + " is shared by volumes " +
+                       std::to_string(surface.volumes[0]) + ", " +
+                       std::to_string(surface.volumes[1]) + " and " + std::to_string(volume) +
+                       ": non-manifold (at most two volumes can meet at a surface)");
     if (face.Orientation() == kernel->faces[static_cast<size_t>(index - 1)].Orientation())
-      throw GeometryError(name + " is shared by volumes " + std::to_string(surface.volumes[0]) +
-                          " and " + std::to_string(volume) +
-                          " from the same side: the volumes overlap there");
+      throw InputError(model->source() + ": " + name + " is shared by volumes " +
+                       std::to_string(surface.volumes[0]) + " and " + std::to_string(volume) +
+                       " from the same side: the volumes overlap there");
     surface.volumes.push_back(volume);
   }
 

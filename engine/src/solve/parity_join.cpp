@@ -23,6 +23,16 @@
 #include "iastudio/ratio.h"
 #include "solve/goal_ratios.h"
 
+// LEMON declares dualScale in its classes only; `dualScale * weight` with a multiprecision weight
+// binds it to a reference (an odr-use), which needs these definitions unless the optimiser folds
+// the constant (it does at -O3, not in the sanitizer build).
+namespace lemon {
+template <typename GR, typename WM>
+const int MaxWeightedPerfectMatching<GR, WM>::dualScale;
+template <typename GR, typename WM>
+const int MaxWeightedPerfectFractionalMatching<GR, WM>::dualScale;
+}  // namespace lemon
+
 namespace iastudio {
 
 namespace {
