@@ -29,7 +29,12 @@ void SolveRunner::request(const Model& model, const ConstraintSystem& system) {
   ++generation_;
   pending_ = true;
   if (stopRunning_) *stopRunning_ = true;
+  // The first request after a quiet spell (a committed edit: Return, a combo box, a checkbox)
+  // solves at once; requests inside the next 100 ms (typing) wait for the quiet to return and
+  // solve once for the newest.
+  const bool quiet = !debounce_.isActive() && !watcher_.isRunning();
   debounce_.start();
+  if (quiet) start();
 }
 
 void SolveRunner::start() {

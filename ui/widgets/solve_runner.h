@@ -1,6 +1,7 @@
 #pragma once
-// Live re-solving: every change of the constraint system asks for a solve; requests are
-// debounced (100 ms), solved off the GUI thread (QtConcurrent), and only the newest request's
+// Live re-solving: every change of the constraint system asks for a solve; the first after a
+// quiet spell starts at once, later ones within 100 ms are debounced (typing), solved off the
+// GUI thread (QtConcurrent), and only the newest request's
 // result is delivered, so the GUI never blocks and never shows a stale answer. A request stops a
 // solve still running for an older one (SolveOptions::interrupt), so a long solve never delays
 // the answer to the newest edit. Components an edit did not touch keep their answers
