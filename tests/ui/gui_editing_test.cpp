@@ -281,3 +281,16 @@ TEST_F(GuiTest, LoopMinimumsAndUserConstraintsAreUndoableEdits) {
   window_->select(PickedEntity{EntityKind::Surface, top});
   EXPECT_EQ(window_->surfacePanel()->loopMinimumBox()->value(), 0);
 }
+
+TEST_F(GuiTest, AnEditThatChangesNothingMakesNoUndoEntry) {
+  // A spin box reports Return and then the focus leaving it: the second report is the same
+  // settings and must not become a second "Edit curve 3".
+  Settings s = window_->session()->settings();
+  s.curves[3].intervals = 7;
+  ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  QUndoStack* stack = window_->session()->undoStack();
+  EXPECT_EQ(stack->count(), 1);
+  menuAction(*window_, "&Undo")->trigger();
+  EXPECT_EQ(window_->session()->settings().curves.count(3), 0u);
+}

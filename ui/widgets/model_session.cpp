@@ -3,6 +3,7 @@
 #include <QUndoCommand>
 
 #include "iastudio/error.h"
+#include "iastudio/settings.h"
 
 namespace iastudio::ui {
 
@@ -88,6 +89,8 @@ void ModelSession::restoreModel(const Model& model, const Settings& settings, bo
 }
 
 std::optional<QString> ModelSession::edit(const QString& text, const Settings& settings) {
+  // Nothing changed (a spin box reports Return and then the focus leaving it): no history entry.
+  if (settingsToJson(settings) == settingsToJson(settings_)) return std::nullopt;
   try {
     pending_ = buildConstraintSystem(model_, settings);
   } catch (const std::exception& e) {

@@ -29,7 +29,8 @@ class ModelSession : public QObject {
   [[nodiscard]] QUndoStack* undoStack() { return &undo_; }
 
   /// An undoable edit named `text` ("Set scheme of surface 4 to pave"). Returns the engine's
-  /// message when it refuses the new settings; then nothing changes.
+  /// message when it refuses the new settings; then nothing changes. Settings equal to the
+  /// current ones change nothing and make no history entry.
   std::optional<QString> edit(const QString& text, const Settings& settings);
 
   /// Sets validated settings without history (used by the undo commands).
