@@ -240,8 +240,10 @@ Model Commands::modelArgument() const {
 int Commands::runInfo() {
   const Model model = modelArgument();
   const auto sweeps = intendedSweeps(model);
-  // The readiness check of an assembly: touching surfaces a merge would share.
-  const std::vector<SurfaceContact> contacts = unmergedContacts(model);
+  // The readiness check of an assembly: touching surfaces a merge would share (none once
+  // --merge has merged them all).
+  const std::vector<SurfaceContact> contacts =
+      mergeFlag_ ? std::vector<SurfaceContact>{} : unmergedContacts(model);
   const SharedEntities shared = sharedEntities(model);
   if (json_) {
     nlohmann::ordered_json out = nlohmann::ordered_json::parse(modelToJson(model, sweeps));

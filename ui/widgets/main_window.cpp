@@ -443,8 +443,12 @@ bool MainWindow::imprintAndMergeVolumes() {
   connect(&watcher, &QFutureWatcher<MergeResult>::finished, &wait, &QEventLoop::quit);
   const Model model = session_->model();  // the job's own copy (the exact geometry is shared)
   watcher.setFuture(QtConcurrent::run([model] { return imprintAndMerge(model); }));
-  if (!watcher.isFinished()) wait.exec();  // repaints and menus stay live meanwhile
+  const ModelSession* asked = session_.get();
+  if (!watcher.isFinished())
+    wait.exec();  // the window repaints meanwhile (input goes to
+                  // the modal progress dialog)
   progress.reset();
+  if (session_.get() != asked) return false;  // another model was opened meanwhile
   try {
     MergeResult merged = watcher.result();
     const size_t contacts = merged.contacts.size();
@@ -544,8 +548,10 @@ std::vector<Id> MainWindow::selectedVolumes() const {
       return {m.volume(selection_->id).id};
     case EntityKind::Surface:
       return {m.surface(selection_->id).volume};  // a merged surface: its first volume
-    case EntityKind::Curve:
-      return {curveVolumes(m, m.curve(selection_->id)).front()};
+    case EntityKind::Curve: {
+      const std::vector<Id> volumes = curveVolumes(m, m.curve(selection_->id));
+      return volumes.empty() ? std::vector<Id>{} : std::vector<Id>{volumes.front()};
+    }
     default:
       return {};
   }
