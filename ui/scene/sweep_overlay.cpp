@@ -16,7 +16,8 @@ Rgb targetColor() { return {0.90, 0.55, 0.55}; }
 SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>& sweeps) {
   SweepOverlay o;
   const double lift = 0.02 * model.boundingBox().diagonal();
-  int setOffset = 0;  // linking sets numbered across volumes for distinct colours
+  int setOffset = 0;   // linking sets numbered across volumes for distinct colours
+  size_t omitted = 0;  // linking sets left out of the legend once it is full
   for (const VolumeSweep& sweep : sweeps) {
     const std::string volume =
         sweeps.size() > 1 ? displayName(EntityKind::Volume, sweep.spec.volume) + " " : "";
@@ -51,19 +52,26 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
         o.ties.push_back({loopAt, at});
       }
     }
-    constexpr size_t kLegendSets = 8;  // a plate with 1000 holes must not list 1001 lines
+    // A plate with 1000 holes must not list 1001 lines, nor an assembly of 18 volumes 36 (the
+    // legend would run off the picture): at most 8 sets per volume and 14 lines in all.
+    constexpr size_t kLegendSets = 8;
+    constexpr size_t kLegendLines = 14;
+    size_t omittedHere = 0;
     for (const LinkingSet& l : sweep.linkingSets) {
       const Rgb c = linkingSetColor(setOffset + l.id);
       for (Id s : l.surfaces) o.surfaceColors[s] = c;
-      if (static_cast<size_t>(l.id) <= kLegendSets)
+      if (static_cast<size_t>(l.id) <= kLegendSets && o.legend.size() < kLegendLines)
         o.legend.push_back(
             {volume + "linking set " + std::to_string(l.id) + ": " + linkingSetKindName(l.kind),
              c});
+      else if (static_cast<size_t>(l.id) <= kLegendSets)
+        ++omitted;
+      else
+        ++omittedHere;
     }
-    if (sweep.linkingSets.size() > kLegendSets)
+    if (omittedHere > 0)
       o.legend.push_back(
-          {"(+" + std::to_string(sweep.linkingSets.size() - kLegendSets) + " more linking sets)",
-           {0.3, 0.3, 0.3}});
+          {"(+" + std::to_string(omittedHere) + " more linking sets)", {0.3, 0.3, 0.3}});
     for (const SweepPath& p : sweep.paths) {
       std::vector<Vec3> line;
       for (const PathStep& step : p.steps) {
@@ -79,6 +87,9 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
     }
     setOffset += static_cast<int>(sweep.linkingSets.size());
   }
+  if (omitted > 0)
+    o.legend.push_back(
+        {"(+" + std::to_string(omitted) + " more linking sets in other volumes)", {0.3, 0.3, 0.3}});
   o.legend.push_back({"source", sourceColor()});
   o.legend.push_back({"target", targetColor()});
   return o;
