@@ -13,6 +13,7 @@
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
 #include "iastudio/export.h"
+#include "iastudio/files.h"
 #include "iastudio/gmsh_check.h"
 #include "iastudio/merge.h"
 #include "iastudio/model_io.h"
@@ -276,8 +277,7 @@ int Commands::runMerge() {
   const Model model = loadModel(model_);
   const MergeResult merged = imprintAndMerge(model);
   const SharedEntities shared = sharedEntities(merged.model);
-  std::string ext = std::filesystem::path(output_).extension().string();
-  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string ext = lowerExtension(output_);
   if (ext == ".brep" || ext == ".brp")
     writeBrep(merged.model, output_);
   else if (ext == ".step" || ext == ".stp")

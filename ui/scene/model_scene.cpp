@@ -147,8 +147,9 @@ ModelScene::ModelScene(const Model& model, SceneStyle style) : style_(style), mo
   curves_ = buildCurves(model, hidden_);
   vertices_ = buildVertices(model);
   addColorArrays();
-  for (const Curve& c : model.curves())
-    if (curveVolumes(model, c).size() > 1) sharedCurves_.insert(c.id);
+  if (model.volumes().size() > 1)  // one volume shares nothing: no per-curve work for a plate
+    for (const Curve& c : model.curves())
+      if (curveVolumes(model, c).size() > 1) sharedCurves_.insert(c.id);
   surfaceActor_ = actorFor(surfaces_, true);
   surfaceActor_->GetProperty()->SetAmbient(0.15);
   surfaceActor_->GetProperty()->SetDiffuse(0.85);

@@ -6,6 +6,7 @@ add_library(iastudio_ui STATIC
   properties_panel.cpp
   main_window.cpp
   main_window_files.cpp
+  main_window_volumes.cpp
   model_session.cpp
   surface_panel.cpp
   curve_panel.cpp

@@ -12,6 +12,7 @@
 
 class QStackedWidget;
 class QAction;
+class QMenu;
 class QTimer;
 class QUndoView;
 
@@ -115,6 +116,8 @@ class MainWindow : public QMainWindow {
   void refreshSelection();
   void refreshModelViews();
   void sweepAll(std::optional<Vec3> direction);
+  /// View > Hide / Isolate the selection's volume, Show all volumes (main_window_volumes.cpp).
+  void addVolumeActions(QMenu* view);
   /// The volume(s) of the selected entity, for hide and isolate.
   [[nodiscard]] std::vector<Id> selectedVolumes() const;
   std::set<Id> hidden_;  // volumes not drawn

@@ -10,6 +10,9 @@ namespace iastudio {
 /// Inputs larger than this (after inflation) are refused: a 3 MB gzip bomb inflates to 3 GiB.
 constexpr size_t kLargestInputBytes = size_t{1} << 30;
 
+/// A path's extension in lower case, with its dot (".step" for "Part.STEP"; "" for none).
+[[nodiscard]] std::string lowerExtension(const std::string& path);
+
 /// The whole file, inflated when it is gzipped (plain files pass through unchanged).
 /// @throws InputError naming the path and `what` ("problem file") when it cannot be read, is not
 /// a regular file (a device, a FIFO) or inflates past `limit` bytes.

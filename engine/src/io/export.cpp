@@ -334,8 +334,7 @@ namespace {
 /// Whether Cubit can read the model's own file: a plain STEP file. Examples, BREP files (Cubit
 /// imports no BREP) and gzipped STEP get a STEP copy beside the output instead.
 bool plainStepFile(const std::string& source) {
-  std::string ext = std::filesystem::path(source).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(source);
   return source.rfind("example:", 0) != 0 && (ext == ".step" || ext == ".stp");
 }
 }  // namespace

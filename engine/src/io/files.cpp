@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +19,12 @@
 namespace iastudio {
 
 namespace fs = std::filesystem;
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
 
 std::string readFileMaybeGzipped(const std::string& path, const std::string& what, size_t limit) {
   // A device or a FIFO would block the open or never end (/dev/zero): refused before opening.

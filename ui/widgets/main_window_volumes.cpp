@@ -1,0 +1,97 @@
+// The main window's assembly commands: imprint and merge, and which volumes are drawn.
+
+#include <QEventLoop>
+#include <QFutureWatcher>
+#include <QMenu>
+#include <QProgressDialog>
+#include <QStatusBar>
+#include <QtConcurrent/QtConcurrent>
+#include <algorithm>
+
+#include "iastudio/merge.h"
+#include "main_window.h"
+#include "message_panel.h"
+#include "model_session.h"
+#include "vtk_view_widget.h"
+
+namespace iastudio::ui {
+
+void MainWindow::addVolumeActions(QMenu* view) {
+  view->addAction(tr("&Hide the selection's volume"), this, [this] {
+    for (Id v : selectedVolumes()) hidden_.insert(v);
+    view_->setHiddenVolumes(hidden_);
+  });
+  view->addAction(tr("&Isolate the selection's volume"), this, [this] {
+    const std::vector<Id> keep = selectedVolumes();
+    if (!session_ || keep.empty()) return;
+    hidden_.clear();
+    for (const Volume& v : session_->model().volumes())
+      if (std::find(keep.begin(), keep.end(), v.id) == keep.end()) hidden_.insert(v.id);
+    view_->setHiddenVolumes(hidden_);
+  });
+  view->addAction(tr("Show &all volumes"), this, [this] {
+    hidden_.clear();
+    view_->setHiddenVolumes(hidden_);
+  });
+}
+
+bool MainWindow::imprintAndMergeVolumes() {
+  if (!session_) return false;
+  if (session_->model().volumes().size() < 2) {
+    reportError(tr("%1 has one volume: nothing to merge").arg(session_->modelSpec()));
+    return false;
+  }
+  QProgressDialog progress(
+      tr("Imprinting and merging %1 volumes...").arg(session_->model().volumes().size()), QString(),
+      0, 0, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  QFutureWatcher<MergeResult> watcher;
+  QEventLoop wait;
+  connect(&watcher, &QFutureWatcher<MergeResult>::finished, &wait, &QEventLoop::quit);
+  const Model model = session_->model();  // the job's own copy (the exact geometry is shared)
+  watcher.setFuture(QtConcurrent::run([model] { return imprintAndMerge(model); }));
+  const ModelSession* asked = session_.get();
+  if (!watcher.isFinished())
+    wait.exec();  // the window repaints meanwhile (input goes to
+                  // the modal progress dialog)
+  progress.reset();
+  if (session_.get() != asked) return false;  // another model was opened meanwhile
+  try {
+    MergeResult merged = watcher.result();
+    const size_t contacts = merged.contacts.size();
+    const SharedEntities shared = sharedEntities(merged.model);
+    if (auto refusal = session_->adoptMerged(tr("Imprint and merge"), std::move(merged.model))) {
+      reportError(*refusal);
+      return false;
+    }
+    statusBar()->showMessage(tr("merged %1 touching surface pairs: %2 surfaces and %3 curves "
+                                "shared between volumes")
+                                 .arg(contacts)
+                                 .arg(shared.surfaces.size())
+                                 .arg(shared.curves.size()));
+    return true;
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+std::vector<Id> MainWindow::selectedVolumes() const {
+  if (!session_ || !selection_) return {};
+  const Model& m = session_->model();
+  switch (selection_->kind) {
+    case EntityKind::Volume:
+      return {m.volume(selection_->id).id};
+    case EntityKind::Surface:
+      return {m.surface(selection_->id).volume};  // a merged surface: its first volume
+    case EntityKind::Curve: {
+      const std::vector<Id> volumes = curveVolumes(m, m.curve(selection_->id));
+      return volumes.empty() ? std::vector<Id>{} : std::vector<Id>{volumes.front()};
+    }
+    default:
+      return {};
+  }
+}
+
+}  // namespace iastudio::ui
