@@ -15,6 +15,7 @@ add_library(iastudio_engine STATIC
   src/common/sense.cpp
   src/geometry/examples.cpp
   src/geometry/model.cpp
+  src/geometry/display_mesh.cpp
   src/geometry/model_builder.cpp
   src/geometry/merge.cpp
   src/geometry/model_io.cpp

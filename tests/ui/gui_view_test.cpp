@@ -39,11 +39,10 @@ TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {
   const Id top = camTop();
   ASSERT_NE(top, 0);
   // The point of the cam top farthest out on the nose is never hidden by the cylinder.
-  const Surface& s = model.surface(top);
+  const TriangleMesh& s = model.displayMesh(top);
   Vec3 best{-1e9, 0, 0};
-  for (const auto& t : s.display.triangles) {
-    const Vec3 c =
-        (1.0 / 3) * (s.display.points[t[0]] + s.display.points[t[1]] + s.display.points[t[2]]);
+  for (const auto& t : s.triangles) {
+    const Vec3 c = (1.0 / 3) * (s.points[t[0]] + s.points[t[1]] + s.points[t[2]]);
     if (c.x > best.x) best = c;
   }
   const QPoint at = window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});

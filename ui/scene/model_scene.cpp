@@ -81,8 +81,9 @@ vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model, const std::set<Id
   for (const Surface& s : model.surfaces()) {
     if (allHidden(s.volumes, hidden)) continue;
     const vtkIdType base = points->GetNumberOfPoints();
-    for (const Vec3& p : s.display.points) points->InsertNextPoint(p.x, p.y, p.z);
-    for (const auto& t : s.display.triangles) {
+    const TriangleMesh& mesh = model.displayMesh(s.id);
+    for (const Vec3& p : mesh.points) points->InsertNextPoint(p.x, p.y, p.z);
+    for (const auto& t : mesh.triangles) {
       const vtkIdType tri[3] = {base + t[0], base + t[1], base + t[2]};
       polys->InsertNextCell(3, tri);
       ids->InsertNextValue(s.id);

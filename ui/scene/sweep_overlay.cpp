@@ -29,7 +29,7 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
       Id onSurface = g.surfaces.front();
       double best = 1e300;
       for (Id s : g.surfaces) {
-        const TriangleMesh& mesh = model.surface(s).display;
+        const TriangleMesh& mesh = model.displayMesh(s);
         for (const auto& t : mesh.triangles) {
           const Vec3 c = (1.0 / 3) * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]);
           if (norm(c - g.position) < best) best = norm(c - g.position), on = c, onSurface = s;

@@ -67,10 +67,14 @@ ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, bo
       spec_(std::move(modelSpec)),
       settings_(std::move(settings)),
       system_(buildConstraintSystem(model_, settings_)),
-      merged_(merged) {}
+      merged_(merged) {
+  // Display triangles now, before any worker thread shares the model's geometry (topology.h).
+  model_.prepareDisplay();
+}
 
 std::optional<QString> ModelSession::adoptMerged(const QString& text, Model merged) {
   const Settings kept = volumeLevelSettings(settings_);
+  merged.prepareDisplay();
   try {
     (void)buildConstraintSystem(merged, kept);
   } catch (const std::exception& e) {

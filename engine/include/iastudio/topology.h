@@ -93,8 +93,7 @@ struct Surface {
   Vec3 centroid;
   bool planar = false;
   Vec3 planeNormal;  ///< outward unit normal, when planar
-  TriangleMesh display;
-  BoundingBox box;  ///< exact (tight) bounding box
+  BoundingBox box;   ///< exact (tight) bounding box
 };
 
 struct Shell {
@@ -146,6 +145,17 @@ class Model {
   /// Outward unit normal of a surface at the point of the surface closest to p.
   /// @throws InputError for an unknown surface; GeometryError when the kernel cannot evaluate it.
   [[nodiscard]] Vec3 surfaceNormalAt(Id surface, Vec3 p) const;
+
+  /// Display triangles of a surface. Only views and renders need them, so they are made on first
+  /// use (for every surface at once, in parallel) and shared by every copy of the model; a
+  /// command that never draws never pays for them. The first call writes triangulations into
+  /// the exact geometry: make it (or prepareDisplay) before other threads use this model.
+  /// @throws InputError for an unknown surface.
+  [[nodiscard]] const TriangleMesh& displayMesh(Id surface) const;
+  /// Makes the display triangles now (see displayMesh).
+  void prepareDisplay() const;
+  /// Surfaces the display triangulation failed on, one sentence each (makes the triangles).
+  [[nodiscard]] const std::vector<std::string>& displayNotes() const;
 
   [[nodiscard]] const BoundingBox& boundingBox() const { return box_; }
   /// Where the model came from: a file path or "example:NAME".

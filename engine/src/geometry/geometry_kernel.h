@@ -5,6 +5,8 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 #include <TopoDS_Solid.hxx>
+#include <mutex>
+#include <string>
 #include <vector>
 
 #include "iastudio/topology.h"
@@ -17,6 +19,15 @@ class GeometryKernel {
   std::vector<TopoDS_Solid> solids;  ///< index = volume id - 1
   std::vector<TopoDS_Face> faces;    ///< index = surface id - 1, oriented as in their volume
   std::vector<TopoDS_Edge> edges;    ///< index = curve id - 1, FORWARD
+  double displayDeflection = 0;      ///< chordal deflection of the display triangles
+
+  /// Display triangles, index = surface id - 1, made once on first use (Model::displayMesh).
+  struct Display {
+    std::once_flag made;
+    std::vector<TriangleMesh> meshes;
+    std::vector<std::string> notes;
+  };
+  mutable Display display;
 };
 
 /// Builds the topology model of a shape holding at least one solid.

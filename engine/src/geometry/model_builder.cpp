@@ -7,10 +7,8 @@
 #include <BRepClass3d.hxx>
 #include <BRepGProp.hxx>
 #include <BRepLProp_SLProps.hxx>
-#include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
-#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
@@ -18,17 +16,14 @@
 #include <GProp_GProps.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <GeomLib_IsPlanarSurface.hxx>
-#include <IMeshTools_Parameters.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
-#include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
-#include <TopoDS_Compound.hxx>
 #include <TopoDS_Iterator.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Vertex.hxx>
@@ -435,50 +430,11 @@ struct Builder {
           surface.planeNormal = {n.X(), n.Y(), n.Z()};
         }
       }
-      TopLoc_Location location;
-      const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, location);
-      if (mesh.IsNull()) {
-        notes.push_back(displayName(EntityKind::Surface, surface.id) +
-                        ": no display triangulation (it will not be drawn shaded)");
-        continue;
-      }
-      const gp_Trsf transform = location.Transformation();
-      for (int i = 1; i <= mesh->NbNodes(); ++i)
-        surface.display.points.push_back(toVec(mesh->Node(i).Transformed(transform)));
-      const bool reversed = face.Orientation() == TopAbs_REVERSED;
-      for (int i = 1; i <= mesh->NbTriangles(); ++i) {
-        int a = 0, b = 0, c = 0;
-        mesh->Triangle(i).Get(a, b, c);
-        if (reversed) std::swap(b, c);
-        surface.display.triangles.push_back({a - 1, b - 1, c - 1});
-      }
     }
   }
 };
 
 }  // namespace
-
-/// Display triangles. Planar faces get no interior nodes (flat shading needs none, and without
-/// them BRepMesh's Delaunay is not quadratic in the number of holes: plate-holes-1000 builds in
-/// 3 s instead of 11 s); curved faces keep them for smooth shading.
-static void meshDisplay(const TopoDS_Shape& shape, double deflection) {
-  BRep_Builder builder;
-  TopoDS_Compound planar, curved;
-  builder.MakeCompound(planar);
-  builder.MakeCompound(curved);
-  for (TopExp_Explorer fx(shape, TopAbs_FACE); fx.More(); fx.Next()) {
-    const bool isPlane =
-        BRepAdaptor_Surface(TopoDS::Face(fx.Current()), false).GetType() == GeomAbs_Plane;
-    builder.Add(isPlane ? planar : curved, fx.Current());
-  }
-  IMeshTools_Parameters parameters;
-  parameters.Deflection = deflection;
-  parameters.Angle = 0.3;
-  BRepMesh_IncrementalMesh curvedMesh(curved, parameters);
-  parameters.InternalVerticesMode = false;
-  parameters.ControlSurfaceDeflection = false;
-  BRepMesh_IncrementalMesh planarMesh(planar, parameters);
-}
 
 void silenceKernelMessages() {
   static std::once_flag once;
@@ -513,8 +469,8 @@ Model ModelBuilder::build(const TopoDS_Shape& shape, const std::string& source) 
     model.box_.add({x0, y0, z0});
     model.box_.add({x1, y1, z1});
     const double diagonal = std::max(model.box_.diagonal(), 1e-9);
-    // Display tessellation: fine enough that holes look round at the default view.
-    meshDisplay(shape, 0.002 * diagonal);
+    // Display tessellation (made on first use): fine enough that holes look round.
+    kernel->displayDeflection = 0.002 * diagonal;
     b.collectVolumes();
     b.collectLoops();
     b.collectCurvesAndVertices(0.002 * diagonal);

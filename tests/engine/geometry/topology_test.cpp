@@ -101,6 +101,29 @@ TEST_P(ExampleTopology, LoopsRunCounterClockwiseAroundTheOutwardNormalWithHolesC
   }
 }
 
+TEST_P(ExampleTopology, DisplayTrianglesCoverEverySurfaceFacingOutAndAreSharedByCopies) {
+  const Model model = buildExample(GetParam());
+  const Model copy = model;  // made on first use, once for every copy
+  for (const Surface& s : model.surfaces()) {
+    const TriangleMesh& mesh = copy.displayMesh(s.id);
+    ASSERT_FALSE(mesh.triangles.empty()) << "surface " << s.id;
+    EXPECT_EQ(&mesh, &model.displayMesh(s.id));
+    double area = 0;
+    for (const auto& t : mesh.triangles) {
+      const Vec3 n =
+          0.5 * cross(mesh.points[t[1]] - mesh.points[t[0]], mesh.points[t[2]] - mesh.points[t[0]]);
+      area += norm(n);
+      if (s.planar) {
+        EXPECT_GT(dot(n, s.planeNormal), 0) << "surface " << s.id;
+      }
+    }
+    // Chordal deflection 0.2 % of the diagonal: curved areas within a few per cent.
+    EXPECT_NEAR(area, s.area, 0.03 * s.area) << "surface " << s.id;
+  }
+  EXPECT_TRUE(model.displayNotes().empty());
+  EXPECT_THROW((void)model.displayMesh(static_cast<Id>(model.surfaces().size() + 1)), InputError);
+}
+
 TEST_P(ExampleTopology, LoopsAreClosedChainsAndAdjacencyIsConsistent) {
   const Model model = buildExample(GetParam());
   for (const Loop& loop : model.loops()) {

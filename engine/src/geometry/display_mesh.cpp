@@ -1,0 +1,104 @@
+// Display triangles of a model's surfaces, made on first use (topology.h, Model::displayMesh).
+
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <IMeshTools_Parameters.hxx>
+#include <Poly_Triangulation.hxx>
+#include <Standard_Failure.hxx>
+#include <TopoDS_Compound.hxx>
+#include <utility>
+
+#include "geometry_kernel.h"
+#include "iastudio/error.h"
+
+namespace iastudio {
+
+namespace {
+
+/// Planar faces get no interior nodes (flat shading needs none, and without them BRepMesh's
+/// Delaunay is not quadratic in the number of holes); curved faces keep them for smooth shading.
+/// Faces are meshed in parallel: each face's triangles depend only on that face and its edges.
+void meshFaces(const std::vector<TopoDS_Face>& faces, double deflection) {
+  BRep_Builder builder;
+  TopoDS_Compound planar, curved;
+  builder.MakeCompound(planar);
+  builder.MakeCompound(curved);
+  for (const TopoDS_Face& face : faces) {
+    const bool isPlane = BRepAdaptor_Surface(face, false).GetType() == GeomAbs_Plane;
+    builder.Add(isPlane ? planar : curved, face);
+  }
+  IMeshTools_Parameters parameters;
+  parameters.Deflection = deflection;
+  parameters.Angle = 0.3;
+  parameters.InParallel = true;
+  BRepMesh_IncrementalMesh curvedMesh(curved, parameters);
+  parameters.InternalVerticesMode = false;
+  parameters.ControlSurfaceDeflection = false;
+  BRepMesh_IncrementalMesh planarMesh(planar, parameters);
+}
+
+TriangleMesh faceTriangles(const TopoDS_Face& face, const Handle(Poly_Triangulation) & mesh,
+                           const TopLoc_Location& location) {
+  TriangleMesh result;
+  const gp_Trsf transform = location.Transformation();
+  for (int i = 1; i <= mesh->NbNodes(); ++i) {
+    const gp_Pnt p = mesh->Node(i).Transformed(transform);
+    result.points.push_back({p.X(), p.Y(), p.Z()});
+  }
+  const bool reversed = face.Orientation() == TopAbs_REVERSED;
+  for (int i = 1; i <= mesh->NbTriangles(); ++i) {
+    int a = 0, b = 0, c = 0;
+    mesh->Triangle(i).Get(a, b, c);
+    if (reversed) std::swap(b, c);
+    result.triangles.push_back({a - 1, b - 1, c - 1});
+  }
+  return result;
+}
+
+void makeDisplay(const GeometryKernel& kernel) {
+  GeometryKernel::Display& display = kernel.display;
+  display.meshes.assign(kernel.faces.size(), {});
+  try {
+    meshFaces(kernel.faces, kernel.displayDeflection);
+  } catch (const Standard_Failure& failure) {
+    display.notes.push_back(std::string("the display triangulation failed (") +
+                            failure.GetMessageString() + "): surfaces without it are not drawn");
+  }
+  for (size_t f = 0; f < kernel.faces.size(); ++f) {
+    TopLoc_Location location;
+    const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(kernel.faces[f], location);
+    if (mesh.IsNull()) {
+      display.notes.push_back(displayName(EntityKind::Surface, static_cast<Id>(f + 1)) +
+                              ": no display triangulation (it will not be drawn shaded)");
+      continue;
+    }
+    display.meshes[f] = faceTriangles(kernel.faces[f], mesh, location);
+  }
+}
+
+const GeometryKernel::Display& madeDisplay(const GeometryKernel* kernel) {
+  static const GeometryKernel::Display none;
+  if (!kernel) return none;
+  std::call_once(kernel->display.made, [kernel] { makeDisplay(*kernel); });
+  return kernel->display;
+}
+
+}  // namespace
+
+const TriangleMesh& Model::displayMesh(Id surfaceId) const {
+  static const TriangleMesh empty;
+  const Surface& s = surface(surfaceId);
+  const GeometryKernel::Display& display = madeDisplay(kernel_.get());
+  const size_t index = static_cast<size_t>(s.id - 1);
+  return index < display.meshes.size() ? display.meshes[index] : empty;
+}
+
+void Model::prepareDisplay() const { (void)madeDisplay(kernel_.get()); }
+
+const std::vector<std::string>& Model::displayNotes() const {
+  return madeDisplay(kernel_.get()).notes;
+}
+
+}  // namespace iastudio
