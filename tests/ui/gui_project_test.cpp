@@ -244,3 +244,38 @@ TEST_F(GuiTest, ImprintAndMergeIsOneUndoableStepAndAMergedProjectReopensMerged) 
   EXPECT_EQ(reopened.session()->model().surfaces().size(), 11u);
   EXPECT_EQ(waitForSolution(reopened).result.x, solved);
 }
+
+TEST_F(GuiTest, AnOpenRunsBehindAProgressDialogWhoseCancelKeepsTheOpenModel) {
+  // plate-holes-3000 (9,012 curves) takes seconds to build: the window keeps handling events
+  // meanwhile (a 10 ms timer never waits long), the progress dialog shows, and Cancel leaves the
+  // open model as it was.
+  const std::string before = window_->session()->modelSpec().toStdString();
+  const size_t curves = window_->model()->curves().size();
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, longestGap = 0;
+  bool sawDialog = false;
+  QTimer probe;
+  probe.setInterval(10);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    longestGap = std::max(longestGap, now - last);
+    last = now;
+    for (QProgressDialog* dialog : window_->findChildren<QProgressDialog*>()) {
+      if (!dialog->isVisible()) continue;
+      sawDialog = true;
+      if (now < 800) continue;
+      for (QPushButton* button : dialog->findChildren<QPushButton*>())
+        if (button->text().contains("Cancel")) button->click();
+    }
+  });
+  probe.start();
+  EXPECT_FALSE(window_->openModel("example:plate-holes-3000"));
+  probe.stop();
+  EXPECT_TRUE(sawDialog);
+  EXPECT_LT(longestGap, 250) << "the event loop stalled";
+  EXPECT_LT(clock.elapsed(), 2000) << "Cancel did not return at once";
+  EXPECT_EQ(window_->session()->modelSpec().toStdString(), before);
+  EXPECT_EQ(window_->model()->curves().size(), curves);
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains("cancelled"));
+}

@@ -407,27 +407,6 @@ void MainWindow::buildMenus() {
   addVolumeActions(viewMenu);
 }
 
-bool MainWindow::openModel(const QString& spec) {
-  std::unique_ptr<ModelSession> loaded;
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  try {
-    Model model = loadModel(spec.toStdString());
-    // A built-in example comes with its intended sweep (as surface ids); other models start
-    // without one.
-    Settings settings;
-    for (const SweepSpec& d : intendedSweeps(model))
-      settings.sweeps[d.volume] = {d.volume, d.sources, d.targets, std::nullopt, false, {}};
-    loaded = std::make_unique<ModelSession>(std::move(model), spec, settings);
-  } catch (const std::exception& e) {
-    QApplication::restoreOverrideCursor();
-    reportError(QString::fromStdString(e.what()));
-    return false;
-  }
-  QApplication::restoreOverrideCursor();
-  adopt(std::move(loaded), QString());
-  return true;
-}
-
 void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& projectPath) {
   session_ = std::move(session);
   projectPath_ = projectPath;

@@ -3,6 +3,7 @@
 // File/Examples/View menus. A model that fails to load is reported and the current one is kept.
 
 #include <QMainWindow>
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -28,6 +29,7 @@ class VtkViewWidget;
 class ModelTree;
 class PropertiesPanel;
 class ModelSession;
+struct OpenedModel;
 class SurfacePanel;
 class CurvePanel;
 class MessagePanel;
@@ -109,6 +111,10 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
   void buildMenus();
   void adopt(std::unique_ptr<ModelSession> session, const QString& projectPath);
+  /// Runs `job` (load, prepare) off the GUI thread behind a progress dialog with Cancel, then
+  /// adopts its session. False when it failed (reported) or was cancelled.
+  bool openInBackground(const QString& what, const std::function<OpenedModel()>& job,
+                        const std::shared_ptr<std::atomic<bool>>& stop, const QString& projectPath);
   void offerRecovery();
   [[nodiscard]] Project currentProject() const;
   void buildInspector();

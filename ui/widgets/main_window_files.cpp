@@ -14,6 +14,9 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 
+#include "background_job.h"
+#include "iastudio/error.h"
+#include "iastudio/examples.h"
 #include "iastudio/export.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
@@ -101,21 +104,53 @@ bool MainWindow::exportImage(const QString& path, int width, int height) {
   return true;
 }
 
+bool MainWindow::openModel(const QString& spec) {
+  auto stop = std::make_shared<std::atomic<bool>>(false);
+  return openInBackground(
+      spec,
+      [spec, stop] {
+        Model model = loadModel(spec.toStdString(), stop.get());
+        // A built-in example comes with its intended sweep (as surface ids); other models start
+        // without one.
+        Settings settings;
+        for (const SweepSpec& d : intendedSweeps(model))
+          settings.sweeps[d.volume] = {d.volume, d.sources, d.targets, std::nullopt, false, {}};
+        return OpenedModel{prepareModel(std::move(model), std::move(settings)), spec, false};
+      },
+      stop, QString());
+}
+
 bool MainWindow::openProject(const QString& path) {
-  std::unique_ptr<ModelSession> loaded;
-  QApplication::setOverrideCursor(Qt::WaitCursor);
+  auto stop = std::make_shared<std::atomic<bool>>(false);
+  return openInBackground(
+      path,
+      [path, stop] {
+        const Project project = readProject(path.toStdString());
+        return OpenedModel{prepareModel(loadProjectModel(project, stop.get()), project.settings),
+                           QString::fromStdString(project.modelSpec), project.merge};
+      },
+      stop, path);
+}
+
+bool MainWindow::openInBackground(const QString& what, const std::function<OpenedModel()>& job,
+                                  const std::shared_ptr<std::atomic<bool>>& stop,
+                                  const QString& projectPath) {
+  std::optional<OpenedModel> opened;
   try {
-    const Project project = readProject(path.toStdString());
-    loaded = std::make_unique<ModelSession>(loadProjectModel(project),
-                                            QString::fromStdString(project.modelSpec),
-                                            project.settings, project.merge);
+    opened = runInBackground(this, tr("Opening %1...").arg(what), job, stop);
+  } catch (const Cancelled&) {
+    opened.reset();
   } catch (const std::exception& e) {
-    QApplication::restoreOverrideCursor();
     reportError(QString::fromStdString(e.what()));
     return false;
   }
-  QApplication::restoreOverrideCursor();
-  adopt(std::move(loaded), path);
+  if (!opened) {
+    statusBar()->showMessage(tr("opening %1 cancelled").arg(what));
+    return false;
+  }
+  adopt(std::make_unique<ModelSession>(std::move(opened->prepared), opened->modelSpec,
+                                       opened->merged),
+        projectPath);
   return true;
 }
 

@@ -1,13 +1,10 @@
 // The main window's assembly commands: imprint and merge, and which volumes are drawn.
 
-#include <QEventLoop>
-#include <QFutureWatcher>
 #include <QMenu>
-#include <QProgressDialog>
 #include <QStatusBar>
-#include <QtConcurrent/QtConcurrent>
 #include <algorithm>
 
+#include "background_job.h"
 #include "iastudio/merge.h"
 #include "main_window.h"
 #include "message_panel.h"
@@ -41,24 +38,17 @@ bool MainWindow::imprintAndMergeVolumes() {
     reportError(tr("%1 has one volume: nothing to merge").arg(session_->modelSpec()));
     return false;
   }
-  QProgressDialog progress(
-      tr("Imprinting and merging %1 volumes...").arg(session_->model().volumes().size()), QString(),
-      0, 0, this);
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(300);
-  QFutureWatcher<MergeResult> watcher;
-  QEventLoop wait;
-  connect(&watcher, &QFutureWatcher<MergeResult>::finished, &wait, &QEventLoop::quit);
   const Model model = session_->model();  // the job's own copy (the exact geometry is shared)
-  watcher.setFuture(QtConcurrent::run([model] { return imprintAndMerge(model); }));
   const ModelSession* asked = session_.get();
-  if (!watcher.isFinished())
-    wait.exec();  // the window repaints meanwhile (input goes to
-                  // the modal progress dialog)
-  progress.reset();
-  if (session_.get() != asked) return false;  // another model was opened meanwhile
   try {
-    MergeResult merged = watcher.result();
+    // No Cancel: OpenCASCADE's gluing cannot be stopped part-way.
+    MergeResult merged = *runInBackground(
+        this, tr("Imprinting and merging %1 volumes...").arg(model.volumes().size()), [model] {
+          MergeResult result = imprintAndMerge(model);
+          result.model.prepareDisplay();  // off the GUI thread too
+          return result;
+        });
+    if (session_.get() != asked) return false;  // another model was opened meanwhile
     const size_t contacts = merged.contacts.size();
     const SharedEntities shared = sharedEntities(merged.model);
     if (auto refusal = session_->adoptMerged(tr("Imprint and merge"), std::move(merged.model))) {

@@ -60,17 +60,25 @@ Settings volumeLevelSettings(const Settings& s) {
 
 }  // namespace
 
+PreparedModel prepareModel(Model model, Settings settings) {
+  // Display triangles first, before any worker thread shares the model's geometry (topology.h).
+  model.prepareDisplay();
+  ConstraintSystem system = buildConstraintSystem(model, settings);
+  return {std::move(model), std::move(settings), std::move(system)};
+}
+
 ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, bool merged,
                            QObject* parent)
+    : ModelSession(prepareModel(std::move(model), std::move(settings)), std::move(modelSpec),
+                   merged, parent) {}
+
+ModelSession::ModelSession(PreparedModel prepared, QString modelSpec, bool merged, QObject* parent)
     : QObject(parent),
-      model_(std::move(model)),
+      model_(std::move(prepared.model)),
       spec_(std::move(modelSpec)),
-      settings_(std::move(settings)),
-      system_(buildConstraintSystem(model_, settings_)),
-      merged_(merged) {
-  // Display triangles now, before any worker thread shares the model's geometry (topology.h).
-  model_.prepareDisplay();
-}
+      settings_(std::move(prepared.settings)),
+      system_(std::move(prepared.system)),
+      merged_(merged) {}
 
 std::optional<QString> ModelSession::adoptMerged(const QString& text, Model merged) {
   const Settings kept = volumeLevelSettings(settings_);

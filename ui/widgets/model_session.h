@@ -14,12 +14,31 @@
 
 namespace iastudio::ui {
 
+/// A model made ready for a session (its display triangles and constraint system built): the
+/// work of opening a model, done off the GUI thread.
+struct PreparedModel {
+  Model model;
+  Settings settings;
+  ConstraintSystem system;
+};
+/// @throws InputError when `settings` fail on this model.
+[[nodiscard]] PreparedModel prepareModel(Model model, Settings settings);
+
+/// A prepared model with what a session needs beside it (the spec it was opened from).
+struct OpenedModel {
+  PreparedModel prepared;
+  QString modelSpec;
+  bool merged = false;
+};
+
 class ModelSession : public QObject {
   Q_OBJECT
 
  public:
   /// @throws InputError when `settings` already fail on this model.
   ModelSession(Model model, QString modelSpec, Settings settings = {}, bool merged = false,
+               QObject* parent = nullptr);
+  ModelSession(PreparedModel prepared, QString modelSpec, bool merged = false,
                QObject* parent = nullptr);
 
   [[nodiscard]] const Model& model() const { return model_; }

@@ -33,6 +33,12 @@ class ImportError : public InputError {
   std::string reason_;
 };
 
+/// The caller asked for the work to stop (the GUI's Cancel) before it finished.
+class Cancelled : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A geometric kernel operation failed on valid input (a bug or a kernel limitation).
 class GeometryError : public Error {
  public:

@@ -1,6 +1,7 @@
 #pragma once
 // Reading and writing model files. OpenCASCADE stays behind these functions.
 
+#include <atomic>
 #include <string>
 
 #include "iastudio/files.h"
@@ -14,8 +15,9 @@ namespace iastudio {
 /// (setImportTimeout): a malformed file that makes OpenCASCADE's reader loop or crash is an
 /// ImportError naming the file, and the caller (the GUI) goes on.
 /// @throws ImportError naming the file and the reason: missing, unreadable, empty, not STEP/BREP,
-///         truncated, unreadable by the kernel, or holding no solid.
-[[nodiscard]] Model importModel(const std::string& path);
+///         truncated, unreadable by the kernel, or holding no solid. Cancelled when `stop` is
+///         set while the STEP reader runs (looked at every 0.1 s; the reader is killed).
+[[nodiscard]] Model importModel(const std::string& path, const std::atomic<bool>* stop = nullptr);
 
 /// 300 s, not less: OCCT 7.6 takes about a minute on a real 6,000-curve STEP file (a plate with
 /// 2,000 holes, 9 MB), which a shorter default would refuse; a looping reader still ends.
@@ -25,8 +27,8 @@ constexpr double kDefaultImportTimeout = 300;
 void setImportTimeout(double seconds);
 
 /// A model named by the user: "example:NAME" for a built-in example, else a file path.
-/// @throws InputError for an unknown example, ImportError for a bad file.
-[[nodiscard]] Model loadModel(const std::string& spec);
+/// @throws InputError for an unknown example, ImportError for a bad file, Cancelled (importModel).
+[[nodiscard]] Model loadModel(const std::string& spec, const std::atomic<bool>* stop = nullptr);
 
 /// Writes the model's exact geometry as STEP (AP214), atomically (files.h: the old file or the
 /// new one, never part of one). A merged model's volumes are written apart, their faces

@@ -7,6 +7,7 @@
 //  "settings": {...the settings document...}, "solution": [8, 26, ...]}   (solution optional)
 // An example model's spec is "example:NAME" and its hash "example" (built in, nothing to compare).
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,9 @@ inline void writeProject(const Project& project, const std::string& path) {
 }
 
 /// Loads the project's model. @throws InputError when the model file is missing or changed
-/// since the project was saved ("part.step changed since the project was saved ...").
-[[nodiscard]] Model loadProjectModel(const Project& project);
+/// since the project was saved ("part.step changed since the project was saved ..."); Cancelled
+/// when `stop` is set while the model is read (loadModel).
+[[nodiscard]] Model loadProjectModel(const Project& project,
+                                     const std::atomic<bool>* stop = nullptr);
 
 }  // namespace iastudio

@@ -205,7 +205,8 @@ std::atomic<double> gImportTimeout{kDefaultImportTimeout};
 
 /// Reads a STEP copy in a forked child that hands the shape back as BREP (OCCT's own format, the
 /// same shape) and its failure as text through a pipe; the child is killed past the timeout.
-TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy) {
+TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy,
+                              const std::atomic<bool>* stop) {
   const TempFile result("", ".brep");
   int channel[2];
   if (::pipe(channel) != 0) throw Error("cannot create a pipe to read " + path);
@@ -237,7 +238,7 @@ TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy) 
                             std::chrono::duration<double>(limit));
   std::string failure;
   int status = 0;
-  bool timedOut = false;
+  bool timedOut = false, stopped = false;
   for (;;) {
     pollfd wait{channel[0], POLLIN, 0};
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -246,7 +247,11 @@ TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy) 
       timedOut = true;
       break;
     }
-    const int ready = ::poll(&wait, 1, static_cast<int>(std::min<long>(left.count(), 1000)));
+    if (stop && stop->load()) {
+      stopped = true;
+      break;
+    }
+    const int ready = ::poll(&wait, 1, static_cast<int>(std::min<long>(left.count(), 100)));
     if (ready < 0 && errno != EINTR) break;
     if (ready <= 0) continue;
     char buffer[4096];
@@ -256,9 +261,10 @@ TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy) 
     if (n < 0 && errno != EINTR) break;
   }
   ::close(channel[0]);
-  if (timedOut) ::kill(child, SIGKILL);
+  if (timedOut || stopped) ::kill(child, SIGKILL);
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
+  if (stopped) throw Cancelled("reading " + path + " was cancelled");
   std::ostringstream seconds;
   seconds << limit;
   if (timedOut)
@@ -276,7 +282,7 @@ TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy) 
 
 void setImportTimeout(double seconds) { gImportTimeout.store(seconds); }
 
-Model importModel(const std::string& path) {
+Model importModel(const std::string& path, const std::atomic<bool>* stop) {
   silenceKernelMessages();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ImportError(path, "file does not exist");
@@ -295,7 +301,7 @@ Model importModel(const std::string& path) {
   const TempFile copy(content, format == Format::Step ? ".step" : ".brep");
   // A STEP file is read in a child process (a BREP is OCCT's own format, read directly): a
   // reader that loops or crashes past the signal handlers ends the child, not the GUI.
-  TopoDS_Shape shape = format == Format::Step ? readStepIsolated(path, copy.path())
+  TopoDS_Shape shape = format == Format::Step ? readStepIsolated(path, copy.path(), stop)
                                               : readKernelFile(path, format, copy.path());
   TopTools_IndexedMapOfShape solids, faces;
   TopExp::MapShapes(shape, TopAbs_SOLID, solids);
@@ -307,10 +313,10 @@ Model importModel(const std::string& path) {
   return ModelBuilder::build(shape, path);
 }
 
-Model loadModel(const std::string& spec) {
+Model loadModel(const std::string& spec, const std::atomic<bool>* stop) {
   const std::string prefix = "example:";
   if (spec.rfind(prefix, 0) == 0) return buildExample(spec.substr(prefix.size()));
-  return importModel(spec);
+  return importModel(spec, stop);
 }
 
 void writeStep(const Model& model, const PendingFile& file) {

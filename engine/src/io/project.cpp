@@ -92,7 +92,7 @@ Project readProject(const std::string& path) {
   return p;
 }
 
-Model loadProjectModel(const Project& p) {
+Model loadProjectModel(const Project& p, const std::atomic<bool>* stop) {
   if (p.modelSpec.rfind("example:", 0) != 0) {
     if (!fs::exists(p.modelSpec))
       throw InputError(p.modelSpec + ": the project's model file is missing");
@@ -101,7 +101,7 @@ Model loadProjectModel(const Project& p) {
       throw InputError(p.modelSpec + ": changed since the project was saved (" + p.modelHash +
                        " then, " + now + " now); open the model itself to start again from it");
   }
-  Model model = loadModel(p.modelSpec);
+  Model model = loadModel(p.modelSpec, stop);
   return p.merge ? imprintAndMerge(model).model : model;
 }
 

@@ -10,11 +10,14 @@
 #include <gp_Pln.hxx>
 
 #include <unistd.h>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <thread>
 
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
@@ -265,4 +268,26 @@ TEST(Import, AStepReadPastTheTimeLimitIsStoppedAndTheNextReadWorks) {
   EXPECT_EQ(temporaries.count(), 0u);
   EXPECT_EQ(importModel(file.string()).curves().size(), 612u);
   EXPECT_EQ(temporaries.count(), 0u);
+}
+
+TEST(Import, AStepReadIsStoppedWhenTheCallerCancelsIt) {
+  // The GUI's Cancel: the reader child is killed within a poll interval, Cancelled is thrown (not
+  // an ImportError: the file is not at fault) and nothing is left in the temporary folder.
+  const fs::path file = tempDir() / "plate-holes-300-cancel.step";
+  writeStep(buildExample("plate-holes-300"), file.string());
+  const PrivateTemporaries temporaries;
+  std::atomic<bool> stop{false};
+  std::thread canceller([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW((void)importModel(file.string(), &stop), Cancelled);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  canceller.join();
+  EXPECT_LT(seconds, 2.0);  // the read itself takes several seconds
+  EXPECT_EQ(temporaries.count(), 0u);
+  stop = true;  // already set before the read: it does not start its work
+  EXPECT_THROW((void)loadModel(file.string(), &stop), Cancelled);
 }
