@@ -35,6 +35,7 @@ void meshFaces(const std::vector<TopoDS_Face>& faces, double deflection) {
   parameters.InParallel = true;
   BRepMesh_IncrementalMesh curvedMesh(curved, parameters);
   parameters.InternalVerticesMode = false;
+  parameters.MeshAlgo = IMeshTools_MeshAlgoType_Delabella;
   parameters.ControlSurfaceDeflection = false;
   BRepMesh_IncrementalMesh planarMesh(planar, parameters);
 }
