@@ -238,7 +238,7 @@ const char* const kStackPrefix = "stacked-blocks-";
 /// N of a parametric name ("plate-holes-12": 12), 0 when the rest is not a whole number.
 int parameterOf(const std::string& name, const std::string& prefix) {
   const std::string digits = name.substr(prefix.size());
-  const bool numeric = !digits.empty() && digits.size() <= 5 &&
+  const bool numeric = !digits.empty() && digits.size() <= 6 &&
                        digits.find_first_not_of("0123456789") == std::string::npos;
   return numeric ? std::stoi(digits) : 0;
 }
@@ -264,8 +264,8 @@ Model buildExample(const std::string& name) {
     if (e.info.name == name) build = e.build;
   if (!build && name.rfind(kPlatePrefix, 0) == 0) {
     const int n = parameterOf(name, kPlatePrefix);
-    if (n < 1 || n > 10000)
-      throw InputError("example " + name + ": N must be a whole number from 1 to 10000");
+    if (n < 1 || n > 100000)
+      throw InputError("example " + name + ": N must be a whole number from 1 to 100000");
     build = [n] { return plateHoles(n); };
   }
   if (!build && name.rfind(kStackPrefix, 0) == 0) {

@@ -279,7 +279,7 @@ TEST(Topology, PlateHolesScalesAndRejectsBadN) {
   EXPECT_EQ(model.curves().size(), 12u + 300u);
   EXPECT_THROW((void)buildExample("plate-holes-0"), InputError);
   EXPECT_THROW((void)buildExample("plate-holes-x"), InputError);
-  EXPECT_THROW((void)buildExample("plate-holes-20000"), InputError);
+  EXPECT_THROW((void)buildExample("plate-holes-200000"), InputError);
 }
 
 TEST(Topology, UnknownIdsAndExamplesGiveNamedErrors) {
