@@ -294,3 +294,43 @@ TEST_F(GuiTest, AnEditThatChangesNothingMakesNoUndoEntry) {
   menuAction(*window_, "&Undo")->trigger();
   EXPECT_EQ(window_->session()->settings().curves.count(3), 0u);
 }
+
+TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
+  // Two knapsack-like user rows over hole circles make a solve of seconds (the exact search
+  // cannot prove it quickly): the status bar counts it, Cancel stops it, its best point so far
+  // is shown with what it means, and the window handled events all the while.
+  ASSERT_TRUE(window_->openModel("example:plate-holes-16"));
+  waitForSolution(*window_);
+  Settings s = window_->session()->settings();
+  s.constraints = {
+      "97 c13 + 89 c16 + 83 c19 + 79 c22 + 73 c25 + 71 c28 + 67 c31 + 61 c34 + 59 c37 + "
+      "53 c40 = 100007",
+      "91 c43 + 87 c46 + 85 c49 + 77 c52 + 43 c55 = 30001 + c58"};
+  ASSERT_FALSE(window_->session()->edit("Knapsack rows", s).has_value());
+  SolveIndicator* indicator = window_->solveIndicator();
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, longestGap = 0;
+  while (!indicator->cancelButton()->isVisible() && clock.elapsed() < 10000) {
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    longestGap = std::max(longestGap, clock.elapsed() - last);
+    last = clock.elapsed();
+  }
+  ASSERT_TRUE(indicator->cancelButton()->isVisible()) << "no Cancel while solving";
+  EXPECT_TRUE(indicator->text().startsWith("solving... ")) << indicator->text().toStdString();
+  QTest::mouseClick(indicator->cancelButton(), Qt::LeftButton);
+  const qint64 cancelledAt = clock.elapsed();
+  const ModelSolution& solution = waitForSolution(*window_);
+  EXPECT_LT(clock.elapsed() - cancelledAt, 1000) << "Cancel did not stop the solve at once";
+  EXPECT_LT(longestGap, 250) << "the event loop stalled while solving";
+  EXPECT_TRUE(solution.result.interrupted);
+  EXPECT_FALSE(solution.result.x.empty());
+  EXPECT_TRUE(indicator->text().startsWith("stopped by Cancel after"))
+      << indicator->text().toStdString();
+  ASSERT_TRUE(indicator->continueButton()->isVisible());
+  EXPECT_EQ(indicator->continueButton()->text(), "Solve again");
+  QTest::mouseClick(indicator->continueButton(), Qt::LeftButton);
+  EXPECT_TRUE(window_->solveRunner()->busy());
+  window_->solveRunner()->cancel();
+  waitForSolution(*window_);
+}

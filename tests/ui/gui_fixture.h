@@ -41,6 +41,7 @@
 #include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "solve_indicator.h"
 #include "solve_runner.h"
 #include "surface_panel.h"
 #include "vtk_surface_format.h"

@@ -24,6 +24,7 @@
 #include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "solve_indicator.h"
 #include "solve_runner.h"
 #include "surface_overlay.h"
 #include "surface_panel.h"
@@ -46,6 +47,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildInspector();
   solver_ = new SolveRunner(this);
   connect(solver_, &SolveRunner::solved, this, &MainWindow::showSolution);
+  solveIndicator_ = new SolveIndicator(solver_, this);
+  statusBar()->addPermanentWidget(solveIndicator_);
+  connect(solveIndicator_, &SolveIndicator::continueRequested, this, [this](double limit) {
+    if (!session_) return;
+    solver_->setTimeLimit(limit);
+    solver_->request(session_->model(), session_->system());
+  });
 
   connect(
       view_, &VtkViewWidget::entityClicked, this,
@@ -445,6 +453,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   tree_->setModel(&model);
   refreshModelViews();
   refreshSelection();
+  solver_->setTimeLimit(kLiveTimeLimit);  // a longer limit asked for on the last model ends here
   solver_->request(session_->model(), session_->system());
   const QString name = projectPath.isEmpty() ? session_->modelSpec() : projectPath;
   setWindowTitle(tr("IA Studio - %1").arg(name));

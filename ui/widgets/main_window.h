@@ -35,6 +35,7 @@ class CurvePanel;
 class MessagePanel;
 class ConstraintsPanel;
 class SolveRunner;
+class SolveIndicator;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -100,6 +101,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
   [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
   [[nodiscard]] SolveRunner* solveRunner() const { return solver_; }
+  [[nodiscard]] SolveIndicator* solveIndicator() const { return solveIndicator_; }
   /// The newest solution delivered (nullptr until the first solve finishes).
   [[nodiscard]] const ModelSolution* solution() const { return solution_.get(); }
   [[nodiscard]] std::optional<PickedEntity> selection() const { return selection_; }
@@ -141,6 +143,8 @@ class MainWindow : public QMainWindow {
   std::map<Id, SweepSpec> draft_;
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
   SolveRunner* solver_ = nullptr;
+  SolveIndicator* solveIndicator_ = nullptr;
+  static constexpr double kLiveTimeLimit = 20;  ///< seconds per live solve (Solve longer: more)
   std::unique_ptr<ModelSolution> solution_;
   void showSolution(const ModelSolution& solution);
   QAction* undo_ = nullptr;

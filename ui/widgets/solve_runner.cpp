@@ -47,9 +47,22 @@ void SolveRunner::start() {
   const auto cache = cache_;
   stopRunning_ = std::make_shared<std::atomic<bool>>(false);
   const auto stop = stopRunning_;
-  watcher_.setFuture(QtConcurrent::run([model, system, generation, cache, stop] {
-    return Answer{generation, solveModel(*model, *system, 20, cache.get(), stop.get())};
+  const double limit = timeLimit_;
+  runningSince_.start();
+  watcher_.setFuture(QtConcurrent::run([model, system, generation, cache, stop, limit] {
+    return Answer{generation, solveModel(*model, *system, limit, cache.get(), stop.get())};
   }));
+  emit started();
+}
+
+void SolveRunner::cancel() {
+  debounce_.stop();
+  pending_ = false;
+  if (stopRunning_) *stopRunning_ = true;
+}
+
+double SolveRunner::runningSeconds() const {
+  return watcher_.isRunning() ? static_cast<double>(runningSince_.elapsed()) / 1000 : 0.0;
 }
 
 }  // namespace iastudio::ui

@@ -7,6 +7,7 @@
 // the answer to the newest edit. Components an edit did not touch keep their answers
 // (SolveCache), so an edit re-solves only its own part.
 
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
@@ -28,8 +29,18 @@ class SolveRunner : public QObject {
   [[nodiscard]] bool busy() const { return pending_ || watcher_.isRunning(); }
   /// Whether the last solution delivered answers the newest request (nothing newer is pending).
   [[nodiscard]] bool current() const { return !busy() && delivered_ == generation_; }
+  /// The user's Cancel: stops the running solve, whose best point so far is still delivered
+  /// (SolveResult::interrupted), and drops a request still waiting to start.
+  void cancel();
+  /// Seconds the running solve has taken so far; 0 when none runs.
+  [[nodiscard]] double runningSeconds() const;
+  /// Wall-clock limit of each solve (20 s unless set; "Solve longer" raises it).
+  void setTimeLimit(double seconds) { timeLimit_ = seconds; }
+  [[nodiscard]] double timeLimit() const { return timeLimit_; }
 
  signals:
+  /// A solve started off the GUI thread.
+  void started();
   /// The newest request's solution.
   void solved(const iastudio::ModelSolution& solution);
 
@@ -44,6 +55,8 @@ class SolveRunner : public QObject {
 
   QTimer debounce_;
   QFutureWatcher<Answer> watcher_;
+  QElapsedTimer runningSince_;
+  double timeLimit_ = 20;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ConstraintSystem> system_;
   std::shared_ptr<SolveCache> cache_ = std::make_shared<SolveCache>();
