@@ -318,6 +318,7 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   }
   ASSERT_TRUE(indicator->cancelButton()->isVisible()) << "no Cancel while solving";
   EXPECT_TRUE(indicator->text().startsWith("solving... ")) << indicator->text().toStdString();
+  window_->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-solving.png");  // for the docs
   QTest::mouseClick(indicator->cancelButton(), Qt::LeftButton);
   const qint64 cancelledAt = clock.elapsed();
   const ModelSolution& solution = waitForSolution(*window_);

@@ -263,6 +263,7 @@ TEST_F(GuiTest, AnOpenRunsBehindAProgressDialogWhoseCancelKeepsTheOpenModel) {
     last = now;
     for (QProgressDialog* dialog : window_->findChildren<QProgressDialog*>()) {
       if (!dialog->isVisible()) continue;
+      if (!sawDialog) dialog->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-opening.png");
       sawDialog = true;
       if (now < 800) continue;
       for (QPushButton* button : dialog->findChildren<QPushButton*>())
