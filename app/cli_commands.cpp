@@ -25,8 +25,6 @@
 #include "iastudio/solve_report.h"
 #include "iastudio/solver.h"
 #include "iastudio/sweep.h"
-#include "image_compare.h"
-#include "offscreen_render.h"
 
 namespace iastudio::cli {
 
@@ -49,47 +47,6 @@ bool reportedInconsistent(const ConstraintSystem& system) {
             << system.reduction.conflictValue << ":\n"
             << system.reduction.conflictText;
   return true;
-}
-
-/// This binary renders in-process with these backends; the others are handed to the sibling
-/// binary (one process can bind gl* either to OSMesa or to the system's GL dispatch, not both).
-#ifdef IASTUDIO_GLVND_RENDERER
-constexpr bool kOsMesaInProcess = false;
-constexpr const char* kSibling = "iastudio-cli";
-#else
-constexpr bool kOsMesaInProcess = true;
-constexpr const char* kSibling = "iastudio-render-gl";
-#endif
-
-std::pair<int, int> parseSize(const std::string& text) {
-  const size_t x = text.find('x');
-  try {
-    if (x != std::string::npos) {
-      size_t used = 0;
-      const int w = std::stoi(text.substr(0, x), &used);
-      if (used == x) {
-        const std::string rest = text.substr(x + 1);
-        const int h = std::stoi(rest, &used);
-        if (used == rest.size()) return {w, h};
-      }
-    }
-  } catch (const std::exception&) {
-  }
-  throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 640x480");
-}
-
-std::optional<ui::PickedEntity> parseHighlight(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  const size_t colon = text.find(':');
-  const std::string kind = text.substr(0, colon);
-  int id = 0;
-  try {
-    id = colon == std::string::npos ? 0 : std::stoi(text.substr(colon + 1));
-  } catch (const std::exception&) {
-  }
-  if ((kind != "curve" && kind != "surface") || id < 1)
-    throw InputError("--highlight " + text + ": expected curve:N or surface:N");
-  return ui::PickedEntity{kind == "curve" ? EntityKind::Curve : EntityKind::Surface, id};
 }
 
 constexpr const char* kMergeHelp =
@@ -318,8 +275,16 @@ int Commands::runConstraints() {
   return 0;
 }
 
-namespace {
-/// "--row N" (a row id) or "--row KIND" (the first row of that kind).
+void runSibling(const std::string& name, int argc, char** argv, const std::string& purpose) {
+  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  const std::string sibling = (self.parent_path() / name).string();
+  std::vector<char*> args(argv, argv + argc);
+  args[0] = const_cast<char*>(sibling.c_str());
+  args.push_back(nullptr);
+  execv(sibling.c_str(), args.data());
+  throw Error("cannot run " + sibling + " for " + purpose);
+}
+
 const ConstraintRow& rowNamed(const ConstraintSystem& system, const std::string& spec) {
   if (!spec.empty() && spec.find_first_not_of("0123456789") == std::string::npos) {
     const long id = spec.size() > 9 ? 0 : std::stol(spec);
@@ -335,6 +300,7 @@ const ConstraintRow& rowNamed(const ConstraintSystem& system, const std::string&
   throw InputError("--row " + spec + ": the model has no row of that kind");
 }
 
+namespace {
 nlohmann::ordered_json problemSummary(const Problem& problem, const SolveResult& r) {
   nlohmann::ordered_json out = nlohmann::ordered_json::parse(solveReportJson(r));
   out["x"] = r.x;
@@ -445,61 +411,6 @@ int Commands::runExportStep() {
   writeStep(modelArgument(), output_);
   std::cout << "wrote " << output_ << "\n";
   return 0;
-}
-
-int Commands::runRender() {
-  ui::RenderOptions options;
-  std::tie(options.width, options.height) = parseSize(size_);
-  options.view = *ui::parseCameraView(view_);
-  options.backend = ui::parseRenderBackend(backend_);
-  options.highlight = parseHighlight(highlight_);
-  if ((options.backend == ui::RenderBackend::OSMesa) != kOsMesaInProcess) {
-    const auto self = std::filesystem::read_symlink("/proc/self/exe");
-    const std::string sibling = (self.parent_path() / kSibling).string();
-    std::vector<char*> args(argv_, argv_ + argc_);
-    args[0] = const_cast<char*>(sibling.c_str());
-    args.push_back(nullptr);
-    execv(sibling.c_str(), args.data());
-    throw Error("cannot run " + sibling + " for the " + backend_ + " backend");
-  }
-#ifndef IASTUDIO_GLVND_RENDERER
-  options.osMesaContext = ui::createOsMesaContext;
-#endif
-  const auto [model, base] = modelAndBase();
-  for (Id v : hiddenVolumes_) options.hiddenVolumes.insert(model.volume(v).id);
-  const Settings settings = settings_.resolve(model.volumes().size(), base);
-  const bool surfaceSelected = options.highlight && options.highlight->kind == EntityKind::Surface;
-  if (surfaceSelected) (void)model.surface(options.highlight->id);
-  if (surfaceSelected || !settings.sweeps.empty() || !emphasizeRow_.empty() || solve_flag_) {
-    const ConstraintSystem system = buildConstraintSystem(model, settings);
-    if (surfaceSelected)
-      options.overlay = ui::makeSurfaceOverlay(model, system.surfaces[options.highlight->id]);
-    if (!system.sweeps.empty()) options.sweep = ui::makeSweepOverlay(model, system.sweeps);
-    if (solve_flag_) {
-      const ModelSolution solution = solveModel(model, system, timeLimit_);
-      if (solution.result.x.empty())
-        throw InputError("--solve: " + solveStatusName(solution.result.status) + "\n" +
-                         solution.result.explanation);
-      options.intervals = solution.result.x;
-    }
-    if (!emphasizeRow_.empty())
-      for (const Term& t : rowNamed(system, emphasizeRow_).terms)
-        options.emphasizedCurves.push_back(t.curve);
-  }
-  try {
-    ui::renderModelToPng(model, options, output_);
-  } catch (const std::runtime_error& e) {
-    throw InputError(std::string("render: ") + e.what());
-  }
-  std::cout << "wrote " << output_ << " (" << options.width << "x" << options.height << ", "
-            << backend_ << ")\n";
-  if (reference_.empty()) return 0;
-  auto directory = std::filesystem::path(output_).parent_path();
-  if (directory.empty()) directory = ".";
-  const ui::ImageComparison comparison =
-      ui::compareWithBaseline(output_, reference_, threshold_, directory.string());
-  (comparison.passed ? std::cout : std::cerr) << comparison.message << "\n";
-  return comparison.passed ? 0 : 1;
 }
 
 }  // namespace iastudio::cli

@@ -17,6 +17,16 @@ class App;
 
 namespace iastudio::cli {
 
+/// "--row N" (a row id) or "--row KIND" (the first row of that kind).
+/// @throws InputError naming the spec when there is no such row.
+[[nodiscard]] const ConstraintRow& rowNamed(const ConstraintSystem& system,
+                                            const std::string& spec);
+
+/// Replaces this process by the program `name` in this program's folder with the same
+/// arguments (a renderer). Returns only by throwing Error ("cannot run ... for `purpose`").
+[[noreturn]] void runSibling(const std::string& name, int argc, char** argv,
+                             const std::string& purpose);
+
 class Commands {
  public:
   /// argv is kept to hand a render to the sibling renderer when this binary lacks the backend.
@@ -28,6 +38,8 @@ class Commands {
   int runExamples();
   int runInfo();
   int runExportStep();
+  /// In iastudio-cli: hands over to a renderer (cli_render_handoff.cpp); in the renderers: draws
+  /// (cli_render.cpp).
   int runRender();
   int runConstraints();
   int runSolveProblem();
