@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QJsonArray>
@@ -20,6 +22,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -32,9 +35,11 @@
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
+#include "curve_table.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
+#include "iastudio/ratio.h"
 #include "image_compare.h"
 #include "main_window.h"
 #include "message_panel.h"

@@ -10,6 +10,7 @@ add_library(iastudio_ui STATIC
   model_session.cpp
   surface_panel.cpp
   curve_panel.cpp
+  curve_table.cpp
   message_panel.cpp
   constraints_panel.cpp
   vtk_surface_format.cpp

@@ -16,6 +16,7 @@
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
+#include "curve_table.h"
 #include "iastudio/by_id.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
@@ -108,6 +109,13 @@ void MainWindow::buildInspector() {
   });
   history_ = new QUndoView(this);
   history_->setEmptyLabel(tr("<opened>"));
+  curves_ = new CurveTable(this);
+  auto* curvesDock = new QDockWidget(tr("Curves"), this);
+  curvesDock->setObjectName("curvesDock");
+  curvesDock->setWidget(curves_);
+  addDockWidget(Qt::BottomDockWidgetArea, curvesDock);
+  tabifyDockWidget(constraintsDock, curvesDock);
+  connectCurveTable();
   auto* historyDock = new QDockWidget(tr("History"), this);
   historyDock->setObjectName("historyDock");
   historyDock->setWidget(history_);
@@ -121,7 +129,7 @@ void MainWindow::buildInspector() {
   connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosaveNow);
   autosaveTimer_->start(every > 0 ? every : 30000);
   resizeDocks({dock}, {400}, Qt::Horizontal);
-  resizeDocks({messagesDock}, {150}, Qt::Vertical);
+  resizeDocks({messagesDock}, {210}, Qt::Vertical);  // room for several table rows
 
   connect(surfacePanel_, &SurfacePanel::schemeChosen, this,
           [this](Id surface, std::optional<Scheme> scheme) {
@@ -176,11 +184,52 @@ void MainWindow::buildInspector() {
   });
 }
 
+void MainWindow::connectCurveTable() {
+  connect(curves_, &CurveTable::curvesSelected, this, [this](std::vector<Id> curves) {
+    if (!session_) return;
+    emphasized_ = curves.size() > 1 ? curves : std::vector<Id>{};
+    view_->setEmphasizedCurves(emphasized_);
+    select(curves.empty()
+               ? std::nullopt
+               : std::optional<PickedEntity>(PickedEntity{EntityKind::Curve, curves.front()}));
+  });
+  // Bulk edits: one undoable step for all the selected curves.
+  auto bulk = [this](const QString& text, const std::vector<Id>& curves, auto change) {
+    if (!session_ || curves.empty()) return;
+    Settings s = session_->settings();
+    for (Id c : curves) change(s, c);
+    applySettings(text.arg(curves.size()), s);
+  };
+  connect(curves_, &CurveTable::goalRequested, this, [bulk](std::vector<Id> curves, double goal) {
+    bulk(tr("Set goal %1 on %2 curves").arg(goal), curves, [goal](Settings& s, Id c) {
+      CurveSettings& cs = s.curves[c];
+      cs.intervals = goal;
+      if (cs.firmness == Firmness::Hard) cs.firmness = Firmness::Soft;
+    });
+  });
+  connect(curves_, &CurveTable::fixRequested, this, [this, bulk](std::vector<Id> curves) {
+    if (!solution_ || solution_->result.x.empty()) {
+      reportError(tr("no intervals to fix the curves at: solve first"));
+      return;
+    }
+    const std::vector<long> x = solution_->result.x;
+    bulk(tr("Fix %1 curves"), curves, [x](Settings& s, Id c) {
+      CurveSettings& cs = s.curves[c];
+      cs.intervals = static_cast<double>(x[static_cast<size_t>(c - 1)]);
+      cs.firmness = Firmness::Hard;
+    });
+  });
+  connect(curves_, &CurveTable::clearRequested, this, [bulk](std::vector<Id> curves) {
+    bulk(tr("Clear settings of %1 curves"), curves, [](Settings& s, Id c) { s.curves.erase(c); });
+  });
+}
+
 void MainWindow::showSolution(const ModelSolution& solution) {
   if (!session_) return;
   solution_ = std::make_unique<ModelSolution>(solution);
   const SolveResult& r = solution.result;
   const QString time = QString::number(r.seconds * 1000, 'f', 1);
+  curves_->setIntervals(r.x);
   if (r.x.empty()) {
     view_->setIntervals(nullptr);
     view_->setEmphasizedCurves(solution.conflictCurves);
@@ -470,6 +519,9 @@ void MainWindow::select(std::optional<PickedEntity> entity) {
   if (!session_) return;
   selection_ = entity;
   tree_->selectEntity(entity);
+  if (!entity || entity->kind != EntityKind::Curve || curves_->selectedCurves().size() < 2)
+    curves_->selectCurve(entity && entity->kind == EntityKind::Curve ? std::optional<Id>(entity->id)
+                                                                     : std::nullopt);
   refreshSelection();
 }
 
@@ -494,6 +546,8 @@ void MainWindow::refreshModelViews() {
   else
     view_->setSweepOverlay(&overlay);
   constraints_->show(&system);
+  curves_->show(&session_->model(), &system);
+  curves_->setIntervals(solution_ ? solution_->result.x : std::vector<long>{});
 }
 
 void MainWindow::refreshSelection() {

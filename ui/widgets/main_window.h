@@ -32,6 +32,7 @@ class ModelSession;
 struct OpenedModel;
 class SurfacePanel;
 class CurvePanel;
+class CurveTable;
 class MessagePanel;
 class ConstraintsPanel;
 class SolveRunner;
@@ -100,6 +101,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] CurvePanel* curvePanel() const { return curvePanel_; }
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
   [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
+  [[nodiscard]] CurveTable* curveTable() const { return curves_; }
   [[nodiscard]] SolveRunner* solveRunner() const { return solver_; }
   [[nodiscard]] SolveIndicator* solveIndicator() const { return solveIndicator_; }
   /// The newest solution delivered (nullptr until the first solve finishes).
@@ -139,6 +141,8 @@ class MainWindow : public QMainWindow {
   CurvePanel* curvePanel_ = nullptr;
   MessagePanel* messages_ = nullptr;
   ConstraintsPanel* constraints_ = nullptr;
+  CurveTable* curves_ = nullptr;
+  void connectCurveTable();
   QAction* designate_ = nullptr;
   std::map<Id, SweepSpec> draft_;
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
