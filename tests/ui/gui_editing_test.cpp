@@ -409,3 +409,20 @@ TEST(CurveFilter, ConditionsAndWordsAreParsedAndUnknownColumnsNamed) {
   EXPECT_TRUE(spec.error.isEmpty());
   EXPECT_TRUE(parseCurveFilter("size < 3").error.contains("unknown column 'size'"));
 }
+
+TEST_F(GuiTest, TheConstraintsTableSortsByIdAsANumberAndKeepsItsOrderAcrossEdits) {
+  QTableWidget* table = window_->constraintsPanel()->table();
+  const int rows = table->rowCount();
+  ASSERT_GT(rows, 10);
+  table->sortByColumn(0, Qt::DescendingOrder);
+  EXPECT_EQ(table->item(0, 0)->text().toInt(), rows);  // 10 after 9, not "9" after "10"
+  EXPECT_EQ(table->item(rows - 1, 0)->text().toInt(), 1);
+  // An edit rebuilds the table in the order the user chose; a row is still found by its id.
+  Settings s = window_->session()->settings();
+  s.curves[1].intervals = 9;
+  ASSERT_TRUE(window_->applySettings("goal", s));
+  EXPECT_EQ(table->item(0, 0)->text().toInt(), table->rowCount());
+  window_->constraintsPanel()->selectRow(3);
+  ASSERT_FALSE(table->selectedItems().isEmpty());
+  EXPECT_EQ(table->item(table->selectedItems().front()->row(), 0)->text().toInt(), 3);
+}

@@ -11,6 +11,20 @@
 
 namespace iastudio::ui {
 
+namespace {
+/// The row id cell: sorts as a number (QTableWidgetItem compares text: "10" before "9").
+class RowIdItem : public QTableWidgetItem {
+ public:
+  explicit RowIdItem(int id) : QTableWidgetItem(QString::number(id)), id_(id) {}
+  bool operator<(const QTableWidgetItem& other) const override {
+    return id_ < other.text().toInt();
+  }
+
+ private:
+  int id_;
+};
+}  // namespace
+
 ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -23,6 +37,9 @@ ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
+  table_->setSortingEnabled(true);  // by id (numerically), kind, reduction state or text
+  table_->sortByColumn(0, Qt::AscendingOrder);
   layout->addWidget(table_);
   auto* editRow = new QHBoxLayout;
   newRow_ = new QLineEdit(this);
@@ -68,6 +85,9 @@ int ConstraintsPanel::selectedUserConstraint() const {
 void ConstraintsPanel::show(const ConstraintSystem* system) {
   system_ = system;
   const QSignalBlocker block(table_);
+  const int sortColumn = table_->horizontalHeader()->sortIndicatorSection();
+  const Qt::SortOrder sortOrder = table_->horizontalHeader()->sortIndicatorOrder();
+  table_->setSortingEnabled(false);  // rows would move while they are filled
   table_->setRowCount(0);
   remove_->setEnabled(false);
   if (!system) {
@@ -93,13 +113,15 @@ void ConstraintsPanel::show(const ConstraintSystem* system) {
                              QString::fromStdString(rowKindName(row.origin.kind)), status,
                              QString::fromStdString(row.text)};
     for (int c = 0; c < 4; ++c) {
-      auto* item = new QTableWidgetItem(cells[c]);
+      QTableWidgetItem* item = c == 0 ? new RowIdItem(row.id) : new QTableWidgetItem(cells[c]);
       if (redundant.count(row.id)) item->setForeground(QColor(150, 150, 150));
       if (conflict.count(row.id)) item->setForeground(QColor(180, 20, 20));
       table_->setItem(i, c, item);
     }
   }
   table_->resizeColumnsToContents();
+  table_->setSortingEnabled(true);
+  table_->sortByColumn(sortColumn, sortOrder);
 }
 
 void ConstraintsPanel::selectRow(int rowId) {
