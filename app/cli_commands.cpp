@@ -18,6 +18,7 @@
 #include "iastudio/merge.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
+#include "iastudio/model_problem.h"
 #include "iastudio/model_solve.h"
 #include "iastudio/problem.h"
 #include "iastudio/problem_json.h"
@@ -94,6 +95,9 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   constraints_->add_option("--project", project_,
                            "a project file (.iaproj): its model and settings");
   constraints_->add_flag("--json", json_, "Print JSON");
+  constraints_->add_option("--problem", problemOutput_,
+                           "also write the interval problem as an ia-problem/1 file (for "
+                           "solve-problem and other solvers)");
   settings_.addTo(*constraints_);
 
   solveProblem_ = app.add_subcommand("solve-problem", "Solve an ia-problem/1 file");
@@ -272,6 +276,10 @@ int Commands::runConstraints() {
   std::cout << (json_ ? constraintSystemToJson(model, system) + "\n"
                       : constraintSystemSummary(model, system));
   if (reportedInconsistent(system)) return 1;
+  if (!problemOutput_.empty()) {
+    writeFileAtomically(problemOutput_, problemToJson(problemFromSystem(model, system)) + "\n");
+    std::cerr << "wrote " << problemOutput_ << "\n";
+  }
   return 0;
 }
 

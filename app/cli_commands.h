@@ -85,6 +85,7 @@ class Commands {
   std::optional<Solved> solvedWithIntervals(const std::string& nothing) const;
   bool json_ = false;
   std::string output_;
+  std::string problemOutput_;  ///< constraints --problem
   std::string size_ = "480x360";
   std::string view_ = "iso";
   std::string backend_ = "osmesa";
