@@ -426,3 +426,33 @@ TEST_F(GuiTest, TheConstraintsTableSortsByIdAsANumberAndKeepsItsOrderAcrossEdits
   ASSERT_FALSE(table->selectedItems().isEmpty());
   EXPECT_EQ(table->item(table->selectedItems().front()->row(), 0)->text().toInt(), 3);
 }
+
+TEST_F(GuiTest, SizesAtEveryLevelAreUndoableEditsTheGoalsFollow) {
+  // The cam shaft: a default size, then a smaller size on one surface, then a closed-curve
+  // minimum; each is one undo step and the goals follow the engine's precedence.
+  const Model& model = *window_->model();
+  QUndoStack* undo = window_->session()->undoStack();
+  const int before = undo->count();
+  ASSERT_TRUE(window_->setSize(std::nullopt, 0.5));
+  const Id flank = camFlank(model);
+  const Id edge = surfaceCurves(model, model.surface(flank)).front();
+  const double length = model.curve(edge).length;
+  EXPECT_NEAR(window_->session()->system().curves[edge].goal, std::max(1.0, length / 0.5), 1e-9);
+  ASSERT_TRUE(window_->setSize(PickedEntity{EntityKind::Surface, flank}, 0.25));
+  EXPECT_NEAR(window_->session()->system().curves[edge].goal, std::max(1.0, length / 0.25), 1e-9);
+  EXPECT_EQ(undo->undoText(), QString("Size 0.25 on surface %1").arg(flank));
+  ASSERT_TRUE(window_->setClosedCurveMinimum(8));
+  int closed = 0;
+  for (const Curve& c : model.curves()) {
+    if (!c.closed) continue;
+    ++closed;
+    EXPECT_GE(window_->session()->system().curves[c.id].lo, 8) << "curve " << c.id;
+  }
+  EXPECT_GT(closed, 0);
+  EXPECT_EQ(undo->count(), before + 3);
+  EXPECT_FALSE(window_->setSize(std::nullopt, -1));  // refused by the engine, nothing changes
+  EXPECT_EQ(undo->count(), before + 3);
+  undo->undo();
+  undo->undo();
+  EXPECT_NEAR(window_->session()->system().curves[edge].goal, std::max(1.0, length / 0.5), 1e-9);
+}

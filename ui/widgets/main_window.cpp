@@ -411,6 +411,8 @@ void MainWindow::buildMenus() {
   });
   redo_->setShortcut(QKeySequence::Redo);
   redo_->setEnabled(false);
+  edit->addSeparator();
+  addSizeActions(edit);
 
   QMenu* examples = menuBar()->addMenu(tr("&Examples"));
   for (const ExampleInfo& info : listExamples()) {

@@ -54,6 +54,11 @@ class MainWindow : public QMainWindow {
   /// Applies new settings through the session as an undoable edit named `text`; a refusal goes
   /// to the message panel and changes nothing.
   bool applySettings(const QString& text, const Settings& settings);
+  /// A size on an entity (a volume, surface or curve), or with no entity the default size for
+  /// the model; nullopt clears it. One undoable edit (main_window_sizes.cpp).
+  bool setSize(std::optional<PickedEntity> entity, std::optional<double> size);
+  /// The fewest intervals on a closed curve (default 3). One undoable edit.
+  bool setClosedCurveMinimum(long minimum);
   /// Opens a project (.iaproj): its model (refused when the file changed) and settings.
   bool openProject(const QString& path);
   /// File > Imprint and merge: the merge runs off the GUI thread behind a progress dialog, then
@@ -128,6 +133,8 @@ class MainWindow : public QMainWindow {
   void sweepAll(std::optional<Vec3> direction);
   /// View > Hide / Isolate the selection's volume, Show all volumes (main_window_volumes.cpp).
   void addVolumeActions(QMenu* view);
+  /// Edit > sizes (main_window_sizes.cpp).
+  void addSizeActions(QMenu* edit);
   /// The volume(s) of the selected entity, for hide and isolate.
   [[nodiscard]] std::vector<Id> selectedVolumes() const;
   std::set<Id> hidden_;  // volumes not drawn
