@@ -14,11 +14,17 @@ endif()
 option(IASTUDIO_WERROR "Treat warnings as errors" OFF)
 option(IASTUDIO_BUILD_TESTS "Build the test suites" ON)
 option(IASTUDIO_BUILD_GUI "Build the Qt GUI" ON)
+# The fuzzing build (cmake/fuzz.sh, clang): the engine and its libFuzzer harnesses only.
+option(IASTUDIO_FUZZ "Build only the engine and its libFuzzer harnesses (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IastudioWarnings)
 
 add_subdirectory(engine)
+if(IASTUDIO_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(bench)

@@ -5,7 +5,9 @@
 // LEMON's blossom data is copied before all its fields are set; GCC reports that where the
 // template is instantiated, here, although the header is a system one.
 #pragma GCC diagnostic push
+#if !defined(__clang__)  // clang has no such warning (the fuzzing build uses clang)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <lemon/list_graph.h>
 #include <lemon/matching.h>
 #pragma GCC diagnostic pop
@@ -25,10 +27,14 @@
 
 // LEMON declares dualScale in its classes only; `dualScale * weight` with a multiprecision weight
 // binds it to a reference (an odr-use), which needs these definitions unless the optimiser folds
-// the constant (it does at -O3, not in the sanitizer build).
+// the constant (it does at -O3, not in the sanitizer build; clang refers to both matchings').
 namespace lemon {
 template <typename GR, typename WM>
+const int MaxWeightedMatching<GR, WM>::dualScale;
+template <typename GR, typename WM>
 const int MaxWeightedPerfectMatching<GR, WM>::dualScale;
+template <typename GR, typename WM>
+const int MaxWeightedFractionalMatching<GR, WM>::dualScale;
 template <typename GR, typename WM>
 const int MaxWeightedPerfectFractionalMatching<GR, WM>::dualScale;
 }  // namespace lemon
