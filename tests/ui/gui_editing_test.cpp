@@ -216,6 +216,29 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
       << window_->messages()->latest().toStdString();
   EXPECT_FALSE(window_->view()->scene()->emphasizedCurves().empty());
   EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 0u);
+  // The Messages tab comes to the front, the curve panel says why there is no count, and
+  // double-clicking the explanation selects the first entity it names.
+  EXPECT_TRUE(window_->messages()->isVisible());
+  EXPECT_EQ(window_->messages()->latestSeverity(), MessagePanel::Severity::Error);
+  EXPECT_EQ(window_->curvePanel()->intervalsLabel()->text(),
+            "no intervals: infeasible (see Messages)");
+  const auto named = firstNamedEntity(window_->messages()->latest());
+  ASSERT_TRUE(named.has_value());
+  QListWidgetItem* item = window_->messages()->item(0);
+  emit window_->messages()->itemDoubleClicked(item);
+  ASSERT_TRUE(window_->selection().has_value());
+  EXPECT_EQ(window_->selection()->kind, named->kind);
+  EXPECT_EQ(window_->selection()->id, named->id);
+}
+
+TEST(MessagePanel, TheFirstNamedEntityOfAMessageIsFound) {
+  const auto e = firstNamedEntity("volume 2: linking surface 13 must be mapped");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->kind, EntityKind::Volume);
+  EXPECT_EQ(e->id, 2);
+  EXPECT_EQ(firstNamedEntity("bounds of curve 12 [1, 1]")->id, 12);
+  EXPECT_FALSE(firstNamedEntity("no intervals: infeasible").has_value());
+  EXPECT_FALSE(firstNamedEntity("subcurve 3").has_value());
 }
 
 TEST_F(GuiTest, LoopMinimumsAndUserConstraintsAreUndoableEdits) {

@@ -67,9 +67,11 @@ void CurvePanel::show(const Model& model, const ConstraintSystem& system, const 
   filling_ = false;
 }
 
-void CurvePanel::showIntervals(std::optional<long> intervals) {
-  solved_->setText(intervals ? tr("%1 intervals").arg(*intervals) : tr("(solving...)"));
+void CurvePanel::showIntervals(long intervals) {
+  solved_->setText(tr("%1 intervals").arg(intervals));
 }
+
+void CurvePanel::showNoIntervals(const QString& why) { solved_->setText(why); }
 
 void CurvePanel::emitEdited() {
   if (filling_ || curve_ == 0) return;

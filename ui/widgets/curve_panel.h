@@ -19,8 +19,10 @@ class CurvePanel : public QWidget {
  public:
   explicit CurvePanel(QWidget* parent = nullptr);
   void show(const Model& model, const ConstraintSystem& system, const Settings& settings, Id curve);
-  /// The solver's intervals for the shown curve (nullopt: not solved yet or no solution).
-  void showIntervals(std::optional<long> intervals);
+  /// The solver's intervals for the shown curve.
+  void showIntervals(long intervals);
+  /// Why the shown curve has no intervals ("(solving...)", "no intervals: infeasible ...").
+  void showNoIntervals(const QString& why);
   [[nodiscard]] QLabel* intervalsLabel() const { return solved_; }
 
   [[nodiscard]] QDoubleSpinBox* intervalsBox() const { return intervals_; }

@@ -92,6 +92,14 @@ void MainWindow::buildInspector() {
   addDockWidget(Qt::RightDockWidgetArea, dock);
 
   messages_ = new MessagePanel(this);
+  connect(messages_, &MessagePanel::entityActivated, this, [this](PickedEntity entity) {
+    if (!session_) return;
+    const Model& m = session_->model();
+    const size_t count = entity.kind == EntityKind::Curve     ? m.curves().size()
+                         : entity.kind == EntityKind::Surface ? m.surfaces().size()
+                                                              : m.volumes().size();
+    if (entity.id >= 1 && static_cast<size_t>(entity.id) <= count) select(entity);
+  });
   auto* messagesDock = new QDockWidget(tr("Messages"), this);
   messagesDock->setObjectName("messagesDock");
   messagesDock->setWidget(messages_);
@@ -239,6 +247,8 @@ void MainWindow::showSolution(const ModelSolution& solution) {
     messages_->report(message + (r.explanation.empty()
                                      ? QString()
                                      : ":\n" + QString::fromStdString(r.explanation).trimmed()));
+    // Why there are no intervals is the first thing to read.
+    if (auto* dock = qobject_cast<QDockWidget*>(messages_->parentWidget())) dock->raise();
   } else {
     view_->setIntervals(&r.x);
     view_->setEmphasizedCurves(emphasized_);
@@ -328,7 +338,8 @@ bool MainWindow::applySettings(const QString& text, const Settings& settings) {
   }
   // An automatic sweep that fits no direction leaves that volume unswept, not the edit refused.
   for (const std::string& reason : session_->system().unswept)
-    messages_->report(tr("left unswept: %1").arg(QString::fromStdString(reason)));
+    messages_->report(tr("left unswept: %1").arg(QString::fromStdString(reason)),
+                      MessagePanel::Severity::Warning);
   return true;
 }
 
@@ -485,6 +496,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
     solver_->request(session_->model(), session_->system());
   });
   solution_.reset();
+  messages_->clear();  // the last model's messages are about ids this one does not share
   history_->setStack(session_->undoStack());
   undo_->setEnabled(false);
   connect(session_->undoStack(), &QUndoStack::canUndoChanged, undo_, &QAction::setEnabled);
@@ -573,10 +585,14 @@ void MainWindow::refreshSelection() {
   } else if (entity && entity->kind == EntityKind::Curve) {
     view_->setSurfaceOverlay(nullptr);
     curvePanel_->show(model, session_->system(), session_->settings(), entity->id);
-    curvePanel_->showIntervals(
-        solution_ && !solution_->result.x.empty()
-            ? std::optional<long>(intervalOf(solution_->result.x, entity->id))
-            : std::nullopt);
+    if (solution_ && !solution_->result.x.empty())
+      curvePanel_->showIntervals(intervalOf(solution_->result.x, entity->id));
+    else if (solution_ && solver_->current())
+      curvePanel_->showNoIntervals(
+          tr("no intervals: %1 (see Messages)")
+              .arg(QString::fromStdString(solveStatusName(solution_->result.status))));
+    else
+      curvePanel_->showNoIntervals(tr("(solving...)"));
     editors_->setCurrentWidget(curvePanel_);
   } else {
     view_->setSurfaceOverlay(nullptr);

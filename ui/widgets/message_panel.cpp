@@ -1,23 +1,50 @@
 #include "message_panel.h"
 
+#include <QRegularExpression>
 #include <QTime>
 
 namespace iastudio::ui {
 
+namespace {
+constexpr int kSeverityRole = Qt::UserRole + 1;
+}
+
 MessagePanel::MessagePanel(QWidget* parent) : QListWidget(parent) {
   setWordWrap(true);
   setObjectName("messagePanel");
+  setToolTip(tr("Double-click a message to select the curve, surface or volume it names"));
+  connect(this, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) {
+    if (auto entity = firstNamedEntity(item->data(Qt::UserRole).toString()))
+      emit entityActivated(*entity);
+  });
 }
 
-void MessagePanel::report(const QString& message) {
+void MessagePanel::report(const QString& message, Severity severity) {
   auto* item = new QListWidgetItem(QTime::currentTime().toString("HH:mm:ss") + "  " + message);
   item->setData(Qt::UserRole, message);
-  item->setForeground(QColor(170, 20, 20));
+  item->setData(kSeverityRole, static_cast<int>(severity));
+  if (severity == Severity::Error) item->setForeground(QColor(170, 20, 20));
+  if (severity == Severity::Warning) item->setForeground(QColor(150, 90, 0));
   insertItem(0, item);
 }
 
 QString MessagePanel::latest() const {
   return count() ? item(0)->data(Qt::UserRole).toString() : QString();
+}
+
+MessagePanel::Severity MessagePanel::latestSeverity() const {
+  return count() ? static_cast<Severity>(item(0)->data(kSeverityRole).toInt()) : Severity::Note;
+}
+
+std::optional<PickedEntity> firstNamedEntity(const QString& message) {
+  static const QRegularExpression named(R"(\b(curve|surface|volume) (\d+)\b)");
+  const QRegularExpressionMatch m = named.match(message);
+  if (!m.hasMatch()) return std::nullopt;
+  const QString kind = m.captured(1);
+  const EntityKind k = kind == "curve"     ? EntityKind::Curve
+                       : kind == "surface" ? EntityKind::Surface
+                                           : EntityKind::Volume;
+  return PickedEntity{k, static_cast<Id>(m.captured(2).toLong())};
 }
 
 }  // namespace iastudio::ui

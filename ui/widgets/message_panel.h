@@ -1,8 +1,13 @@
 #pragma once
-// The GUI's error panel: every refused edit and failed load, newest first, with the entity the
-// engine named. Non-modal, so an engineer keeps working while reading it.
+// The GUI's message panel: refused edits, failed loads, infeasible solves (errors, red), things
+// left undone such as an unswept volume (warnings, amber) and notes (plain), newest first, with
+// the entity the engine named. Double-clicking a message selects the first entity it names
+// ("curve 12", "surface 4", "volume 1"). Non-modal, so an engineer keeps working while reading.
 
 #include <QListWidget>
+#include <optional>
+
+#include "picked_entity.h"
 
 namespace iastudio::ui {
 
@@ -10,9 +15,20 @@ class MessagePanel : public QListWidget {
   Q_OBJECT
 
  public:
+  enum class Severity { Error, Warning, Note };
+
   explicit MessagePanel(QWidget* parent = nullptr);
-  void report(const QString& message);
+  void report(const QString& message, Severity severity = Severity::Error);
   [[nodiscard]] QString latest() const;
+  /// The severity of the newest message (Note when there is none).
+  [[nodiscard]] Severity latestSeverity() const;
+
+ signals:
+  /// A message naming this entity was double-clicked.
+  void entityActivated(iastudio::ui::PickedEntity entity);
 };
+
+/// The first "curve N", "surface N" or "volume N" in a message (a volume is picked as itself).
+[[nodiscard]] std::optional<PickedEntity> firstNamedEntity(const QString& message);
 
 }  // namespace iastudio::ui
