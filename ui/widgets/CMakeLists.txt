@@ -8,6 +8,7 @@ add_library(iastudio_ui STATIC
   main_window_files.cpp
   main_window_volumes.cpp
   main_window_sizes.cpp
+  main_window_curves.cpp
   model_session.cpp
   surface_panel.cpp
   curve_panel.cpp
