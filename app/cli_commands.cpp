@@ -164,6 +164,9 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
                       "constraint row N, or the first row of a kind (sweep-order, map-i, ...): "
                       "draw its curves thick");
   render_->add_flag("--solve", solve_flag_, "solve and draw each curve's intervals");
+  render_->add_flag("--color-by-f", colorByRatio_,
+                    "with --solve: colour each curve by its ratio f (green at its goal, red from "
+                    "f = 2) with a colour bar");
   render_->add_option("--hide-volume", hiddenVolumes_, "a volume not to draw (repeatable)");
   settings_.addTo(*render_, "--interval-size");
 

@@ -94,6 +94,7 @@ class Commands {
   std::string highlight_;
   std::string emphasizeRow_;  ///< "N" (a row id) or "KIND" (its first row, e.g. sweep-order)
   bool solve_flag_ = false;
+  bool colorByRatio_ = false;  ///< render --color-by-f
   std::vector<int> hiddenVolumes_;
 };
 

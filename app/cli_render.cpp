@@ -74,6 +74,7 @@ int Commands::runRender() {
 #ifndef IASTUDIO_GLVND_RENDERER
   options.osMesaContext = ui::createOsMesaContext;
 #endif
+  if (colorByRatio_ && !solve_flag_) throw InputError("render: --color-by-f needs --solve");
   const auto [model, base] = modelAndBase();
   for (Id v : hiddenVolumes_) options.hiddenVolumes.insert(model.volume(v).id);
   const Settings settings = settings_.resolve(model.volumes().size(), base);
@@ -90,6 +91,7 @@ int Commands::runRender() {
         throw InputError("--solve: " + solveStatusName(solution.result.status) + "\n" +
                          solution.result.explanation);
       options.intervals = solution.result.x;
+      if (colorByRatio_) options.curveRatios = curveRatios(system, solution.result.x);
     }
     if (!emphasizeRow_.empty())
       for (const Term& t : rowNamed(system, emphasizeRow_).terms)

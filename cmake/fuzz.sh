@@ -35,6 +35,11 @@ for seeds in "$root"/tests/fuzz/corpus/*/; do
   corpus="$build/corpus/$name"  # grows across runs; the seeds stay as committed
   mkdir -p "$corpus"
   cp -n "$seeds"* "$corpus"/ 2>/dev/null || true
+  # STEP also starts from the committed models and the crash reproducers of tests/data/fuzz.
+  if [[ $name == step ]]; then
+    cp -n "$root"/assets/l-block.step "$root"/assets/fig10-target-hole.step \
+      "$root"/tests/data/fuzz/*.step "$corpus"/
+  fi
   echo "fuzz: $name for $seconds s"
   if ! "$build/tests/fuzz/iastudio_fuzz_$name" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \

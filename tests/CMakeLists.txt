@@ -103,6 +103,7 @@ iastudio_cli_test(usage_missing_model 2 "MODEL is required" info)
 iastudio_cli_test(usage_bad_view 2 "sideways" render example:l-block --output x.png --view sideways)
 iastudio_cli_test(render_bad_size 1 "error: --size 12: expected WIDTHxHEIGHT" render example:l-block --output x.png --size 12)
 iastudio_cli_test(render_bad_highlight 1 "expected curve:N or surface:N" render example:l-block --output x.png --highlight edge:3)
+iastudio_cli_test(render_color_needs_solve 1 "render: --color-by-f needs --solve" render example:l-block --output x.png --color-by-f)
 iastudio_cli_test(render_unwritable_output 1 "cannot write /nonexistent-dir/x.png"
                   render example:l-block --output /nonexistent-dir/x.png)
 iastudio_cli_test(render_missing_baseline 1 "no baseline at [^\n]*missing-baseline.png; the actual image is"
@@ -270,6 +271,7 @@ iastudio_render_test(cam-shaft-sweep example:cam-shaft SIZE 480x360 ARGS --sweep
 iastudio_render_test(plate-holes-9-sweep example:plate-holes-9 SIZE 480x360 ARGS --sweep-direction 0,0,-1)
 # Solved: each curve's intervals as node marks and counts.
 iastudio_render_test(cam-shaft-solved example:cam-shaft SIZE 480x360 ARGS --sweep-direction 0,0,-1 --solve)
+iastudio_render_test(cam-shaft-colored-by-f example:cam-shaft SIZE 480x360 ARGS --sweep-direction 0,0,-1 --solve --color-by-f --goal curve:3=12)
 # A selected constraint row's curves drawn thick (the blind hole's order row).
 iastudio_render_test(blind-hole-block-row example:blind-hole-block SIZE 480x360
                      ARGS --sweep-direction 0,0,-1 --row sweep-order)

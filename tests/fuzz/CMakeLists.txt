@@ -1,6 +1,6 @@
 # libFuzzer harnesses over the engine's parsers and the solver (cmake/fuzz.sh builds and runs them
 # with AddressSanitizer and UndefinedBehaviorSanitizer; the engine is compiled with coverage).
-foreach(name problem solver settings user_constraint)
+foreach(name problem project settings solver step user_constraint)
   add_executable(iastudio_fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(iastudio_fuzz_${name} PRIVATE iastudio_engine)
   target_link_options(iastudio_fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -346,7 +346,9 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   const qint64 cancelledAt = clock.elapsed();
   const ModelSolution& solution = waitForSolution(*window_);
   EXPECT_LT(clock.elapsed() - cancelledAt, 1000) << "Cancel did not stop the solve at once";
-  EXPECT_LT(longestGap, 250) << "the event loop stalled while solving";
+  // A frame on llvmpipe under a loaded CI machine can take 0.5 s; blocking for the solve (2.6 s)
+  // would be far more.
+  EXPECT_LT(longestGap, 1000) << "the event loop stalled while solving";
   EXPECT_TRUE(solution.result.interrupted);
   EXPECT_FALSE(solution.result.x.empty());
   EXPECT_TRUE(indicator->text().startsWith("stopped by Cancel after"))

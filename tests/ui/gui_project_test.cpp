@@ -247,8 +247,8 @@ TEST_F(GuiTest, ImprintAndMergeIsOneUndoableStepAndAMergedProjectReopensMerged) 
 
 TEST_F(GuiTest, AnOpenRunsBehindAProgressDialogWhoseCancelKeepsTheOpenModel) {
   // plate-holes-3000 (9,012 curves) takes seconds to build: the window keeps handling events
-  // meanwhile (a 10 ms timer never waits long), the progress dialog shows, and Cancel leaves the
-  // open model as it was.
+  // meanwhile (a 10 ms timer never waits for the load), the progress dialog shows, and Cancel
+  // leaves the open model as it was.
   const std::string before = window_->session()->modelSpec().toStdString();
   const size_t curves = window_->model()->curves().size();
   QElapsedTimer clock;
@@ -274,7 +274,8 @@ TEST_F(GuiTest, AnOpenRunsBehindAProgressDialogWhoseCancelKeepsTheOpenModel) {
   EXPECT_FALSE(window_->openModel("example:plate-holes-3000"));
   probe.stop();
   EXPECT_TRUE(sawDialog);
-  EXPECT_LT(longestGap, 250) << "the event loop stalled";
+  // A frame under a loaded machine can take 0.5 s; blocking for the load (seconds) far more.
+  EXPECT_LT(longestGap, 1000) << "the event loop stalled";
   EXPECT_LT(clock.elapsed(), 2000) << "Cancel did not return at once";
   EXPECT_EQ(window_->session()->modelSpec().toStdString(), before);
   EXPECT_EQ(window_->model()->curves().size(), curves);

@@ -118,3 +118,24 @@ TEST_F(GuiTest, ABadFileIsReportedAndTheOpenModelStays) {
   EXPECT_TRUE(errors_.back().contains("truncated STEP file"));
   EXPECT_EQ(window_->model()->surfaces().size(), 9u);
 }
+
+TEST_F(GuiTest, CurvesAreColouredByTheirRatioOnRequestAndTheExportShowsIt) {
+  waitForSolution(*window_);
+  EXPECT_FALSE(window_->view()->scene()->coloredByRatio());
+  window_->colorByRatioAction()->trigger();
+  EXPECT_TRUE(window_->view()->scene()->coloredByRatio());
+  const std::string out = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-colored-by-f.png";
+  ASSERT_TRUE(window_->exportImage(QString::fromStdString(out), 480, 360));
+  const ImageComparison plain =
+      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png", 0.15,
+                          IASTUDIO_TEST_OUTPUT_DIR);
+  EXPECT_FALSE(plain.passed) << "the export does not show the colours";
+  // A new solution keeps the colouring; unchecking restores the plain colours.
+  Settings s = window_->session()->settings();
+  s.curves[3].intervals = 12;
+  ASSERT_TRUE(window_->applySettings("goal", s));
+  waitForSolution(*window_);
+  EXPECT_TRUE(window_->view()->scene()->coloredByRatio());
+  window_->colorByRatioAction()->trigger();
+  EXPECT_FALSE(window_->view()->scene()->coloredByRatio());
+}

@@ -10,6 +10,7 @@
 #include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkIntArray.h>
+#include <vtkLookupTable.h>
 #include <vtkMapper.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -18,6 +19,7 @@
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -208,6 +210,7 @@ void ModelScene::addTo(vtkRenderer* renderer) {
   renderer->AddActor(curveActor_);
   renderer->AddActor(vertexActor_);
   renderer->AddActor(highlightActor_);
+  if (ratioBar_) renderer->AddViewProp(ratioBar_);
 }
 
 namespace {
@@ -351,6 +354,47 @@ void ModelScene::setIntervals(const std::vector<long>* intervals) {
     for (const auto& prop : intervalProps_) renderer_->AddViewProp(prop);
 }
 
+void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
+  const bool on = ratios && model_ && ratios->size() == model_->curves().size();
+  curveRatios_ = on ? *ratios : std::vector<double>{};
+  if (renderer_ && ratioBar_) renderer_->RemoveViewProp(ratioBar_);
+  ratioBar_ = nullptr;
+  // Coloured curves are drawn wider so their colour reads against the surfaces.
+  curveActor_->GetProperty()->SetLineWidth(
+      static_cast<float>(on ? 2 * style_.curveWidth : style_.curveWidth));
+  if (on) {
+    auto table = vtkSmartPointer<vtkLookupTable>::New();
+    const int steps = 64;
+    table->SetNumberOfTableValues(steps);
+    table->SetRange(1, kRatioScaleTop);
+    for (int i = 0; i < steps; ++i) {
+      const Rgb c = ratioColor(1 + (kRatioScaleTop - 1) * i / (steps - 1));
+      table->SetTableValue(i, c[0], c[1], c[2], 1);
+    }
+    table->Build();
+    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+    bar->SetLookupTable(table);
+    bar->SetTitle("f");
+    bar->SetNumberOfLabels(3);
+    bar->SetLabelFormat("%.1f");
+    bar->SetOrientationToVertical();
+    bar->GetPositionCoordinate()->SetValue(0.90, 0.08);
+    bar->SetWidth(0.07);
+    bar->SetHeight(0.40);
+    bar->UnconstrainedFontSizeOn();  // the sizes below, not a share of the bar
+    for (vtkTextProperty* text : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+      text->SetColor(0.1, 0.1, 0.1);
+      text->SetFontSize(14);
+      text->ShadowOff();
+      text->ItalicOff();
+      text->BoldOff();
+    }
+    ratioBar_ = bar;
+    if (renderer_) renderer_->AddViewProp(ratioBar_);
+  }
+  recolor();
+}
+
 void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
   emphasized_ = curves;
   recolor();
@@ -471,6 +515,8 @@ void ModelScene::recolor() {
       if (kind == EntityKind::Surface) {
         if (assembly) base = volumeTint(model_->surface(id).volume);
         if (auto it = surfaceColors_.find(id); it != surfaceColors_.end()) base = it->second;
+      } else if (!curveRatios_.empty()) {
+        base = ratioColor(curveRatios_[static_cast<size_t>(id - 1)]);
       } else if (sharedCurves_.count(id)) {
         base = style_.sharedCurve;
       }

@@ -53,6 +53,10 @@ class ModelScene {
   /// looking inside an assembly (a stud in its plates).
   void setHiddenVolumes(const std::set<Id>& volumes);
   [[nodiscard]] const std::set<Id>& hiddenVolumes() const { return hidden_; }
+  /// Colours each curve by its ratio f (ratios[c - 1], scene_style.h's ratioColor) with a colour
+  /// bar; nullptr (or a size that is not one per curve) restores the plain colours.
+  void setCurveRatios(const std::vector<double>* ratios);
+  [[nodiscard]] bool coloredByRatio() const { return !curveRatios_.empty(); }
   /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
@@ -81,7 +85,9 @@ class ModelScene {
   std::map<Id, Rgb> surfaceColors_;  // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
   std::set<Id> hidden_;
-  std::set<Id> sharedCurves_;  // curves on more than one volume (a merged assembly)
+  std::set<Id> sharedCurves_;          // curves on more than one volume (a merged assembly)
+  std::vector<double> curveRatios_;    // by curve id - 1; empty: plain colours
+  vtkSmartPointer<vtkProp> ratioBar_;  // the colour bar while coloured by ratio
 };
 
 }  // namespace iastudio::ui

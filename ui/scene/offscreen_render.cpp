@@ -80,6 +80,7 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   if (!options.emphasizedCurves.empty()) scene.setEmphasizedCurves(options.emphasizedCurves);
   if (!options.hiddenVolumes.empty()) scene.setHiddenVolumes(options.hiddenVolumes);
   if (!options.intervals.empty()) scene.setIntervals(&options.intervals);
+  if (!options.curveRatios.empty()) scene.setCurveRatios(&options.curveRatios);
   window->AddRenderer(renderer);
   if (options.camera)
     applyCameraState(renderer, *options.camera);

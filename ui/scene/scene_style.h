@@ -2,6 +2,7 @@
 // Colours and sizes of the model view, shared by the GUI and the offscreen renderer so that a
 // report picture looks like the screen.
 
+#include <algorithm>
 #include <array>
 
 namespace iastudio::ui {
@@ -29,6 +30,20 @@ struct SceneStyle {
                               {0.83, 0.72, 0.80}, {0.70, 0.82, 0.84}, {0.84, 0.74, 0.70},
                               {0.78, 0.78, 0.70}, {0.76, 0.72, 0.86}};
   return tints[(id - 1) % 8];
+}
+
+/// Where the ratio colour scale ends: f from this on is all red.
+constexpr double kRatioScaleTop = 2.0;
+
+/// The colour of a curve's ratio f (assigned against goal, ratio.h): green at its goal (f = 1),
+/// yellow at 1.5, red from 2 on. One scale for every model, so pictures compare.
+[[nodiscard]] inline Rgb ratioColor(double f) {
+  const double t = std::clamp((f - 1) / (kRatioScaleTop - 1), 0.0, 1.0);
+  const Rgb green{0.10, 0.62, 0.25}, yellow{0.95, 0.80, 0.10}, red{0.85, 0.10, 0.10};
+  const Rgb& a = t < 0.5 ? green : yellow;
+  const Rgb& b = t < 0.5 ? yellow : red;
+  const double u = t < 0.5 ? 2 * t : 2 * t - 1;
+  return {a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2])};
 }
 
 }  // namespace iastudio::ui

@@ -192,6 +192,13 @@ void MainWindow::buildInspector() {
   });
 }
 
+void MainWindow::showCurveColors() {
+  curveRatios_ = colorByRatio_->isChecked() && session_ && solution_
+                     ? curveRatios(session_->system(), solution_->result.x)
+                     : std::vector<double>{};
+  view_->setCurveRatios(curveRatios_.empty() ? nullptr : &curveRatios_);
+}
+
 void MainWindow::showSolution(const ModelSolution& solution) {
   if (!session_) return;
   solution_ = std::make_unique<ModelSolution>(solution);
@@ -200,6 +207,7 @@ void MainWindow::showSolution(const ModelSolution& solution) {
   curves_->setIntervals(r.x);
   if (r.x.empty()) {
     view_->setIntervals(nullptr);
+    showCurveColors();  // no counts, no colours
     view_->setEmphasizedCurves(solution.conflictCurves);
     const QString message =
         tr("no intervals: %1 (%2 ms)").arg(QString::fromStdString(solveStatusName(r.status)), time);
@@ -212,6 +220,7 @@ void MainWindow::showSolution(const ModelSolution& solution) {
   } else {
     view_->setIntervals(&r.x);
     view_->setEmphasizedCurves(emphasized_);
+    showCurveColors();
     const QString reused = r.componentsReused == 0
                                ? QString()
                                : tr("; %1 of %2 parts unchanged, not solved again")
@@ -433,6 +442,11 @@ void MainWindow::buildMenus() {
   }
   viewMenu->addSeparator();
   viewMenu->addAction(tr("Clear selection"), this, [this] { select(std::nullopt); });
+  viewMenu->addSeparator();
+  colorByRatio_ =
+      viewMenu->addAction(tr("&Colour curves by f"), this, [this] { showCurveColors(); });
+  colorByRatio_->setCheckable(true);
+  colorByRatio_->setToolTip(tr("Green at the goal, yellow at f = 1.5, red from f = 2"));
   viewMenu->addSeparator();
   addVolumeActions(viewMenu);
 }

@@ -107,6 +107,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
   [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
   [[nodiscard]] CurveTable* curveTable() const { return curves_; }
+  [[nodiscard]] QAction* colorByRatioAction() const { return colorByRatio_; }
   [[nodiscard]] SolveRunner* solveRunner() const { return solver_; }
   [[nodiscard]] SolveIndicator* solveIndicator() const { return solveIndicator_; }
   /// The newest solution delivered (nullptr until the first solve finishes).
@@ -155,6 +156,9 @@ class MainWindow : public QMainWindow {
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
   SolveRunner* solver_ = nullptr;
   SolveIndicator* solveIndicator_ = nullptr;
+  QAction* colorByRatio_ = nullptr;  ///< View > Colour curves by f
+  std::vector<double> curveRatios_;  ///< drawn while colorByRatio_ is checked
+  void showCurveColors();
   static constexpr double kLiveTimeLimit = 20;  ///< seconds per live solve (Solve longer: more)
   std::unique_ptr<ModelSolution> solution_;
   void showSolution(const ModelSolution& solution);

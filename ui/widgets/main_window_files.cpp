@@ -94,6 +94,7 @@ bool MainWindow::exportImage(const QString& path, int width, int height) {
     options.sweep = makeSweepOverlay(model, session_->system().sweeps);
   options.emphasizedCurves = emphasized_;
   if (solution_ && !solution_->result.x.empty()) options.intervals = solution_->result.x;
+  options.curveRatios = curveRatios_;
   try {
     renderModelToPng(model, options, path.toStdString());
   } catch (const std::exception& e) {

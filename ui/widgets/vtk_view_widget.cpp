@@ -158,6 +158,12 @@ void VtkViewWidget::setEmphasizedCurves(const std::vector<Id>& curves) {
   update();
 }
 
+void VtkViewWidget::setCurveRatios(const std::vector<double>* ratios) {
+  if (!scene_) return;
+  scene_->setCurveRatios(ratios);
+  update();
+}
+
 void VtkViewWidget::setHiddenVolumes(const std::set<Id>& volumes) {
   if (!scene_) return;
   scene_->setHiddenVolumes(volumes);

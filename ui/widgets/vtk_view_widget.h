@@ -45,6 +45,8 @@ class VtkViewWidget : public QOpenGLWidget {
   void setIntervals(const std::vector<long>* intervals);
   /// Curves drawn thick (a selected constraint row's).
   void setEmphasizedCurves(const std::vector<Id>& curves);
+  /// Curves coloured by their ratio f (ModelScene::setCurveRatios); nullptr: plain colours.
+  void setCurveRatios(const std::vector<double>* ratios);
   /// Volumes not drawn (to look inside an assembly); empty shows all.
   void setHiddenVolumes(const std::set<Id>& volumes);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).

@@ -21,4 +21,9 @@ struct ModelSolution {
                                        double timeLimitSeconds = 60, SolveCache* cache = nullptr,
                                        const std::atomic<bool>* interrupt = nullptr);
 
+/// Each curve's ratio f of its assigned count against its goal (ratio.h), by curve id - 1;
+/// empty when x is not one count per curve.
+[[nodiscard]] std::vector<double> curveRatios(const ConstraintSystem& system,
+                                              const std::vector<long>& x);
+
 }  // namespace iastudio

@@ -32,6 +32,8 @@ struct Project {
 /// @throws InputError naming the file: missing, not JSON, not a project, written by a newer
 ///         version, or with an invalid settings document.
 [[nodiscard]] Project readProject(const std::string& path);
+/// The same for a project document's text; `origin` names it in messages.
+[[nodiscard]] Project parseProject(const std::string& text, const std::string& origin);
 [[nodiscard]] std::string projectToJson(const Project& project);
 
 /// Writes the project atomically (files.h). @throws InputError naming the path.

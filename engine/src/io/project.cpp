@@ -54,8 +54,11 @@ std::string projectToJson(const Project& p) {
 }
 
 Project readProject(const std::string& path) {
-  const json doc = parseJsonInput(readFileMaybeGzipped(path, "project file"),
-                                  path + ": not a project file (not valid JSON");
+  return parseProject(readFileMaybeGzipped(path, "project file"), path);
+}
+
+Project parseProject(const std::string& text, const std::string& path) {
+  const json doc = parseJsonInput(text, path + ": not a project file (not valid JSON");
   if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
     throw InputError(path + ": not a project file (no \"format\")");
   const std::string format = doc["format"].get<std::string>();

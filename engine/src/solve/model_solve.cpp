@@ -1,4 +1,5 @@
 #include "iastudio/model_solve.h"
+#include "iastudio/ratio.h"
 
 #include <algorithm>
 #include <chrono>
@@ -50,6 +51,15 @@ ModelSolution solveModel(const Model& model, const ConstraintSystem& system,
   for (int j : solution.result.conflictVariables) conflict.insert(curveOfColumn(j));
   solution.conflictCurves.assign(conflict.begin(), conflict.end());
   return solution;
+}
+
+std::vector<double> curveRatios(const ConstraintSystem& system, const std::vector<long>& x) {
+  if (x.size() != system.curves.size()) return {};
+  std::vector<double> ratios;
+  ratios.reserve(x.size());
+  for (const CurveGoal& g : system.curves)
+    ratios.push_back(goalRatio(g.goal, x[static_cast<size_t>(g.curve - 1)]));
+  return ratios;
 }
 
 }  // namespace iastudio
