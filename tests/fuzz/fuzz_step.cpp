@@ -16,14 +16,21 @@
 #include "iastudio/error.h"
 #include "iastudio/model_io.h"
 
+namespace {
+/// The input's file, removed when the fuzzer ends.
+struct InputFile {
+  std::string path = (std::filesystem::temp_directory_path() /
+                      ("iastudio-fuzz-" + std::to_string(::getpid()) + ".step"))
+                         .string();
+  InputFile() { iastudio::setImportTimeout(5); }
+  ~InputFile() { std::remove(path.c_str()); }
+};
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace iastudio;
-  static const std::string path = [] {
-    setImportTimeout(5);
-    return (std::filesystem::temp_directory_path() /
-            ("iastudio-fuzz-" + std::to_string(::getpid()) + ".step"))
-        .string();
-  }();
+  static const InputFile input;
+  const std::string& path = input.path;
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
