@@ -357,8 +357,20 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   EXPECT_EQ(indicator->continueButton()->text(), "Solve again");
   QTest::mouseClick(indicator->continueButton(), Qt::LeftButton);
   EXPECT_TRUE(window_->solveRunner()->busy());
-  window_->solveRunner()->cancel();
-  waitForSolution(*window_);
+  // Left to finish, the solve ends early without a proof: said so, and no button (more time
+  // would give the same answer).
+  // (On this machine type it ends feasible, not proved; were it proved, nothing is said.)
+  const ModelSolution& whole = waitForSolution(*window_);
+  EXPECT_FALSE(whole.result.interrupted);
+  if (whole.result.status == SolveStatus::Feasible) {
+    EXPECT_TRUE(indicator->text().startsWith("solved in ")) << indicator->text().toStdString();
+    EXPECT_TRUE(indicator->text().endsWith("not proved optimal"))
+        << indicator->text().toStdString();
+  } else {
+    EXPECT_EQ(whole.result.status, SolveStatus::Optimal);
+    EXPECT_TRUE(indicator->text().isEmpty());
+  }
+  EXPECT_FALSE(indicator->continueButton()->isVisible());
 }
 
 TEST_F(GuiTest, TheCurveTableSortsFiltersFollowsTheSelectionAndEditsCurvesInBulk) {

@@ -76,15 +76,22 @@ void SolveIndicator::showOutcome(const ModelSolution& solution) {
   const QString what = r.status == iastudio::SolveStatus::Feasible
                            ? tr("best point so far, not proved optimal")
                            : tr("no point found yet");
+  // Only a solve that used its time is offered more: one that stopped early (its searches ended
+  // without a proof) would give the same answer.
+  const bool timeLimited = r.seconds >= 0.9 * runner_->timeLimit();
   if (r.interrupted) {
     nextLimit_ = runner_->timeLimit();
     label_->setText(tr("stopped by Cancel after %1 s: %2").arg(r.seconds, 0, 'f', 1).arg(what));
     continue_->setText(tr("Solve again"));
-  } else {
+  } else if (timeLimited) {
     nextLimit_ = 4 * runner_->timeLimit();
     label_->setText(
         tr("the %1 s time limit ended the solve: %2").arg(runner_->timeLimit()).arg(what));
     continue_->setText(tr("Solve for %1 s").arg(nextLimit_));
+  } else {
+    label_->setText(tr("solved in %1 s: %2").arg(r.seconds, 0, 'f', 1).arg(what));
+    continue_->hide();
+    return;
   }
   continue_->show();
 }

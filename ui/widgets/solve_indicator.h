@@ -1,7 +1,8 @@
 #pragma once
 // The status bar's solve indicator: "solving... 1.2 s [Cancel]" while a solve runs (after 0.2 s,
 // so quick solves do not flicker), and after a solve the time limit stopped or the user
-// cancelled, what that means in words with a button to go on ("Solve for 80 s").
+// cancelled, what that means in words with a button to go on ("Solve for 80 s"); a solve that
+// ended early without a proof says so, with no button (more time would not change it).
 
 #include <QWidget>
 
