@@ -2,6 +2,7 @@
 // exported images and intervals, and crash recovery of a killed GUI process.
 #include "gui_fixture.h"
 #include "model_scene.h"
+#include "save_dialog.h"
 
 using namespace iastudio;
 using namespace iastudio::ui;
@@ -280,4 +281,14 @@ TEST_F(GuiTest, AnOpenRunsBehindAProgressDialogWhoseCancelKeepsTheOpenModel) {
   EXPECT_EQ(window_->session()->modelSpec().toStdString(), before);
   EXPECT_EQ(window_->model()->curves().size(), curves);
   EXPECT_TRUE(window_->statusBar()->currentMessage().contains("cancelled"));
+}
+
+TEST(SaveDialog, ANameWithoutAnExtensionGetsTheChosenFiltersOne) {
+  EXPECT_EQ(withFilterSuffix("/tmp/cam-export", "Cubit journal (*.jou)"), "/tmp/cam-export.jou");
+  EXPECT_EQ(withFilterSuffix("/tmp/part", "IA Studio projects (*.iaproj)"), "/tmp/part.iaproj");
+  EXPECT_EQ(withFilterSuffix("/tmp/m", "CAD (*.step.gz *.brep)"), "/tmp/m.step.gz");
+  // A name with its own extension, or no name (the dialog cancelled), is left alone.
+  EXPECT_EQ(withFilterSuffix("/tmp/cam.geo", "Cubit journal (*.jou)"), "/tmp/cam.geo");
+  EXPECT_EQ(withFilterSuffix("", "Cubit journal (*.jou)"), "");
+  EXPECT_EQ(withFilterSuffix("/tmp/x", "All files (*)"), "/tmp/x");
 }

@@ -18,6 +18,7 @@ add_library(iastudio_ui STATIC
   vtk_surface_format.cpp
   solve_runner.cpp
   solve_indicator.cpp
+  save_dialog.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
 target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -25,6 +25,7 @@
 #include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "save_dialog.h"
 #include "solve_indicator.h"
 #include "solve_runner.h"
 #include "surface_overlay.h"
@@ -315,8 +316,7 @@ bool MainWindow::applySettings(const QString& text, const Settings& settings) {
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   auto askSavePath = [this] {
-    return QFileDialog::getSaveFileName(this, tr("Save project"), QString(),
-                                        tr("IA Studio projects (*.iaproj)"));
+    return askSaveFileName(this, tr("Save project"), tr("IA Studio projects (*.iaproj)"));
   };
   QAction* open = file->addAction(tr("&Open model..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(
@@ -354,15 +354,14 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("Save settings..."), this, [this] {
     if (!session_) return;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save settings"), QString(), tr("Settings (*.json)"));
+    const QString path = askSaveFileName(this, tr("Save settings"), tr("Settings (*.json)"));
     if (!path.isEmpty()) saveSettings(path);
   });
   file->addAction(tr("Export &intervals..."), this, [this] {
     if (!session_) return;
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export intervals"), QString(),
-        tr("Cubit journal (*.jou);;Gmsh geometry (*.geo);;JSON (*.json)"));
+    const QString path =
+        askSaveFileName(this, tr("Export intervals"),
+                        tr("Cubit journal (*.jou);;Gmsh geometry (*.geo);;JSON (*.json)"));
     if (!path.isEmpty()) exportIntervalsTo(path);
   });
   file->addAction(tr("Export &image..."), this, [this] {
@@ -372,8 +371,7 @@ void MainWindow::buildMenus() {
         this, tr("Export image"), tr("Size (width x height)"), QLineEdit::Normal, "1600x1200", &ok);
     const QStringList parts = size.split('x');
     if (!ok || parts.size() != 2) return;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG images (*.png)"));
+    const QString path = askSaveFileName(this, tr("Export image"), tr("PNG images (*.png)"));
     if (!path.isEmpty()) exportImage(path, parts[0].trimmed().toInt(), parts[1].trimmed().toInt());
   });
   file->addSeparator();

@@ -23,6 +23,7 @@
 #include "message_panel.h"
 #include "model_session.h"
 #include "offscreen_render.h"
+#include "save_dialog.h"
 #include "solve_runner.h"
 #include "surface_overlay.h"
 #include "sweep_overlay.h"
@@ -258,8 +259,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     if (answer == QMessageBox::Save) {
       QString path = projectPath_;
       if (path.isEmpty())
-        path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(),
-                                            tr("IA Studio projects (*.iaproj)"));
+        path = askSaveFileName(this, tr("Save project"), tr("IA Studio projects (*.iaproj)"));
       if (path.isEmpty() || !saveProject(path)) {
         event->ignore();
         return;
