@@ -263,9 +263,11 @@ CurveTable::CurveTable(QWidget* parent)
   updateButtons();
 }
 
-void CurveTable::show(const Model* model, const ConstraintSystem* system) {
+void CurveTable::show(const Model* model, const ConstraintSystem* system,
+                      const std::vector<long>& intervals) {
   const std::vector<iastudio::Id> kept = selectedCurves();
   model_->reset(model, system);
+  model_->setIntervals(intervals);
   applyFilter();
   selecting_ = true;
   for (iastudio::Id c : kept) {

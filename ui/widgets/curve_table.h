@@ -49,8 +49,9 @@ class CurveTable : public QWidget {
   enum Column { Id, Length, Goal, Assigned, F, Firmness, Lo, Hi, Context, ColumnCount };
 
   explicit CurveTable(QWidget* parent = nullptr);
-  /// The model and its constraint system (goals, bounds, schemes); nullptrs clear the table.
-  void show(const Model* model, const ConstraintSystem* system);
+  /// The model, its constraint system (goals, bounds, schemes) and the intervals shown with
+  /// them (by curve id - 1; empty: none yet); nullptrs clear the table.
+  void show(const Model* model, const ConstraintSystem* system, const std::vector<long>& intervals);
   /// The solved intervals by curve id - 1 (empty: none yet, or no solution).
   void setIntervals(const std::vector<long>& intervals);
   /// Selects the row of this curve (as a click would not: no signal), scrolling to it.

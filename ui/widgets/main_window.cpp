@@ -101,35 +101,30 @@ void MainWindow::buildInspector() {
                                                               : m.volumes().size();
     if (entity.id >= 1 && static_cast<size_t>(entity.id) <= count) select(entity);
   });
-  auto* messagesDock = new QDockWidget(tr("Messages"), this);
-  messagesDock->setObjectName("messagesDock");
-  messagesDock->setWidget(messages_);
-  addDockWidget(Qt::BottomDockWidgetArea, messagesDock);
+  // The bottom panels, tabbed together (the Constraints tab in front).
+  auto bottomDock = [this](const QString& title, const char* name, QWidget* panel,
+                           QDockWidget* tabWith) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);
+    dock->setWidget(panel);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    if (tabWith) tabifyDockWidget(tabWith, dock);
+    return dock;
+  };
+  QDockWidget* messagesDock = bottomDock(tr("Messages"), "messagesDock", messages_, nullptr);
   constraints_ = new ConstraintsPanel(this);
-  auto* constraintsDock = new QDockWidget(tr("Constraints"), this);
-  constraintsDock->setObjectName("constraintsDock");
-  constraintsDock->setWidget(constraints_);
-  addDockWidget(Qt::BottomDockWidgetArea, constraintsDock);
-  tabifyDockWidget(messagesDock, constraintsDock);
-  constraintsDock->raise();
+  QDockWidget* constraintsDock =
+      bottomDock(tr("Constraints"), "constraintsDock", constraints_, messagesDock);
   connect(constraints_, &ConstraintsPanel::rowCurvesSelected, this, [this](std::vector<Id> curves) {
     emphasized_ = curves;
     view_->setEmphasizedCurves(curves);
   });
+  curves_ = new CurveTable(this);
+  bottomDock(tr("Curves"), "curvesDock", curves_, constraintsDock);
+  connectCurveTable();
   history_ = new QUndoView(this);
   history_->setEmptyLabel(tr("<opened>"));
-  curves_ = new CurveTable(this);
-  auto* curvesDock = new QDockWidget(tr("Curves"), this);
-  curvesDock->setObjectName("curvesDock");
-  curvesDock->setWidget(curves_);
-  addDockWidget(Qt::BottomDockWidgetArea, curvesDock);
-  tabifyDockWidget(constraintsDock, curvesDock);
-  connectCurveTable();
-  auto* historyDock = new QDockWidget(tr("History"), this);
-  historyDock->setObjectName("historyDock");
-  historyDock->setWidget(history_);
-  addDockWidget(Qt::BottomDockWidgetArea, historyDock);
-  tabifyDockWidget(constraintsDock, historyDock);
+  bottomDock(tr("History"), "historyDock", history_, constraintsDock);
   constraintsDock->raise();
 
   // Autosave: unsaved edits survive a crash; the next start offers them back.
@@ -532,8 +527,7 @@ void MainWindow::refreshModelViews() {
   else
     view_->setSweepOverlay(&overlay);
   constraints_->show(&system);
-  curves_->show(&session_->model(), &system);
-  curves_->setIntervals(solution_ ? solution_->result.x : std::vector<long>{});
+  curves_->show(&session_->model(), &system, solution_ ? solution_->result.x : std::vector<long>{});
 }
 
 void MainWindow::refreshSelection() {
