@@ -31,6 +31,7 @@ add_executable(iastudio_engine_tests
   engine/solve/goal_ratios_test.cpp
   engine/solve/ilp_test.cpp
   engine/solve/lexicographic_search_test.cpp
+  engine/solve/neighbourhood_search_test.cpp
   engine/solve/model_problem_test.cpp
   engine/solve/parity_join_test.cpp
   engine/solve/presolve_test.cpp

@@ -14,6 +14,10 @@ namespace iastudio {
 /// The ratios in decreasing order (the order in which assignments compare).
 [[nodiscard]] std::vector<double> sortedDecreasing(std::vector<double> ratios);
 
+/// -1 when ratio a is smaller (better) than b, 1 when larger, 0 when equal within a relative
+/// tolerance: one entry of compareRatioVectors.
+[[nodiscard]] int compareRatios(double a, double b, double tolerance = 1e-9);
+
 /// -1 when a is lexicographically smaller (better) than b, 1 when larger, 0 when equal within a
 /// relative tolerance. A shorter vector that agrees with a longer one's start is smaller.
 [[nodiscard]] int compareRatioVectors(const std::vector<double>& a, const std::vector<double>& b,

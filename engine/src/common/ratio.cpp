@@ -17,14 +17,17 @@ std::vector<double> sortedDecreasing(std::vector<double> ratios) {
   return ratios;
 }
 
+int compareRatios(double a, double b, double tolerance) {
+  if (a == b) return 0;
+  const double scale = std::max({1.0, std::abs(a), std::abs(b)});
+  if (std::isinf(a) || std::isinf(b) || std::abs(a - b) > tolerance * scale) return a < b ? -1 : 1;
+  return 0;
+}
+
 int compareRatioVectors(const std::vector<double>& a, const std::vector<double>& b,
                         double tolerance) {
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    if (a[i] == b[i]) continue;
-    const double scale = std::max({1.0, std::abs(a[i]), std::abs(b[i])});
-    if (std::isinf(a[i]) || std::isinf(b[i]) || std::abs(a[i] - b[i]) > tolerance * scale)
-      return a[i] < b[i] ? -1 : 1;
-  }
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    if (const int c = compareRatios(a[i], b[i], tolerance); c != 0) return c;
   return a.size() == b.size() ? 0 : (a.size() < b.size() ? -1 : 1);
 }
 

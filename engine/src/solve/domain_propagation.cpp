@@ -15,6 +15,19 @@ namespace {
 constexpr int kCreep = 40;
 constexpr long kWide = 1L << 24;
 
+/// floor(room / a) and ceil(room / a) as domain bounds. Nearly every coefficient is +-1 and
+/// nearly every sum fits 64 bits: 128-bit division (a library call) only where needed.
+long floorBound(__int128 room, long a) {
+  if (a == 1) return clampToBound(room);
+  if (a == -1) return clampToBound(-room);
+  if (room >= -kNoBound && room <= kNoBound) {
+    const long n = static_cast<long>(room), q = n / a;
+    return (n % a != 0 && ((n < 0) != (a < 0))) ? q - 1 : q;
+  }
+  return clampToBound(floorDiv(room, a));
+}
+long ceilBound(__int128 room, long a) { return -floorBound(-room, a); }
+
 }  // namespace
 
 Propagator::Propagator(const SearchProblem& problem)
@@ -145,9 +158,9 @@ bool Propagator::propagateRow(int row) {
             s.minFinite - (isUnbounded(forMin) ? 0 : static_cast<__int128>(a) * forMin);
         const __int128 room = static_cast<__int128>(r.hi) - others;
         if (a > 0)
-          newHi = clampToBound(floorDiv(room, a));
+          newHi = floorBound(room, a);
         else
-          newLo = clampToBound(ceilDiv(room, a));
+          newLo = ceilBound(room, a);
       }
       // a x >= lo - (max of the others)
       if (lowerUsable && (s.maxInfinite == 0 || isUnbounded(forMax))) {
@@ -155,9 +168,9 @@ bool Propagator::propagateRow(int row) {
             s.maxFinite - (isUnbounded(forMax) ? 0 : static_cast<__int128>(a) * forMax);
         const __int128 need = static_cast<__int128>(r.lo) - others;
         if (a > 0)
-          newLo = std::max(newLo, clampToBound(ceilDiv(need, a)));
+          newLo = std::max(newLo, ceilBound(need, a));
         else
-          newHi = std::min(newHi, clampToBound(floorDiv(need, a)));
+          newHi = std::min(newHi, floorBound(need, a));
       }
       if ((newLo > d.lo || newHi < d.hi) && !restrict(v, newLo, newHi)) return false;
     }

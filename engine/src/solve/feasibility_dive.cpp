@@ -149,8 +149,7 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
       if (below.lo <= below.hi && above.lo <= above.hi) {
         const long bb = bestValue(var, below.lo, below.hi, prop.parity(v));
         const long ba = bestValue(var, above.lo, above.hi, prop.parity(v));
-        if (compareRatioVectors(sortedRatios(var, ba), sortedRatios(var, bb)) < 0)
-          std::swap(below, above);
+        if (compareValues(var, ba, bb) < 0) std::swap(below, above);
       }
       if (below.lo <= below.hi) f.choices[f.count++] = below;
       if (above.lo <= above.hi) f.choices[f.count++] = above;

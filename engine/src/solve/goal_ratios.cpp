@@ -29,20 +29,7 @@ long nearest(long target, long lo, long hi, int parity) {
 
 /// Lexicographically better sorted ratios; ties to the value closer to `middle`, then smaller.
 bool better(const SearchVariable& v, long a, long b, double middle) {
-  int c = 0;
-  if (v.goals.size() == 1) {
-    const double fa = goalRatio(v.goals[0].goal, columnValue(v.goals[0], a));
-    const double fb = goalRatio(v.goals[0].goal, columnValue(v.goals[0], b));
-    c = compareRatioVectors({fa}, {fb});
-  } else {
-    thread_local std::vector<double> ra, rb;
-    ra.clear(), rb.clear();
-    appendRatios(v, a, ra), appendRatios(v, b, rb);
-    std::sort(ra.begin(), ra.end(), std::greater<>());
-    std::sort(rb.begin(), rb.end(), std::greater<>());
-    c = compareRatioVectors(ra, rb);
-  }
-  if (c != 0) return c < 0;
+  if (const int c = compareValues(v, a, b); c != 0) return c < 0;
   const double da = std::abs(static_cast<double>(a) - middle);
   const double db = std::abs(static_cast<double>(b) - middle);
   if (da != db) return da < db;
@@ -50,6 +37,19 @@ bool better(const SearchVariable& v, long a, long b, double middle) {
 }
 
 }  // namespace
+
+int compareValues(const SearchVariable& v, long a, long b) {
+  if (v.goals.empty()) return 0;
+  if (v.goals.size() == 1)
+    return compareRatios(goalRatio(v.goals[0].goal, columnValue(v.goals[0], a)),
+                         goalRatio(v.goals[0].goal, columnValue(v.goals[0], b)));
+  thread_local std::vector<double> ra, rb;
+  ra.clear(), rb.clear();
+  appendRatios(v, a, ra), appendRatios(v, b, rb);
+  std::sort(ra.begin(), ra.end(), std::greater<>());
+  std::sort(rb.begin(), rb.end(), std::greater<>());
+  return compareRatioVectors(ra, rb);
+}
 
 void appendRatios(const SearchVariable& v, long x, std::vector<double>& out) {
   for (const GoalMember& m : v.goals) out.push_back(goalRatio(m.goal, columnValue(m, x)));

@@ -15,6 +15,9 @@ namespace iastudio {
 void appendRatios(const SearchVariable& v, long x, std::vector<double>& out);
 /// The largest member ratio at x (1 for a variable without goals: it never limits anything).
 [[nodiscard]] double maxRatio(const SearchVariable& v, long x);
+/// -1 when the members' sorted ratios at a are lexicographically smaller than at b, 1 when
+/// larger, 0 when equal (compareRatioVectors; no allocation for a single goal).
+[[nodiscard]] int compareValues(const SearchVariable& v, long a, long b);
 /// The members' ratios at x, decreasing.
 [[nodiscard]] std::vector<double> sortedRatios(const SearchVariable& v, long x);
 

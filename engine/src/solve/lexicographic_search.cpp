@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <utility>
 
 #include "iastudio/ratio.h"
 #include "solve/domain_propagation.h"
@@ -23,16 +24,24 @@ struct Interval {
   long lo, hi;
 };
 
+struct Domain {
+  long lo = 1, hi = 0;  ///< empty: no domain evaluated yet
+  int parity = -1;
+  bool operator==(const Domain& o) const { return lo == o.lo && hi == o.hi && parity == o.parity; }
+};
+
 class LexicographicSearch {
  public:
-  LexicographicSearch(const SearchProblem& p, const SearchLimits& limits,
+  LexicographicSearch(Eliminated reduced, const SearchLimits& limits,
                       const std::vector<long>* incumbent)
-      : p_(p),
-        limits_(limits),
-        reduced_(eliminateEqualities(p)),
+      : limits_(limits),
+        reduced_(std::move(reduced)),
+        vars_(reduced_.problem.vars),
+        n_(reduced_.originalVariables),
         prop_(reduced_.problem),
         bestAt_(reduced_.problem.vars.size(), 0),
-        worstAt_(reduced_.problem.vars.size(), 0) {
+        worstAt_(reduced_.problem.vars.size(), 0),
+        evaluatedOn_(reduced_.problem.vars.size()) {
     if (incumbent) setIncumbent(*incumbent, false);
   }
 
@@ -61,20 +70,22 @@ class LexicographicSearch {
 
   void setIncumbent(const std::vector<long>& x, bool found) {
     best_ = x;
-    bestRatios_ = problemRatios(p_, x);
+    bestRatios_.clear();
+    for (size_t k = 0; k < n_; ++k) appendRatios(vars_[k], x[k], bestRatios_);
+    std::sort(bestRatios_.begin(), bestRatios_.end(), std::greater<>());
     cap_ = bestRatios_.empty() ? 0 : bestRatios_.front();
     improved_ = improved_ || found;
-    capOf_.resize(p_.vars.size());
-    for (size_t k = 0; k < p_.vars.size(); ++k)
-      if (!p_.vars[k].goals.empty()) capOf_[k] = valuesUnderCap(p_.vars[k], cap_);
+    capOf_.resize(n_);
+    for (size_t k = 0; k < n_; ++k)
+      if (!vars_[k].goals.empty()) capOf_[k] = valuesUnderCap(vars_[k], cap_);
   }
 
   /// The node's bound against the incumbent, after capping every domain; false: prune. Leaves
   /// each variable's best value in its domain in best_ (for choose()).
   bool promising() {
     if (best_ && !bestRatios_.empty()) {
-      for (size_t k = 0; k < p_.vars.size(); ++k) {
-        if (p_.vars[k].goals.empty()) continue;
+      for (size_t k = 0; k < n_; ++k) {
+        if (vars_[k].goals.empty()) continue;
         const auto [lo, hi] = capOf_[k];
         const int v = static_cast<int>(k);
         if ((lo > prop_.lo(v) || hi < prop_.hi(v)) && !prop_.restrict(v, lo, hi)) return false;
@@ -89,19 +100,22 @@ class LexicographicSearch {
     const auto& vars = reduced_.problem.vars;
     for (size_t k = 0; k < vars.size(); ++k) {
       const int v = static_cast<int>(k);
-      bestAt_[k] = prop_.fixed(v) ? prop_.lo(v)
-                                  : bestValue(vars[k], prop_.lo(v), prop_.hi(v), prop_.parity(v));
-      worstAt_[k] = vars[k].goals.empty() ? 0 : maxRatio(vars[k], bestAt_[k]);
+      // Most domains are as they were at the last node: their best value is known.
+      const Domain now{prop_.lo(v), prop_.hi(v), prop_.parity(v)};
+      if (!(now == evaluatedOn_[k])) {
+        evaluatedOn_[k] = now;
+        bestAt_[k] = now.lo == now.hi ? now.lo : bestValue(vars[k], now.lo, now.hi, now.parity);
+        worstAt_[k] = vars[k].goals.empty() ? 0 : maxRatio(vars[k], bestAt_[k]);
+      }
       worst = std::max(worst, worstAt_[k]);
     }
     if (!best_) return true;
     // The largest entries decide most nodes: a bound whose worst ratio is below the incumbent's
     // is better, one above it is worse; only a tie needs the whole vectors.
     const double top = bestRatios_.empty() ? 1 : bestRatios_.front();
-    if (compareRatioVectors({worst}, {top}) < 0) return true;
-    if (compareRatioVectors({worst}, {top}) > 0) return false;
+    if (const int c = compareRatios(worst, top); c != 0) return c < 0;
     bound_.clear();
-    for (size_t k = 0; k < p_.vars.size(); ++k) appendRatios(p_.vars[k], bestAt_[k], bound_);
+    for (size_t k = 0; k < n_; ++k) appendRatios(vars_[k], bestAt_[k], bound_);
     return lexicographicallySmaller(bound_, bestRatios_);
   }
 
@@ -115,7 +129,7 @@ class LexicographicSearch {
       if (end == values.begin()) return true;  // a prefix: smaller
       std::pop_heap(values.begin(), end);
       --end;
-      const int c = compareRatioVectors({*end}, {sorted[i]});
+      const int c = compareRatios(*end, sorted[i]);
       if (c != 0) return c < 0;
     }
     return false;  // equal, or longer
@@ -161,8 +175,7 @@ class LexicographicSearch {
     if (hasBelow && hasAbove) {
       const long bb = bestValue(var, below.lo, below.hi, parity);
       const long ba = bestValue(var, above.lo, above.hi, parity);
-      if (compareRatioVectors(sortedRatios(var, ba), sortedRatios(var, bb)) < 0)
-        std::swap(below, above);
+      if (compareValues(var, ba, bb) < 0) std::swap(below, above);
       f.choices[f.count++] = below;
       f.choices[f.count++] = above;
     } else if (hasBelow) {
@@ -184,7 +197,7 @@ class LexicographicSearch {
         if (promising()) {
           const int v = choose();
           if (v < 0) {
-            std::vector<long> x(p_.vars.size());  // the problem's own variables
+            std::vector<long> x(n_);  // the problem's own variables
             for (size_t k = 0; k < x.size(); ++k) x[k] = prop_.lo(static_cast<int>(k));
             setIncumbent(x, true);
           } else {
@@ -209,15 +222,17 @@ class LexicographicSearch {
     }
   }
 
-  const SearchProblem& p_;
   const SearchLimits& limits_;
-  Eliminated reduced_;
+  const Eliminated reduced_;
+  const std::vector<SearchVariable>& vars_;  ///< the problem's own variables first
+  const size_t n_;                           ///< how many of them are its own
   Propagator prop_;
   std::optional<std::vector<long>> best_;
   std::vector<double> bestRatios_, bound_;
   std::vector<std::pair<long, long>> capOf_;  ///< per variable: its values under the cap
   std::vector<long> bestAt_;                  ///< per variable: its best value in the node
   std::vector<double> worstAt_;               ///< and its largest ratio there
+  std::vector<Domain> evaluatedOn_;           ///< and the domain they were found in
   double cap_ = 0;
   bool improved_ = false;
   bool incomplete_ = false;  ///< a subtree was left unexplored (creeping propagation)
@@ -228,7 +243,12 @@ class LexicographicSearch {
 
 SearchResult lexicographicSearch(const SearchProblem& problem, const SearchLimits& limits,
                                  const std::vector<long>* incumbent) {
-  return LexicographicSearch(problem, limits, incumbent).run();
+  return LexicographicSearch(eliminateEqualities(problem), limits, incumbent).run();
+}
+
+SearchResult lexicographicSearch(Eliminated reduced, const SearchLimits& limits,
+                                 const std::vector<long>* incumbent) {
+  return LexicographicSearch(std::move(reduced), limits, incumbent).run();
 }
 
 }  // namespace iastudio

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "solve/equality_elimination.h"
 #include "solve/search_limits.h"
 #include "solve/search_problem.h"
 
@@ -34,6 +35,12 @@ struct SearchResult {
 /// With an incumbent, only strictly better points are sought and `best` starts as it.
 [[nodiscard]] SearchResult lexicographicSearch(const SearchProblem& problem,
                                                const SearchLimits& limits,
+                                               const std::vector<long>* incumbent = nullptr);
+
+/// The same on a problem already in eliminated form (equality_elimination.h), for callers that
+/// hold one: a sub-problem of an eliminated system is one, and eliminating it again would only
+/// copy every row. The incumbent holds the problem's own variables.
+[[nodiscard]] SearchResult lexicographicSearch(Eliminated reduced, const SearchLimits& limits,
                                                const std::vector<long>* incumbent = nullptr);
 
 /// The sorted ratios of every variable of `problem` at x.

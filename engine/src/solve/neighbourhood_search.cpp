@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <queue>
+#include <utility>
 
 #include "solve/equality_elimination.h"
 #include "solve/goal_ratios.h"
@@ -11,8 +12,11 @@ namespace iastudio {
 
 namespace {
 
-// Free variables set loose per neighbourhood, smallest first.
-constexpr size_t kSizes[] = {1, 3, 8, 20};
+// Free variables set loose per neighbourhood, smallest first. Growing through 1, 3 and 8 first
+// found the same points 1.3-1.6x slower (assembly-60x4, 120x6, perturbed pave1_AA: of 90 moves,
+// 33 came from the smaller sets, each of which the exact search of the larger set also finds,
+// and 3,700 of 4,900 attempts were the smaller sets failing); 50 free variables ran past 20 s.
+constexpr size_t kSizes[] = {20};
 constexpr size_t kFromLongRow = 3;  // from a longer row, the free members with most room
 constexpr size_t kShortRow = 8;
 constexpr long kNodesPerAttempt = 4000;
@@ -121,12 +125,17 @@ class Improver {
 
   bool tryNeighbourhood(int v, size_t size) {
     const std::vector<int> set = neighbourhood(v, size);
-    SearchProblem sub;
+    // The neighbourhood is in eliminated form already: each dependent in it appears in its
+    // defining row only, over free variables of the neighbourhood.
+    Eliminated reduced;
+    SearchProblem& sub = reduced.problem;
     std::vector<long> current;
     for (int w : set) {
       sub.vars.push_back(p_.vars[static_cast<size_t>(w)]);
+      reduced.dependent.push_back(e_.dependent[static_cast<size_t>(w)]);
       current.push_back(x_[static_cast<size_t>(w)]);
     }
+    reduced.originalVariables = set.size();
     std::vector<int> touched;
     for (int w : set)
       for (int r : rowsOf_[static_cast<size_t>(w)]) touched.push_back(r);
@@ -151,7 +160,7 @@ class Improver {
     for (int w : set) mark_[static_cast<size_t>(w)] = -1;
     SearchLimits limits = limits_;
     limits.nodes = kNodesPerAttempt;
-    const SearchResult r = lexicographicSearch(sub, limits, &current);
+    const SearchResult r = lexicographicSearch(std::move(reduced), limits, &current);
     if (!r.improved || !r.best) return false;
     for (size_t i = 0; i < set.size(); ++i) {
       const int w = set[i];

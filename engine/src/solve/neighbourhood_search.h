@@ -4,8 +4,8 @@
 // variables it shares rows with (breadth first, a handful from each long row) are set free, the
 // rest stay as they are, and the small problem left is solved exactly (lexicographic_search.h)
 // for a strictly better point. Lexicographic order is compatible with union, so a better
-// neighbourhood is a better point: every accepted move lowers the whole vector. Neighbourhoods
-// grow (6, 16, 40 variables) before a variable is given up; a variable given up is tried again
+// neighbourhood is a better point: every accepted move lowers the whole vector. A neighbourhood
+// has 20 free variables (with the dependents they define); a variable given up is tried again
 // once a move changes a row of its. This is how Mitchell's incremental assignment moves along
 // integer null-space vectors, with the moves found exactly inside each neighbourhood.
 
