@@ -15,6 +15,7 @@
 #include "iastudio/export.h"
 #include "iastudio/files.h"
 #include "iastudio/gmsh_check.h"
+#include "iastudio/html_report.h"
 #include "iastudio/merge.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_json.h"
@@ -113,6 +114,9 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   solve_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   solve_->add_flag("--json", json_, "Print JSON");
   solve_->add_option("--time-limit", timeLimit_, "seconds")->capture_default_str()->check(kSeconds);
+  solve_->add_option("--report", report_,
+                     "also write an HTML page: status, histogram of f, the worst curves and what "
+                     "limits them, every curve");
   settings_.addTo(*solve_);
 
   export_ =
@@ -363,6 +367,11 @@ int Commands::runSolve() {
   if (reportedInconsistent(system)) return 1;
   const ModelSolution solution = solveModel(model, system, timeLimit_);
   const SolveResult& r = solution.result;
+  if (!report_.empty()) {
+    PendingFile page(report_);
+    writeWhole(page, solveReportHtml(model, system, solution));
+    page.commit();
+  }
   if (json_) {
     std::cout << solutionJson(model, system, solution);
   } else {

@@ -86,6 +86,7 @@ class Commands {
   bool json_ = false;
   std::string output_;
   std::string problemOutput_;  ///< constraints --problem
+  std::string report_;         ///< solve --report: the HTML page to write
   std::string size_ = "480x360";
   std::string view_ = "iso";
   std::string backend_ = "osmesa";

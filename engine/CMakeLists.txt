@@ -44,6 +44,7 @@ add_library(iastudio_engine STATIC
   src/constraints/settings.cpp
   src/constraints/user_constraint.cpp
   src/solve/component_solver.cpp
+  src/solve/curve_limits.cpp
   src/solve/domain_propagation.cpp
   src/solve/equality_elimination.cpp
   src/solve/feasibility_dive.cpp
@@ -59,6 +60,7 @@ add_library(iastudio_engine STATIC
   src/solve/neighbourhood_search.cpp
   src/solve/parity_join.cpp
   src/solve/presolve.cpp
+  src/solve/ratio_histogram.cpp
   src/solve/problem.cpp
   src/solve/refutation.cpp
   src/solve/solve_cache.cpp
@@ -66,6 +68,7 @@ add_library(iastudio_engine STATIC
   src/io/constraint_json.cpp
   src/io/export.cpp
   src/io/gmsh_check.cpp
+  src/io/html_report.cpp
   src/io/files.cpp
   src/io/model_json.cpp
   src/io/problem_json.cpp

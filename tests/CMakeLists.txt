@@ -30,6 +30,7 @@ add_executable(iastudio_engine_tests
   engine/solve/feasibility_jump_test.cpp
   engine/solve/goal_ratios_test.cpp
   engine/solve/ilp_test.cpp
+  engine/solve/curve_limits_test.cpp
   engine/solve/lexicographic_search_test.cpp
   engine/solve/neighbourhood_search_test.cpp
   engine/solve/model_problem_test.cpp
@@ -43,6 +44,7 @@ add_executable(iastudio_engine_tests
   engine/io/export_test.cpp
   engine/io/files_test.cpp
   engine/io/gmsh_export_test.cpp
+  engine/io/html_report_test.cpp
   engine/io/model_json_test.cpp
   engine/io/problem_json_test.cpp
   engine/io/project_test.cpp
@@ -189,6 +191,8 @@ iastudio_cli_test(project_render 0 "wrote" render --project ${DATA}/l-block.iapr
 # solving: models and problem files; infeasible problems exit 1 with their conflicting rows
 iastudio_cli_test(solve_cam_shaft 0 "example:cam-shaft: optimal in [^\n]*max f 1\\.0[0-9]*\n  curve 1: [0-9]+ \\(goal"
                   solve example:cam-shaft --sweep-direction 0,0,-1)
+iastudio_cli_test(solve_report_unwritable 1 "error: [^\n]*/no-such-dir/report.html"
+                  solve example:cam-shaft --report /no-such-dir/report.html)
 iastudio_cli_test(solve_json 0 "\"status\": \"optimal\".*\"intervals\": [0-9]+.*\"satisfied\": true.*\"linking_sets\": \\[.*\"kind\": \"blind hole\".*\"paths\": \\[.*\"blind\": true"
                   solve example:blind-hole-block --sweep-direction 0,0,-1 --json)
 iastudio_cli_test(solve_contradictory_fixes 1 "error: the constraints are inconsistent"
@@ -296,7 +300,7 @@ if(IASTUDIO_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_executable(iastudio_ui_tests ui/gui_fixture.cpp ui/gui_view_test.cpp ui/gui_editing_test.cpp
-                                   ui/gui_project_test.cpp)
+                                   ui/gui_project_test.cpp ui/gui_quality_test.cpp)
   target_compile_definitions(iastudio_ui_tests PRIVATE
     IASTUDIO_BASELINE_DIR="${IASTUDIO_BASELINE_DIR}"
     IASTUDIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -9,6 +9,8 @@ add_library(iastudio_ui STATIC
   main_window_volumes.cpp
   main_window_sizes.cpp
   main_window_curves.cpp
+  main_window_quality.cpp
+  ratio_histogram.cpp
   model_session.cpp
   surface_panel.cpp
   curve_panel.cpp

@@ -1,5 +1,7 @@
 #include "curve_panel.h"
 
+#include "iastudio/curve_limits.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -36,6 +38,14 @@ CurvePanel::CurvePanel(QWidget* parent) : QWidget(parent) {
   hi_->setRange(0, 1000000);
   hi_->setSpecialValueText(tr("none"));
   form->addRow(tr("upper bound"), hi_);
+  // Last: the list can be long, and the fields above are what the user edits.
+  limits_ = new QLabel(this);
+  limits_->setWordWrap(true);
+  limits_->setTextFormat(Qt::RichText);
+  limits_->setToolTip(
+      tr("What a move of this curve alone toward its goal would break: the rows"
+         " and bounds that hold it where it is"));
+  form->addRow(tr("limited by"), limits_);
 
   for (QDoubleSpinBox* box : {intervals_, size_})
     connect(box, &QDoubleSpinBox::editingFinished, this, &CurvePanel::emitEdited);
@@ -71,7 +81,52 @@ void CurvePanel::showIntervals(long intervals) {
   solved_->setText(tr("%1 intervals").arg(intervals));
 }
 
-void CurvePanel::showNoIntervals(const QString& why) { solved_->setText(why); }
+void CurvePanel::showNoIntervals(const QString& why) {
+  solved_->setText(why);
+  limits_->clear();
+}
+
+void CurvePanel::showLimits(const CurveLimits* limits, const ConstraintSystem& system) {
+  if (!limits) {
+    limits_->clear();
+    return;
+  }
+  if (limits->direction == 0) {
+    limits_->setText(tr("nothing: %1 is its best count (f %2)")
+                         .arg(limits->assigned)
+                         .arg(limits->ratio, 0, 'g', 4));
+    return;
+  }
+  QString html = tr("f %1; %2 would be better")
+                     .arg(limits->ratio, 0, 'g', 4)
+                     .arg(limits->direction > 0 ? tr("more") : tr("fewer"));
+  // A curve in many rows (a sweep's paths and cycles): the first few of each move, then a count.
+  constexpr int kShown = 6;
+  int step = 0, shown = 0, more = 0;
+  auto flushMore = [&] {
+    if (more > 0) html += tr("<li>and %1 more</li>").arg(more);
+    more = 0;
+  };
+  for (const CurveLimit& l : limits->limits) {
+    if (l.step != step) {
+      flushMore();
+      shown = 0;
+      html += (step == 0 ? "" : "</ul>") +
+              tr("<br>%1 would break:<ul style=\"margin:0\">").arg(limits->assigned + l.step);
+      step = l.step;
+    }
+    if (shown++ >= kShown) {
+      ++more;
+      continue;
+    }
+    const QString what =
+        l.row ? QString::fromStdString(system.row(l.row).text).toHtmlEscaped() : tr("its bound");
+    html += QString("<li>%1 <i>(%2)</i></li>").arg(what, QString::fromStdString(l.why));
+  }
+  flushMore();
+  if (step != 0) html += "</ul>";
+  limits_->setText(html);
+}
 
 void CurvePanel::emitEdited() {
   if (filling_ || curve_ == 0) return;

@@ -11,6 +11,10 @@ class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
 
+namespace iastudio {
+struct CurveLimits;
+}
+
 namespace iastudio::ui {
 
 class CurvePanel : public QWidget {
@@ -23,6 +27,9 @@ class CurvePanel : public QWidget {
   void showIntervals(long intervals);
   /// Why the shown curve has no intervals ("(solving...)", "no intervals: infeasible ...").
   void showNoIntervals(const QString& why);
+  /// What holds the shown curve away from its goal (curve_limits.h), or nothing (nullptr).
+  void showLimits(const CurveLimits* limits, const ConstraintSystem& system);
+  [[nodiscard]] QLabel* limitsLabel() const { return limits_; }
   [[nodiscard]] QLabel* intervalsLabel() const { return solved_; }
 
   [[nodiscard]] QDoubleSpinBox* intervalsBox() const { return intervals_; }
@@ -44,6 +51,7 @@ class CurvePanel : public QWidget {
   QLabel* title_;
   QLabel* goal_;
   QLabel* solved_;
+  QLabel* limits_;
   QDoubleSpinBox* intervals_;
   QDoubleSpinBox* size_;
   QComboBox* firmness_;

@@ -285,16 +285,24 @@ void CurveTable::setIntervals(const std::vector<long>& intervals) {
 }
 
 void CurveTable::selectCurve(std::optional<iastudio::Id> curve) {
+  selectCurves(curve ? std::vector<iastudio::Id>{*curve} : std::vector<iastudio::Id>{});
+}
+
+void CurveTable::selectCurves(const std::vector<iastudio::Id>& curves) {
   selecting_ = true;
   view_->selectionModel()->clearSelection();
-  if (curve && *curve >= 1 && *curve <= model_->rowCount({})) {
-    const QModelIndex at = proxy_->mapFromSource(model_->index(static_cast<int>(*curve - 1), 0));
-    if (at.isValid()) {
-      view_->selectionModel()->select(
-          at, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
-      view_->scrollTo(at);
-    }
+  QItemSelection selection;
+  QModelIndex first;
+  for (const iastudio::Id curve : curves) {
+    if (curve < 1 || curve > model_->rowCount({})) continue;
+    const QModelIndex at = proxy_->mapFromSource(model_->index(static_cast<int>(curve - 1), 0));
+    if (!at.isValid()) continue;  // filtered out
+    selection.select(at, at);
+    if (!first.isValid()) first = at;
   }
+  view_->selectionModel()->select(selection,
+                                  QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  if (first.isValid()) view_->scrollTo(first);
   selecting_ = false;
   updateButtons();
 }

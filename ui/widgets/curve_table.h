@@ -56,6 +56,8 @@ class CurveTable : public QWidget {
   void setIntervals(const std::vector<long>& intervals);
   /// Selects the row of this curve (as a click would not: no signal), scrolling to it.
   void selectCurve(std::optional<iastudio::Id> curve);
+  /// Selects the rows of these curves that the filter shows (no signal), scrolling to the first.
+  void selectCurves(const std::vector<iastudio::Id>& curves);
   /// The curves of the selected rows, ascending.
   [[nodiscard]] std::vector<iastudio::Id> selectedCurves() const;
   /// Curves shown after filtering, in the table's order.

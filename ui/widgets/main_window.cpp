@@ -18,6 +18,7 @@
 #include "curve_panel.h"
 #include "curve_table.h"
 #include "iastudio/by_id.h"
+#include "iastudio/curve_limits.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
@@ -25,6 +26,7 @@
 #include "model_session.h"
 #include "model_tree.h"
 #include "properties_panel.h"
+#include "ratio_histogram.h"
 #include "save_dialog.h"
 #include "solve_indicator.h"
 #include "solve_runner.h"
@@ -122,6 +124,9 @@ void MainWindow::buildInspector() {
   curves_ = new CurveTable(this);
   bottomDock(tr("Curves"), "curvesDock", curves_, constraintsDock);
   connectCurveTable();
+  histogram_ = new RatioHistogram(this);
+  bottomDock(tr("Quality"), "qualityDock", histogram_, constraintsDock);
+  connectHistogram();
   history_ = new QUndoView(this);
   history_->setEmptyLabel(tr("<opened>"));
   bottomDock(tr("History"), "historyDock", history_, constraintsDock);
@@ -201,6 +206,7 @@ void MainWindow::showSolution(const ModelSolution& solution) {
   const SolveResult& r = solution.result;
   const QString time = QString::number(r.seconds * 1000, 'f', 1);
   curves_->setIntervals(r.x);
+  histogram_->show(&session_->system(), r.x);
   if (r.x.empty()) {
     view_->setIntervals(nullptr);
     showCurveColors();  // no counts, no colours
@@ -528,6 +534,7 @@ void MainWindow::refreshModelViews() {
     view_->setSweepOverlay(&overlay);
   constraints_->show(&system);
   curves_->show(&session_->model(), &system, solution_ ? solution_->result.x : std::vector<long>{});
+  histogram_->show(&system, solution_ ? solution_->result.x : std::vector<long>{});
 }
 
 void MainWindow::refreshSelection() {
@@ -551,9 +558,12 @@ void MainWindow::refreshSelection() {
   } else if (entity && entity->kind == EntityKind::Curve) {
     view_->setSurfaceOverlay(nullptr);
     curvePanel_->show(model, session_->system(), session_->settings(), entity->id);
-    if (solution_ && !solution_->result.x.empty())
+    const ConstraintSystem& system = session_->system();
+    if (solution_ && solution_->result.x.size() == system.curves.size()) {
       curvePanel_->showIntervals(intervalOf(solution_->result.x, entity->id));
-    else if (solution_ && solver_->current())
+      const CurveLimits limits = curveLimits(system, solution_->result.x, entity->id);
+      curvePanel_->showLimits(&limits, system);
+    } else if (solution_ && solver_->current())
       curvePanel_->showNoIntervals(
           tr("no intervals: %1 (see Messages)")
               .arg(QString::fromStdString(solveStatusName(solution_->result.status))));

@@ -33,6 +33,7 @@ struct OpenedModel;
 class SurfacePanel;
 class CurvePanel;
 class CurveTable;
+class RatioHistogram;
 class MessagePanel;
 class ConstraintsPanel;
 class SolveRunner;
@@ -107,6 +108,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
   [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
   [[nodiscard]] CurveTable* curveTable() const { return curves_; }
+  [[nodiscard]] RatioHistogram* histogram() const { return histogram_; }
   [[nodiscard]] QAction* colorByRatioAction() const { return colorByRatio_; }
   [[nodiscard]] SolveRunner* solveRunner() const { return solver_; }
   [[nodiscard]] SolveIndicator* solveIndicator() const { return solveIndicator_; }
@@ -151,6 +153,8 @@ class MainWindow : public QMainWindow {
   ConstraintsPanel* constraints_ = nullptr;
   CurveTable* curves_ = nullptr;
   void connectCurveTable();
+  RatioHistogram* histogram_ = nullptr;  ///< the Quality dock (main_window_quality.cpp)
+  void connectHistogram();
   QAction* designate_ = nullptr;
   std::map<Id, SweepSpec> draft_;
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
