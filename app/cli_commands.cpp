@@ -172,6 +172,11 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
                     "with --solve: colour each curve by its ratio f (green at its goal, red from "
                     "f = 2) with a colour bar");
   render_->add_option("--hide-volume", hiddenVolumes_, "a volume not to draw (repeatable)");
+  render_
+      ->add_option("--surfaces", surfaces_,
+                   "shaded, transparent (see hidden holes and paths) or wireframe (curves only)")
+      ->check(CLI::IsMember({"shaded", "transparent", "wireframe"}))
+      ->capture_default_str();
   settings_.addTo(*render_, "--interval-size");
 
   for (CLI::App* reader :

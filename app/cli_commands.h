@@ -95,7 +95,8 @@ class Commands {
   std::string highlight_;
   std::string emphasizeRow_;  ///< "N" (a row id) or "KIND" (its first row, e.g. sweep-order)
   bool solve_flag_ = false;
-  bool colorByRatio_ = false;  ///< render --color-by-f
+  bool colorByRatio_ = false;        ///< render --color-by-f
+  std::string surfaces_ = "shaded";  ///< render --surfaces
   std::vector<int> hiddenVolumes_;
 };
 

@@ -68,6 +68,7 @@ int Commands::runRender() {
   options.view = *ui::parseCameraView(view_);
   options.backend = ui::parseRenderBackend(backend_);
   options.highlight = parseHighlight(highlight_);
+  options.surfaces = ui::parseSurfaceDisplay(surfaces_).value_or(ui::SurfaceDisplay::Shaded);
   if ((options.backend == ui::RenderBackend::OSMesa) != kOsMesaInProcess) {
     runSibling(kSibling, argc_, argv_, "the " + backend_ + " backend");
   }

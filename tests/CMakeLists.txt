@@ -284,6 +284,13 @@ iastudio_render_test(blind-hole-block-row example:blind-hole-block SIZE 480x360
 # nut, the lower plate's sweep, curves merged between volumes in their own colour.
 iastudio_render_test(bolted-plates-inside example:bolted-plates SIZE 480x360
                      ARGS --hide-volume 1 --hide-volume 4 --sweep-direction 0,0,-1 --solve)
+# Transparent surfaces show the target hole's far faces and its path; wireframe draws curves only.
+iastudio_render_test(fig10-target-hole-transparent example:fig10-target-hole SIZE 480x360
+                     ARGS --sweep-direction 0,0,-1 --surfaces transparent)
+iastudio_render_test(cam-shaft-wireframe example:cam-shaft SIZE 480x360
+                     ARGS --sweep-direction 0,0,-1 --solve --surfaces wireframe)
+iastudio_cli_test(render_bad_surfaces 2 "--surfaces: .*shaded.*transparent.*wireframe"
+                  render example:l-block --output x.png --surfaces glass)
 # EGL gives the same pixels as OSMesa: the same baseline serves.
 iastudio_render_test(cam-shaft-egl example:cam-shaft BACKEND egl BASELINE cam-shaft)
 # The comparison can fail: a highlighted curve, a different solid, another view.

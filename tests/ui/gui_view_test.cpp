@@ -4,6 +4,9 @@
 #include "gui_fixture.h"
 #include "model_scene.h"
 
+#include <vtkActor.h>
+#include <vtkProperty.h>
+
 using namespace iastudio;
 using namespace iastudio::ui;
 using namespace guitest;
@@ -138,4 +141,43 @@ TEST_F(GuiTest, CurvesAreColouredByTheirRatioOnRequestAndTheExportShowsIt) {
   EXPECT_TRUE(window_->view()->scene()->coloredByRatio());
   window_->colorByRatioAction()->trigger();
   EXPECT_FALSE(window_->view()->scene()->coloredByRatio());
+}
+
+TEST_F(GuiTest, SurfacesCanBeSeenThroughOrLeftOutAndTheChoiceOutlivesTheModel) {
+  const Model& model = *window_->model();
+  const Id top = camTop();
+  const TriangleMesh& s = model.displayMesh(top);
+  Vec3 best{-1e9, 0, 0};
+  for (const auto& t : s.triangles) {
+    const Vec3 c = (1.0 / 3) * (s.points[t[0]] + s.points[t[1]] + s.points[t[2]]);
+    if (c.x > best.x) best = c;
+  }
+  const QPoint onTop = window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
+  auto actor = [this] { return window_->view()->scene()->surfaceActor(); };
+  QAction* transparent = menuAction(*window_, "&Transparent surfaces");
+  QAction* wireframe = menuAction(*window_, "&Wireframe");
+  QAction* shaded = menuAction(*window_, "&Shaded surfaces");
+  ASSERT_TRUE(transparent && wireframe && shaded);
+  EXPECT_TRUE(shaded->isChecked());
+  EXPECT_EQ(transparent->shortcut(), QKeySequence("Ctrl+2"));
+
+  transparent->trigger();
+  EXPECT_LT(actor()->GetProperty()->GetOpacity(), 0.5);
+  EXPECT_TRUE(actor()->GetVisibility());
+  const std::optional<PickedEntity> seen = window_->view()->pickAt(onTop);
+  ASSERT_TRUE(seen.has_value());
+  EXPECT_EQ(seen->kind, EntityKind::Surface);
+  EXPECT_EQ(seen->id, top);
+
+  // Wireframe: no surface drawn, none picked; a new model keeps the choice.
+  wireframe->trigger();
+  EXPECT_FALSE(actor()->GetVisibility());
+  EXPECT_FALSE(window_->view()->pickAt(onTop).has_value());
+  EXPECT_TRUE(window_->openModel("example:l-block"));
+  EXPECT_EQ(window_->view()->scene()->surfaceDisplay(), SurfaceDisplay::Wireframe);
+  EXPECT_FALSE(actor()->GetVisibility());
+
+  shaded->trigger();
+  EXPECT_TRUE(actor()->GetVisibility());
+  EXPECT_DOUBLE_EQ(actor()->GetProperty()->GetOpacity(), 1.0);
 }

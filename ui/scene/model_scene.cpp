@@ -198,6 +198,16 @@ void ModelScene::setHiddenVolumes(const std::set<Id>& volumes) {
   recolor();
 }
 
+void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
+  surfaceDisplay_ = display;
+  surfaceActor_->SetVisibility(display != SurfaceDisplay::Wireframe);
+  surfaceActor_->GetProperty()->SetOpacity(
+      display == SurfaceDisplay::Transparent ? style_.transparentOpacity : 1.0);
+  // Translucent surfaces in the right order whatever the camera (VTK's depth peeling); off for
+  // opaque ones, where it only costs.
+  if (renderer_) renderer_->SetUseDepthPeeling(display == SurfaceDisplay::Transparent);
+}
+
 vtkActor* ModelScene::surfaceActor() const { return surfaceActor_; }
 vtkActor* ModelScene::curveActor() const { return curveActor_; }
 
@@ -211,6 +221,7 @@ void ModelScene::addTo(vtkRenderer* renderer) {
   renderer->AddActor(vertexActor_);
   renderer->AddActor(highlightActor_);
   if (ratioBar_) renderer->AddViewProp(ratioBar_);
+  renderer->SetUseDepthPeeling(surfaceDisplay_ == SurfaceDisplay::Transparent);
 }
 
 namespace {
@@ -552,6 +563,7 @@ std::optional<PickedEntity> ModelScene::pick(vtkRenderer* renderer, double x, do
   for (auto [actor, data, kind] :
        {std::tuple{curveActor_.Get(), curves_.Get(), EntityKind::Curve},
         std::tuple{surfaceActor_.Get(), surfaces_.Get(), EntityKind::Surface}}) {
+    if (!actor->GetVisibility()) continue;  // wireframe: no surface to click on
     picker_->InitializePickList();
     picker_->AddPickList(actor);
     picker_->PickFromListOn();

@@ -57,6 +57,10 @@ class ModelScene {
   /// bar; nullptr (or a size that is not one per curve) restores the plain colours.
   void setCurveRatios(const std::vector<double>* ratios);
   [[nodiscard]] bool coloredByRatio() const { return !curveRatios_.empty(); }
+  /// Shaded, transparent or no surfaces (curves, vertices and overlays stay). Surfaces are not
+  /// picked in wireframe: what is seen is what a click finds.
+  void setSurfaceDisplay(SurfaceDisplay display);
+  [[nodiscard]] SurfaceDisplay surfaceDisplay() const { return surfaceDisplay_; }
   /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
@@ -88,6 +92,7 @@ class ModelScene {
   std::set<Id> sharedCurves_;          // curves on more than one volume (a merged assembly)
   std::vector<double> curveRatios_;    // by curve id - 1; empty: plain colours
   vtkSmartPointer<vtkProp> ratioBar_;  // the colour bar while coloured by ratio
+  SurfaceDisplay surfaceDisplay_ = SurfaceDisplay::Shaded;
 };
 
 }  // namespace iastudio::ui

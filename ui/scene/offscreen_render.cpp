@@ -81,6 +81,7 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   if (!options.hiddenVolumes.empty()) scene.setHiddenVolumes(options.hiddenVolumes);
   if (!options.intervals.empty()) scene.setIntervals(&options.intervals);
   if (!options.curveRatios.empty()) scene.setCurveRatios(&options.curveRatios);
+  scene.setSurfaceDisplay(options.surfaces);
   window->AddRenderer(renderer);
   if (options.camera)
     applyCameraState(renderer, *options.camera);

@@ -27,6 +27,7 @@ struct RenderOptions {
   std::set<Id> hiddenVolumes;             ///< not drawn (to see inside an assembly)
   std::vector<long> intervals;            ///< solved intervals per curve (node marks, counts)
   std::vector<double> curveRatios;        ///< per curve: colour curves by f with a colour bar
+  SurfaceDisplay surfaces = SurfaceDisplay::Shaded;
   /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
   std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;
 };

@@ -4,10 +4,29 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <string>
 
 namespace iastudio::ui {
 
 using Rgb = std::array<double, 3>;
+
+/// How surfaces are drawn: shaded; see-through, so a hole's or a target's hidden faces and paths
+/// show through the solid; or not at all (curves only, the wireframe a mesher checks counts on).
+enum class SurfaceDisplay { Shaded, Transparent, Wireframe };
+
+/// "shaded", "transparent", "wireframe".
+[[nodiscard]] inline std::string surfaceDisplayName(SurfaceDisplay d) {
+  return d == SurfaceDisplay::Shaded        ? "shaded"
+         : d == SurfaceDisplay::Transparent ? "transparent"
+                                            : "wireframe";
+}
+[[nodiscard]] inline std::optional<SurfaceDisplay> parseSurfaceDisplay(const std::string& name) {
+  for (SurfaceDisplay d :
+       {SurfaceDisplay::Shaded, SurfaceDisplay::Transparent, SurfaceDisplay::Wireframe})
+    if (surfaceDisplayName(d) == name) return d;
+  return std::nullopt;
+}
 
 struct SceneStyle {
   Rgb background{0.93, 0.94, 0.96};
@@ -21,6 +40,7 @@ struct SceneStyle {
   double curveWidth = 2.0;
   double highlightCurveWidth = 5.0;
   double vertexSize = 7.0;
+  double transparentOpacity = 0.3;  ///< surfaces in SurfaceDisplay::Transparent
 };
 
 /// The plain colour of volume `id` in a model of several (muted tints, distinct from the sweep

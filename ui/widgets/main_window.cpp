@@ -447,6 +447,8 @@ void MainWindow::buildMenus() {
   colorByRatio_->setCheckable(true);
   colorByRatio_->setToolTip(tr("Green at the goal, yellow at f = 1.5, red from f = 2"));
   viewMenu->addSeparator();
+  addSurfaceDisplayActions(viewMenu);
+  viewMenu->addSeparator();
   addVolumeActions(viewMenu);
 }
 

@@ -1,8 +1,11 @@
-// The main window's assembly commands: imprint and merge, and which volumes are drawn.
+// The main window's assembly commands: imprint and merge, which volumes are drawn, and how
+// surfaces are (shaded, transparent, wireframe).
 
+#include <QActionGroup>
 #include <QMenu>
 #include <QStatusBar>
 #include <algorithm>
+#include <tuple>
 
 #include "background_job.h"
 #include "iastudio/merge.h"
@@ -30,6 +33,23 @@ void MainWindow::addVolumeActions(QMenu* view) {
     hidden_.clear();
     view_->setHiddenVolumes(hidden_);
   });
+}
+
+void MainWindow::addSurfaceDisplayActions(QMenu* view) {
+  auto* group = new QActionGroup(this);
+  const std::tuple<const char*, SurfaceDisplay, const char*> modes[] = {
+      {"&Shaded surfaces", SurfaceDisplay::Shaded, "Ctrl+1"},
+      {"&Transparent surfaces", SurfaceDisplay::Transparent, "Ctrl+2"},
+      {"&Wireframe (curves only)", SurfaceDisplay::Wireframe, "Ctrl+3"}};
+  for (const auto& [label, mode, shortcut] : modes) {
+    const SurfaceDisplay d = mode;
+    QAction* action = view->addAction(tr(label), this, [this, d] { view_->setSurfaceDisplay(d); });
+    action->setCheckable(true);
+    action->setChecked(d == SurfaceDisplay::Shaded);
+    action->setShortcut(QKeySequence(shortcut));
+    group->addAction(action);
+  }
+  group->actions()[1]->setToolTip(tr("See through the solid: hidden holes, targets and paths"));
 }
 
 bool MainWindow::imprintAndMergeVolumes() {

@@ -115,6 +115,7 @@ void VtkViewWidget::setModel(const Model& model) {
   v.renderer->RemoveAllViewProps();
   scene_ = std::make_unique<ModelScene>(model);
   scene_->addTo(v.renderer);
+  scene_->setSurfaceDisplay(surfaceDisplay_);
   box_ = model.boundingBox();
   fitted_ = CameraView::Iso;
   applyCameraView(v.renderer, CameraView::Iso, *box_);
@@ -167,6 +168,13 @@ void VtkViewWidget::setCurveRatios(const std::vector<double>* ratios) {
 void VtkViewWidget::setHiddenVolumes(const std::set<Id>& volumes) {
   if (!scene_) return;
   scene_->setHiddenVolumes(volumes);
+  update();
+}
+
+void VtkViewWidget::setSurfaceDisplay(SurfaceDisplay display) {
+  surfaceDisplay_ = display;
+  if (!scene_) return;
+  scene_->setSurfaceDisplay(display);
   update();
 }
 

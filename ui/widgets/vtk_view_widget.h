@@ -11,6 +11,7 @@
 #include "camera_view.h"
 #include "iastudio/topology.h"
 #include "picked_entity.h"
+#include "scene_style.h"
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
@@ -49,6 +50,8 @@ class VtkViewWidget : public QOpenGLWidget {
   void setCurveRatios(const std::vector<double>* ratios);
   /// Volumes not drawn (to look inside an assembly); empty shows all.
   void setHiddenVolumes(const std::set<Id>& volumes);
+  /// Shaded, transparent or no surfaces; kept for the next model too.
+  void setSurfaceDisplay(SurfaceDisplay display);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).
   [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
   /// Widget position (logical pixels) where a model point is drawn; for tests and tooltips.
@@ -76,6 +79,7 @@ class VtkViewWidget : public QOpenGLWidget {
   struct Vtk;
   std::unique_ptr<Vtk> vtk_;
   std::unique_ptr<ModelScene> scene_;
+  SurfaceDisplay surfaceDisplay_ = SurfaceDisplay::Shaded;
   std::optional<BoundingBox> box_;
   /// The named view last applied, until the user moves the camera: a resize fits it again, so the
   /// framing does not depend on the widget's size when the model was opened.
