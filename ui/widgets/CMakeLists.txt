@@ -10,6 +10,8 @@ add_library(iastudio_ui STATIC
   main_window_sizes.cpp
   main_window_curves.cpp
   main_window_quality.cpp
+  main_window_help.cpp
+  help_pages.cpp
   ratio_histogram.cpp
   model_session.cpp
   surface_panel.cpp
@@ -23,6 +25,7 @@ add_library(iastudio_ui STATIC
   save_dialog.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
+target_compile_definitions(iastudio_ui PRIVATE IASTUDIO_VERSION="${PROJECT_VERSION}")
 target_include_directories(iastudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(iastudio_ui PUBLIC iastudio_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 iastudio_warnings(iastudio_ui)

@@ -437,7 +437,8 @@ void MainWindow::buildMenus() {
                                                       {"&Right", CameraView::Right}};
   for (const auto& [label, cameraView] : views) {
     const CameraView v = cameraView;
-    viewMenu->addAction(tr(label), this, [this, v] { view_->setCameraView(v); });
+    viewMenu->addAction(tr(label), this, [this, v] { view_->setCameraView(v); })
+        ->setShortcut(QKeySequence(QString("Alt+%1").arg(static_cast<int>(v) + 1)));
   }
   viewMenu->addSeparator();
   viewMenu->addAction(tr("Clear selection"), this, [this] { select(std::nullopt); });
@@ -450,6 +451,7 @@ void MainWindow::buildMenus() {
   addSurfaceDisplayActions(viewMenu);
   viewMenu->addSeparator();
   addVolumeActions(viewMenu);
+  addHelpMenu();
 }
 
 void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& projectPath) {

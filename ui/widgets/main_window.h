@@ -136,6 +136,8 @@ class MainWindow : public QMainWindow {
   void sweepAll(std::optional<Vec3> direction);
   /// View > Hide / Isolate the selection's volume, Show all volumes (main_window_volumes.cpp).
   void addVolumeActions(QMenu* view);
+  /// Help > shortcuts, how to read the views, About (main_window_help.cpp).
+  void addHelpMenu();
   /// View > Shaded / Transparent surfaces / Wireframe (main_window_volumes.cpp).
   void addSurfaceDisplayActions(QMenu* view);
   /// Edit > sizes (main_window_sizes.cpp).

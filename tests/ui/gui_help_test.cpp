@@ -1,0 +1,51 @@
+// The Help menu (Xvfb, real widgets): the shortcuts page lists the shortcuts the menus really
+// have, the view guide and About open beside the model.
+
+#include <QDialog>
+#include <QTextBrowser>
+
+#include "gui_fixture.h"
+
+using namespace iastudio;
+using namespace iastudio::ui;
+using namespace guitest;
+
+namespace {
+QString pageText(QMainWindow& window, const char* dialog) {
+  auto* d = window.findChild<QDialog*>(dialog);
+  if (!d || !d->isVisible()) return {};
+  return d->findChild<QTextBrowser*>()->toPlainText();
+}
+}  // namespace
+
+TEST_F(GuiTest, TheHelpMenuListsTheRealShortcutsAndExplainsTheViews) {
+  QAction* keys = menuAction(*window_, "&Keyboard shortcuts");
+  ASSERT_NE(keys, nullptr);
+  EXPECT_EQ(keys->shortcut(), QKeySequence(QKeySequence::HelpContents));
+  keys->trigger();
+  const QString shortcuts = pageText(*window_, "shortcutsDialog");
+  // Every action with a shortcut is listed with its keys, read from the menus.
+  for (const char* text : {"&Transparent surfaces", "&Top", "&Open"}) {
+    QAction* action = menuAction(*window_, text);
+    ASSERT_NE(action, nullptr) << text;
+    ASSERT_FALSE(action->shortcut().isEmpty()) << text;
+    EXPECT_TRUE(shortcuts.contains(QString(text).remove('&'))) << text;
+    EXPECT_TRUE(shortcuts.contains(action->shortcut().toString(QKeySequence::NativeText))) << text;
+  }
+  EXPECT_TRUE(shortcuts.contains("Undo"));
+  // A shortcut changed at run time shows the next time the page opens.
+  menuAction(*window_, "&Top")->setShortcut(QKeySequence("Ctrl+Alt+T"));
+  keys->trigger();
+  EXPECT_TRUE(pageText(*window_, "shortcutsDialog").contains("Ctrl+Alt+T"));
+
+  menuAction(*window_, "&How to read the views")->trigger();
+  const QString guide = pageText(*window_, "viewGuideDialog");
+  EXPECT_TRUE(guide.contains("super-vertices"));
+  EXPECT_TRUE(guide.contains("limited by"));
+  menuAction(*window_, "&About IA Studio")->trigger();
+  const QString about = pageText(*window_, "aboutDialog");
+  EXPECT_TRUE(about.contains("IA Studio 0."));
+  EXPECT_TRUE(about.contains(qVersion()));
+  // The pages are beside the window, not in front of it: the model stays usable.
+  EXPECT_FALSE(window_->findChild<QDialog*>("aboutDialog")->isModal());
+}
