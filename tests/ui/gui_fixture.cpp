@@ -24,6 +24,16 @@ Id GuiTest::camTop() const {
   return 0;
 }
 
+QPoint GuiTest::onCamTop() const {
+  const TriangleMesh& s = window_->model()->displayMesh(camTop());
+  Vec3 best{-1e9, 0, 0};
+  for (const auto& t : s.triangles) {
+    const Vec3 c = (1.0 / 3) * (s.points[t[0]] + s.points[t[1]] + s.points[t[2]]);
+    if (c.x > best.x) best = c;
+  }
+  return window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
+}
+
 QAction* menuAction(QMainWindow& window, const QString& text) {
   for (QAction* menu : window.menuBar()->actions())
     if (menu->menu())

@@ -59,6 +59,8 @@ class GuiTest : public ::testing::Test {
   void SetUp() override;
   /// Surface of the cam top: planar, facing +z, two loops, four curves outside.
   [[nodiscard]] iastudio::Id camTop() const;
+  /// Where the view draws the cam top farthest out on its nose (never hidden by the cylinder).
+  [[nodiscard]] QPoint onCamTop() const;
 
   std::unique_ptr<iastudio::ui::MainWindow> window_;
   QStringList errors_;

@@ -38,17 +38,9 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
 }
 
 TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {
-  const Model& model = *window_->model();
   const Id top = camTop();
   ASSERT_NE(top, 0);
-  // The point of the cam top farthest out on the nose is never hidden by the cylinder.
-  const TriangleMesh& s = model.displayMesh(top);
-  Vec3 best{-1e9, 0, 0};
-  for (const auto& t : s.triangles) {
-    const Vec3 c = (1.0 / 3) * (s.points[t[0]] + s.points[t[1]] + s.points[t[2]]);
-    if (c.x > best.x) best = c;
-  }
-  const QPoint at = window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
+  const QPoint at = onCamTop();
   QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, at);
   ASSERT_TRUE(window_->selection().has_value());
   EXPECT_EQ(window_->selection()->kind, EntityKind::Surface);
@@ -144,15 +136,8 @@ TEST_F(GuiTest, CurvesAreColouredByTheirRatioOnRequestAndTheExportShowsIt) {
 }
 
 TEST_F(GuiTest, SurfacesCanBeSeenThroughOrLeftOutAndTheChoiceOutlivesTheModel) {
-  const Model& model = *window_->model();
   const Id top = camTop();
-  const TriangleMesh& s = model.displayMesh(top);
-  Vec3 best{-1e9, 0, 0};
-  for (const auto& t : s.triangles) {
-    const Vec3 c = (1.0 / 3) * (s.points[t[0]] + s.points[t[1]] + s.points[t[2]]);
-    if (c.x > best.x) best = c;
-  }
-  const QPoint onTop = window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
+  const QPoint onTop = onCamTop();
   auto actor = [this] { return window_->view()->scene()->surfaceActor(); };
   QAction* transparent = menuAction(*window_, "&Transparent surfaces");
   QAction* wireframe = menuAction(*window_, "&Wireframe");
