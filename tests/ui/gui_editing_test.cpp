@@ -83,6 +83,31 @@ TEST_F(GuiTest, CurvePanelEditsGoalFirmnessAndBounds) {
   EXPECT_EQ(window_->session()->settings().curves.at(3).hi, std::nullopt);
 }
 
+TEST_F(GuiTest, ACurveEditIsNamedByWhatChangedAndMarksTheWindowModifiedUntilSaved) {
+  EXPECT_TRUE(window_->windowTitle().endsWith("[*]"));
+  EXPECT_FALSE(window_->isWindowModified());
+  window_->select(PickedEntity{EntityKind::Curve, 3});
+  CurvePanel* panel = window_->curvePanel();
+  const double goal = window_->session()->system().curves[3].goal;
+  panel->intervalsBox()->setValue(8);
+  emit panel->intervalsBox()->editingFinished();
+  QUndoStack* undo = window_->session()->undoStack();
+  EXPECT_EQ(undo->undoText(), QString("curve 3 goal %1 -> 8").arg(goal, 0, 'g', 5));
+  EXPECT_TRUE(window_->isWindowModified());
+  choose(panel->firmnessBox(), "hard");
+  EXPECT_EQ(undo->undoText(), "curve 3 firmness default -> hard");
+  panel->loBox()->setValue(2);
+  emit panel->loBox()->editingFinished();
+  // A hard count fixes both bounds; the lower bound edit is named as the user made it.
+  EXPECT_EQ(undo->undoText(), "curve 3 lower bound 1 -> 2");
+  // Saved: clean; undo makes it modified again.
+  QTemporaryDir dir;
+  ASSERT_TRUE(window_->saveProject(dir.filePath("cam.iaproj")));
+  EXPECT_FALSE(window_->isWindowModified());
+  undo->undo();
+  EXPECT_TRUE(window_->isWindowModified());
+}
+
 TEST_F(GuiTest, SweepShowsLinkingSetsPathsAndRowsAndARowHighlightsItsCurves) {
   QAction* sweep = menuAction(*window_, "Sweep along -z");
   ASSERT_NE(sweep, nullptr);

@@ -12,11 +12,13 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTimer>
+#include <QUndoStack>
 #include <QUndoView>
 
 #include "constraints_panel.h"
 #include "curve_panel.h"
 #include "curve_table.h"
+#include "edit_names.h"
 #include "iastudio/by_id.h"
 #include "iastudio/curve_limits.h"
 #include "iastudio/examples.h"
@@ -188,8 +190,9 @@ void MainWindow::buildInspector() {
           });
   connect(curvePanel_, &CurvePanel::edited, this, [this](Id curve, CurveSettings edited) {
     Settings s = session_->settings();
+    const CurveSettings before = s.curves[curve];
     s.curves[curve] = edited;
-    applySettings(tr("Edit curve %1").arg(curve), s);
+    applySettings(curveEditName(curve, before, edited, session_->system().curves[curve].goal), s);
   });
 }
 
@@ -496,7 +499,11 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   solver_->setTimeLimit(kLiveTimeLimit);  // a longer limit asked for on the last model ends here
   solver_->request(session_->model(), session_->system());
   const QString name = projectPath.isEmpty() ? session_->modelSpec() : projectPath;
-  setWindowTitle(tr("IA Studio - %1").arg(name));
+  // "[*]": Qt shows the modified marker there while the undo stack has unsaved edits.
+  setWindowTitle(tr("IA Studio - %1[*]").arg(name));
+  setWindowModified(false);
+  connect(session_->undoStack(), &QUndoStack::cleanChanged, this,
+          [this](bool clean) { setWindowModified(!clean); });
   statusBar()->showMessage(tr("%1: %2 volumes, %3 surfaces, %4 curves, %5 vertices")
                                .arg(session_->modelSpec())
                                .arg(model.volumes().size())

@@ -195,7 +195,7 @@ bool MainWindow::saveProject(const QString& path) {
   QFile::remove(oldAutosave);
   QFile::remove(autosavePath());
   session_->undoStack()->setClean();
-  setWindowTitle(tr("IA Studio - %1").arg(path));
+  setWindowTitle(tr("IA Studio - %1[*]").arg(path));
   statusBar()->showMessage(tr("saved %1").arg(path));
   return true;
 }
