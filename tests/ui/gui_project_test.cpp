@@ -190,8 +190,17 @@ TEST(GuiRecovery, EditsOfAKilledProcessAreOfferedBackAndRestored) {
   window.session()->undoStack()->undo();
   EXPECT_FALSE(window.session()->settings().curves.count(1));
   // Closing without saving (discard) removes the autosave: nothing is offered next time.
-  window.setCloseChooser([](const QString&) { return static_cast<int>(QMessageBox::Discard); });
+  // The prompt offers a project and says the model file is not written.
+  window.session()->undoStack()->redo();
+  QString prompt;
+  window.setCloseChooser([&](const QString& question) {
+    prompt = question;
+    return static_cast<int>(QMessageBox::Discard);
+  });
   EXPECT_TRUE(window.close());
+  EXPECT_TRUE(prompt.contains("Save them as a project (.iaproj)")) << prompt.toStdString();
+  EXPECT_TRUE(prompt.contains("example:l-block"));
+  EXPECT_TRUE(prompt.contains("The model file itself is never changed"));
   EXPECT_FALSE(QFile::exists(autosave));
   qunsetenv("IASTUDIO_AUTOSAVE_DIR");
   qunsetenv("IASTUDIO_AUTOSAVE_MS");

@@ -244,9 +244,14 @@ void MainWindow::offerRecovery() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (session_ && !session_->undoStack()->isClean()) {
+    // Name the project, never the model file: the model file is never written, and a prompt
+    // naming it reads as if it would be overwritten.
     const QString question =
-        tr("Save the edits to %1 before closing?")
-            .arg(projectPath_.isEmpty() ? session_->modelSpec() : projectPath_);
+        projectPath_.isEmpty()
+            ? tr("The edits to the settings of %1 are not saved. Save them as a project "
+                 "(.iaproj) before closing? The model file itself is never changed.")
+                  .arg(session_->modelSpec())
+            : tr("Save the edits to the project %1 before closing?").arg(projectPath_);
     const int answer =
         closeChooser_
             ? closeChooser_(question)
