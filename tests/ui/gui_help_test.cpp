@@ -1,6 +1,9 @@
 // The Help menu (Xvfb, real widgets): the shortcuts page lists the shortcuts the menus really
-// have, the view guide and About open beside the model.
+// have, the view guide and About open beside the model; every field of the panels has a tooltip.
 
+#include <QAbstractButton>
+#include <QAbstractScrollArea>
+#include <QAbstractSpinBox>
 #include <QDialog>
 #include <QTextBrowser>
 
@@ -48,4 +51,29 @@ TEST_F(GuiTest, TheHelpMenuListsTheRealShortcutsAndExplainsTheViews) {
   EXPECT_TRUE(about.contains(qVersion()));
   // The pages are beside the window, not in front of it: the model stays usable.
   EXPECT_FALSE(window_->findChild<QDialog*>("aboutDialog")->isModal());
+}
+
+TEST_F(GuiTest, EveryFieldOfThePanelsSaysWhatItDoes) {
+  // The curve panel, a surface's panel with its vertex rows, the Curves and Constraints docks.
+  window_->select(PickedEntity{EntityKind::Surface, camTop()});
+  QApplication::processEvents();
+  int fields = 0;
+  for (QWidget* panel :
+       std::initializer_list<QWidget*>{window_->curvePanel(), window_->surfacePanel(),
+                                       window_->curveTable(), window_->constraintsPanel()})
+    for (QWidget* w : panel->findChildren<QWidget*>()) {
+      const bool field = qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w) ||
+                         qobject_cast<QLineEdit*>(w) || qobject_cast<QAbstractButton*>(w);
+      // Parts of Qt's own widgets (a spin box's line edit, a table's corner button, a line
+      // edit's clear button) are not fields.
+      QWidget* parent = w->parentWidget();
+      if (!field || qobject_cast<QAbstractSpinBox*>(parent) || qobject_cast<QComboBox*>(parent) ||
+          qobject_cast<QAbstractScrollArea*>(parent) || qobject_cast<QLineEdit*>(parent))
+        continue;
+      ++fields;
+      EXPECT_FALSE(w->toolTip().isEmpty())
+          << w->metaObject()->className() << " '" << w->objectName().toStdString() << "' in "
+          << panel->metaObject()->className();
+    }
+  EXPECT_GE(fields, 15);
 }

@@ -45,7 +45,11 @@ ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
   newRow_ = new QLineEdit(this);
   newRow_->setObjectName("newConstraint");
   newRow_->setPlaceholderText(tr("user constraint, e.g. c2 + c3 >= c4 + 4"));
+  newRow_->setToolTip(
+      tr("A row over curves: cN or curve N, whole coefficients, =, <= or >= "
+         "(c2 + c3 >= c4 + 4, 2*c7 = c9)"));
   add_ = new QPushButton(tr("Add"), this);
+  add_->setToolTip(tr("Adds the user constraint typed on the left"));
   remove_ = new QPushButton(tr("Remove"), this);
   remove_->setEnabled(false);
   remove_->setToolTip(tr("Removes the selected user constraint"));

@@ -22,21 +22,32 @@ CurvePanel::CurvePanel(QWidget* parent) : QWidget(parent) {
   intervals_->setRange(0, 1e6);
   intervals_->setDecimals(2);
   intervals_->setSpecialValueText(tr("from size"));
+  intervals_->setToolTip(
+      tr("The goal as a count of intervals (soft unless the firmness is "
+         "hard, which fixes it); empty: the goal comes from the size"));
   form->addRow(tr("intervals"), intervals_);
   size_ = new QDoubleSpinBox(this);
   size_->setRange(0, 1e9);
   size_->setDecimals(4);
   size_->setSpecialValueText(tr("inherited"));
+  size_->setToolTip(
+      tr("Interval size for this curve: goal = length / size; empty: the "
+         "surface's, the volume's or the model's size"));
   form->addRow(tr("size"), size_);
   firmness_ = new QComboBox(this);
   firmness_->addItems({"default", "soft", "hard"});
+  firmness_->setToolTip(
+      tr("hard: the count is fixed; soft or default: a goal the solver "
+         "comes as close to as the constraints allow"));
   form->addRow(tr("firmness"), firmness_);
   lo_ = new QSpinBox(this);
   lo_->setRange(1, 1000000);
+  lo_->setToolTip(tr("The fewest intervals this curve may get"));
   form->addRow(tr("lower bound"), lo_);
   hi_ = new QSpinBox(this);
   hi_->setRange(0, 1000000);
   hi_->setSpecialValueText(tr("none"));
+  hi_->setToolTip(tr("The most intervals this curve may get (none: no limit)"));
   form->addRow(tr("upper bound"), hi_);
   // Last: the list can be long, and the fields above are what the user edits.
   limits_ = new QLabel(this);

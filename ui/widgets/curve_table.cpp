@@ -226,6 +226,11 @@ CurveTable::CurveTable(QWidget* parent)
   view_->horizontalHeader()->setStretchLastSection(true);
   filter_->setPlaceholderText(tr("filter: f > 1.5, goal >= 3, text (map, soft, ...)"));
   filter_->setClearButtonEnabled(true);
+  filter_->setToolTip(
+      tr("Conditions on columns (f > 1.5, goal >= 3, assigned = 4) and words "
+         "to find, joined by commas or spaces"));
+  fixedOnly_->setToolTip(tr("Only curves with a hard count"));
+  goal_->setToolTip(tr("The goal Set goal gives every selected curve"));
   goal_->setRange(1, 1e6);
   goal_->setDecimals(2);
   goal_->setValue(4);

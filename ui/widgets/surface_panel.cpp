@@ -40,12 +40,17 @@ SurfacePanel::SurfacePanel(QWidget* parent) : QWidget(parent) {
   scheme_->setObjectName("schemeBox");
   scheme_->addItem(tr("automatic"));
   for (Scheme s : kSchemes) scheme_->addItem(QString::fromStdString(schemeName(s)));
+  scheme_->setToolTip(
+      tr("How the surface is meshed: map and submap tie opposite sides' "
+         "intervals, pave needs an even boundary sum; automatic picks from the "
+         "vertex types"));
   layout->addWidget(scheme_);
   loopMin_ = new QSpinBox(this);
   loopMin_->setObjectName("loopMinimumBox");
   loopMin_->setRange(0, 1000000);
   loopMin_->setPrefix(tr("every loop at least "));
   loopMin_->setSpecialValueText(tr("no loop minimum"));
+  loopMin_->setToolTip(tr("Every loop of this surface gets at least this many intervals"));
   layout->addWidget(loopMin_);
   reason_ = new QLabel(this);
   reason_->setWordWrap(true);
@@ -128,6 +133,9 @@ void SurfacePanel::show(const Model& model, const ConstraintSystem& system,
       vertices_->setItem(row, 2,
                          cell(QString::number(std::lround(loop.interiorAngles[k] * 180 / M_PI))));
       auto* type = new QComboBox(vertices_);
+      type->setToolTip(
+          tr("The vertex type the scheme uses here (End, Side, Corner, Reversal); "
+             "auto: from the interior angle"));
       type->addItem(tr("auto"));
       for (VertexType t : kTypes) type->addItem(QString::fromStdString(vertexTypeName(t)));
       const bool overridden = user && user->vertexTypes.count(vertex);
