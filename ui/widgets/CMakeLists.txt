@@ -10,6 +10,7 @@ add_library(iastudio_ui STATIC
   main_window_sizes.cpp
   main_window_curves.cpp
   main_window_quality.cpp
+  main_window_sweeps.cpp
   main_window_help.cpp
   help_pages.cpp
   edit_names.cpp

@@ -97,20 +97,16 @@ void CurvePanel::showNoIntervals(const QString& why) {
   limits_->clear();
 }
 
-void CurvePanel::showLimits(const CurveLimits* limits, const ConstraintSystem& system) {
-  if (!limits) {
-    limits_->clear();
-    return;
-  }
-  if (limits->direction == 0) {
+void CurvePanel::showLimits(const CurveLimits& limits, const ConstraintSystem& system) {
+  if (limits.direction == 0) {
     limits_->setText(tr("nothing: %1 is its best count (f %2)")
-                         .arg(limits->assigned)
-                         .arg(limits->ratio, 0, 'g', 4));
+                         .arg(limits.assigned)
+                         .arg(limits.ratio, 0, 'g', 4));
     return;
   }
   QString html = tr("f %1; %2 would be better")
-                     .arg(limits->ratio, 0, 'g', 4)
-                     .arg(limits->direction > 0 ? tr("more") : tr("fewer"));
+                     .arg(limits.ratio, 0, 'g', 4)
+                     .arg(limits.direction > 0 ? tr("more") : tr("fewer"));
   // A curve in many rows (a sweep's paths and cycles): the first few of each move, then a count.
   constexpr int kShown = 6;
   int step = 0, shown = 0, more = 0;
@@ -118,12 +114,12 @@ void CurvePanel::showLimits(const CurveLimits* limits, const ConstraintSystem& s
     if (more > 0) html += tr("<li>and %1 more</li>").arg(more);
     more = 0;
   };
-  for (const CurveLimit& l : limits->limits) {
+  for (const CurveLimit& l : limits.limits) {
     if (l.step != step) {
       flushMore();
       shown = 0;
       html += (step == 0 ? "" : "</ul>") +
-              tr("<br>%1 would break:<ul style=\"margin:0\">").arg(limits->assigned + l.step);
+              tr("<br>%1 would break:<ul style=\"margin:0\">").arg(limits.assigned + l.step);
       step = l.step;
     }
     if (shown++ >= kShown) {

@@ -27,8 +27,8 @@ class CurvePanel : public QWidget {
   void showIntervals(long intervals);
   /// Why the shown curve has no intervals ("(solving...)", "no intervals: infeasible ...").
   void showNoIntervals(const QString& why);
-  /// What holds the shown curve away from its goal (curve_limits.h), or nothing (nullptr).
-  void showLimits(const CurveLimits* limits, const ConstraintSystem& system);
+  /// What holds the shown curve away from its goal (curve_limits.h); showNoIntervals clears it.
+  void showLimits(const CurveLimits& limits, const ConstraintSystem& system);
   [[nodiscard]] QLabel* limitsLabel() const { return limits_; }
   [[nodiscard]] QLabel* intervalsLabel() const { return solved_; }
 

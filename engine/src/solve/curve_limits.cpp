@@ -45,6 +45,14 @@ CurveLimits curveLimits(const ConstraintSystem& system, const std::vector<long>&
   for (const int d : {+1, -1})
     if (compareRatios(goalRatio(g.goal, out.assigned + d), out.ratio) < 0) out.direction = d;
   if (out.direction == 0) return out;
+  // The rows holding the curve, found once for both moves.
+  std::vector<const ConstraintRow*> rows;
+  for (const ConstraintRow& row : system.rows)
+    for (const Term& t : row.terms)
+      if (t.curve == curve) {
+        rows.push_back(&row);
+        break;
+      }
   std::vector<long> moved = intervals;
   long& x = moved[static_cast<size_t>(curve - 1)];
   for (const long step : {1L, 2L}) {
@@ -58,13 +66,9 @@ CurveLimits curveLimits(const ConstraintSystem& system, const std::vector<long>&
                             fixed      ? "fixed at " + std::to_string(g.lo)
                             : x < g.lo ? "lower bound " + std::to_string(g.lo)
                                        : "upper bound " + std::to_string(*g.hi)});
-    for (const ConstraintRow& row : system.rows) {
-      bool holds = false;
-      for (const Term& t : row.terms) holds = holds || t.curve == curve;
-      if (!holds) continue;
-      if (std::string why = broken(row, moved, delta); !why.empty())
-        out.limits.push_back({row.id, static_cast<int>(delta), std::move(why)});
-    }
+    for (const ConstraintRow* row : rows)
+      if (std::string why = broken(*row, moved, delta); !why.empty())
+        out.limits.push_back({row->id, static_cast<int>(delta), std::move(why)});
   }
   return out;
 }

@@ -12,11 +12,11 @@ namespace iastudio {
 
 namespace {
 
-// Free variables set loose per neighbourhood, smallest first. Growing through 1, 3 and 8 first
+// Free variables set loose per neighbourhood. Growing through 1, 3 and 8 first
 // found the same points 1.3-1.6x slower (assembly-60x4, 120x6, perturbed pave1_AA: of 90 moves,
 // 33 came from the smaller sets, each of which the exact search of the larger set also finds,
 // and 3,700 of 4,900 attempts were the smaller sets failing); 50 free variables ran past 20 s.
-constexpr size_t kSizes[] = {20};
+constexpr size_t kFreeVariables = 20;
 constexpr size_t kFromLongRow = 3;  // from a longer row, the free members with most room
 constexpr size_t kShortRow = 8;
 constexpr long kNodesPerAttempt = 4000;
@@ -52,16 +52,8 @@ class Improver {
       const auto [f, v] = heap_.top();
       heap_.pop();
       if (f != ratio(v) || stuck_[static_cast<size_t>(v)]) continue;  // stale entry
-      bool moved = false;
-      for (size_t size : kSizes) {
-        ++stats_.attempts;
-        if (tryNeighbourhood(v, size)) {
-          moved = true;
-          break;
-        }
-        if (limits_.stop()) break;
-      }
-      if (!moved) stuck_[static_cast<size_t>(v)] = 1;
+      ++stats_.attempts;
+      if (!tryNeighbourhood(v, kFreeVariables)) stuck_[static_cast<size_t>(v)] = 1;
       push(v);
     }
     std::copy(x_.begin(), x_.begin() + static_cast<long>(point_.size()), point_.begin());
