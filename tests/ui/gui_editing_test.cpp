@@ -343,6 +343,26 @@ TEST_F(GuiTest, AnEditThatChangesNothingMakesNoUndoEntry) {
   EXPECT_EQ(window_->session()->settings().curves.count(3), 0u);
 }
 
+TEST_F(GuiTest, AnEditMakesANewSystemAndLeavesTheOneOthersHoldIntact) {
+  // The view, the panels and a running solve share the session's model and system: an edit
+  // must replace the system, never change the one they hold, and never copy the model.
+  const std::shared_ptr<const Model> model = window_->session()->sharedModel();
+  const std::shared_ptr<const ConstraintSystem> before = window_->session()->sharedSystem();
+  const double goal = before->curves[3].goal;
+  Settings s = window_->session()->settings();
+  s.curves[3].intervals = goal * 3;
+  ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  EXPECT_NE(window_->session()->sharedSystem(), before);
+  EXPECT_DOUBLE_EQ(before->curves[3].goal, goal);
+  EXPECT_DOUBLE_EQ(window_->session()->system().curves[3].goal, goal * 3);
+  EXPECT_EQ(window_->session()->sharedModel(), model);
+  EXPECT_EQ(window_->view()->scene()->model(), model.get());
+  // Undo builds the old settings' system again as a new object, equal to the old one.
+  menuAction(*window_, "&Undo")->trigger();
+  EXPECT_DOUBLE_EQ(window_->session()->system().curves[3].goal, goal);
+  EXPECT_EQ(window_->session()->system().rows.size(), before->rows.size());
+}
+
 TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   // Two knapsack-like user rows over hole circles make a solve of seconds (the exact search
   // cannot prove it quickly): the status bar counts it, Cancel stops it, its best point so far

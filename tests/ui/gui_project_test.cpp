@@ -214,10 +214,15 @@ TEST_F(GuiTest, ImprintAndMergeIsOneUndoableStepAndAMergedProjectReopensMerged) 
   s.curves[3].intervals = 5;  // a curve id the merge renumbers: dropped with the old model
   s.sweeps[2].direction = Vec3{0, 0, -1};  // by volume: kept
   ASSERT_TRUE(window_->applySettings("Edit curve 3", s));
+  const std::shared_ptr<const Model> unmerged = window_->session()->sharedModel();
   menuAction(*window_, "Imprint and &merge volumes")->trigger();
   ASSERT_TRUE(window_->session()->merged()) << window_->messages()->latest().toStdString();
   const Model& merged = window_->session()->model();
   EXPECT_EQ(merged.surfaces().size(), 11u);
+  // The merge made a new model: whoever held the old one (a running solve) holds it intact.
+  EXPECT_NE(&merged, unmerged.get());
+  EXPECT_EQ(unmerged->surfaces().size(), 12u);
+  EXPECT_EQ(window_->view()->scene()->model(), &merged);
   EXPECT_EQ(window_->session()->settings().curves.count(3), 0u);
   EXPECT_EQ(window_->session()->settings().sweeps.count(2), 1u);
   EXPECT_EQ(window_->view()->scene()->hiddenVolumes().size(), 0u);

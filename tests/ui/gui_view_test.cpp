@@ -16,7 +16,7 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
   view.resize(400, 300);
   view.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-  view.setModel(buildExample("cam-shaft"));
+  view.setModel(std::make_shared<const Model>(buildExample("cam-shaft")));
   const QImage image = view.grabFramebuffer();
   ASSERT_EQ(image.width(), 400);
   const std::string out = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-cam-shaft.png";

@@ -143,16 +143,18 @@ vtkSmartPointer<vtkPolyData> buildVertices(const Model& model) {
 
 }  // namespace
 
-ModelScene::ModelScene(const Model& model, SceneStyle style) : style_(style), model_(&model) {
+ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
+    : style_(style), model_(std::move(model)) {
+  const Model& m = *model_;
   // Lines lie exactly on the surfaces' boundaries: push the polygons back, never the lines.
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
-  surfaces_ = buildSurfaces(model, hidden_);
-  curves_ = buildCurves(model, hidden_);
-  vertices_ = buildVertices(model);
+  surfaces_ = buildSurfaces(m, hidden_);
+  curves_ = buildCurves(m, hidden_);
+  vertices_ = buildVertices(m);
   addColorArrays();
-  if (model.volumes().size() > 1)  // one volume shares nothing: no per-curve work for a plate
-    for (const Curve& c : model.curves())
-      if (curveVolumes(model, c).size() > 1) sharedCurves_.insert(c.id);
+  if (m.volumes().size() > 1)  // one volume shares nothing: no per-curve work for a plate
+    for (const Curve& c : m.curves())
+      if (curveVolumes(m, c).size() > 1) sharedCurves_.insert(c.id);
   surfaceActor_ = actorFor(surfaces_, true);
   surfaceActor_->GetProperty()->SetAmbient(0.15);
   surfaceActor_->GetProperty()->SetDiffuse(0.85);

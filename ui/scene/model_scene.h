@@ -6,6 +6,7 @@
 #include <vtkSmartPointer.h>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <vector>
@@ -26,7 +27,9 @@ namespace iastudio::ui {
 
 class ModelScene {
  public:
-  explicit ModelScene(const Model& model, SceneStyle style = {});
+  /// The scene shares the (immutable) model: it stays valid while the scene lives, whatever
+  /// the session does with its own.
+  explicit ModelScene(std::shared_ptr<const Model> model, SceneStyle style = {});
   ~ModelScene();
   ModelScene(const ModelScene&) = delete;
   ModelScene& operator=(const ModelScene&) = delete;
@@ -53,6 +56,8 @@ class ModelScene {
   /// looking inside an assembly (a stud in its plates).
   void setHiddenVolumes(const std::set<Id>& volumes);
   [[nodiscard]] const std::set<Id>& hiddenVolumes() const { return hidden_; }
+  /// The model drawn.
+  [[nodiscard]] const Model* model() const { return model_.get(); }
   /// Colours each curve by its ratio f (ratios[c - 1], scene_style.h's ratioColor) with a colour
   /// bar; nullptr (or a size that is not one per curve) restores the plain colours.
   void setCurveRatios(const std::vector<double>* ratios);
@@ -85,8 +90,8 @@ class ModelScene {
   std::vector<vtkSmartPointer<vtkProp>> overlayProps_;
   std::vector<vtkSmartPointer<vtkProp>> sweepProps_;
   std::vector<vtkSmartPointer<vtkProp>> intervalProps_;
-  const Model* model_ = nullptr;     // the model the scene was built from (outlives the scene)
-  std::map<Id, Rgb> surfaceColors_;  // from the sweep overlay; style colour otherwise
+  std::shared_ptr<const Model> model_;  // the model the scene was built from
+  std::map<Id, Rgb> surfaceColors_;     // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
   std::set<Id> hidden_;
   std::set<Id> sharedCurves_;          // curves on more than one volume (a merged assembly)

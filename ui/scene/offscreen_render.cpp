@@ -71,7 +71,8 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
     window = headless;
   }
   window->SetMultiSamples(0);  // identical pixels on every backend run
-  ModelScene scene(model);
+  // The caller's model outlives this scene: shared without an owner.
+  ModelScene scene(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model));
   scene.setHighlight(options.highlight);
   vtkNew<vtkRenderer> renderer;
   scene.addTo(renderer);

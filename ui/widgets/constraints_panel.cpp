@@ -86,8 +86,9 @@ int ConstraintsPanel::selectedUserConstraint() const {
   return origin.kind == RowKind::User ? static_cast<int>(origin.entity) : 0;
 }
 
-void ConstraintsPanel::show(const ConstraintSystem* system) {
-  system_ = system;
+void ConstraintsPanel::show(std::shared_ptr<const ConstraintSystem> shared) {
+  system_ = std::move(shared);
+  const ConstraintSystem* system = system_.get();
   const QSignalBlocker block(table_);
   const int sortColumn = table_->horizontalHeader()->sortIndicatorSection();
   const Qt::SortOrder sortOrder = table_->horizontalHeader()->sortIndicatorOrder();

@@ -4,6 +4,7 @@
 // own rows ("c2 + c3 >= c4 + 4") are added and removed here.
 
 #include <QWidget>
+#include <memory>
 
 #include "iastudio/constraint_system.h"
 
@@ -19,7 +20,8 @@ class ConstraintsPanel : public QWidget {
 
  public:
   explicit ConstraintsPanel(QWidget* parent = nullptr);
-  void show(const ConstraintSystem* system);
+  /// Shows the rows of this system (null: none), which the panel keeps for the rows' curves.
+  void show(std::shared_ptr<const ConstraintSystem> system);
   /// Selects the row with this id (as a click would).
   void selectRow(int rowId);
   [[nodiscard]] QTableWidget* table() const { return table_; }
@@ -37,7 +39,7 @@ class ConstraintsPanel : public QWidget {
   void userConstraintRemoved(int number);
 
  private:
-  const ConstraintSystem* system_ = nullptr;
+  std::shared_ptr<const ConstraintSystem> system_;
   QLabel* summary_;
   QTableWidget* table_;
   QLineEdit* newRow_;

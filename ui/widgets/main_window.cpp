@@ -58,7 +58,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(solveIndicator_, &SolveIndicator::continueRequested, this, [this](double limit) {
     if (!session_) return;
     solver_->setTimeLimit(limit);
-    solver_->request(session_->model(), session_->system());
+    solver_->request(session_->sharedModel(), session_->sharedSystem());
   });
 
   connect(
@@ -404,13 +404,13 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
     emphasized_.clear();
     solution_.reset();
     hidden_.clear();
-    view_->setModel(session_->model());
+    view_->setModel(session_->sharedModel());
     tree_->setModel(&session_->model());
   });
   connect(session_.get(), &ModelSession::changed, this, [this] {
     refreshModelViews();
     refreshSelection();
-    solver_->request(session_->model(), session_->system());
+    solver_->request(session_->sharedModel(), session_->sharedSystem());
   });
   solution_.reset();
   messages_->clear();  // the last model's messages are about ids this one does not share
@@ -429,12 +429,12 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   const Model& model = session_->model();
   selection_.reset();
   hidden_.clear();
-  view_->setModel(model);
+  view_->setModel(session_->sharedModel());
   tree_->setModel(&model);
   refreshModelViews();
   refreshSelection();
   solver_->setTimeLimit(kLiveTimeLimit);  // a longer limit asked for on the last model ends here
-  solver_->request(session_->model(), session_->system());
+  solver_->request(session_->sharedModel(), session_->sharedSystem());
   const QString name = projectPath.isEmpty() ? session_->modelSpec() : projectPath;
   // "[*]": Qt shows the modified marker there while the undo stack has unsaved edits.
   setWindowTitle(tr("IA Studio - %1[*]").arg(name));
@@ -480,7 +480,7 @@ void MainWindow::refreshModelViews() {
     view_->setSweepOverlay(nullptr);
   else
     view_->setSweepOverlay(&overlay);
-  constraints_->show(&system);
+  constraints_->show(session_->sharedSystem());
   curves_->show(&session_->model(), &system, solution_ ? solution_->result.x : std::vector<long>{});
   histogram_->show(&system, solution_ ? solution_->result.x : std::vector<long>{});
 }

@@ -58,13 +58,14 @@ bool MainWindow::imprintAndMergeVolumes() {
     reportError(tr("%1 has one volume: nothing to merge").arg(session_->modelSpec()));
     return false;
   }
-  const Model model = session_->model();  // the job's own copy (the exact geometry is shared)
+  // The job shares the session's model: immutable, so valid whatever the session does meanwhile.
+  const std::shared_ptr<const Model> model = session_->sharedModel();
   const ModelSession* asked = session_.get();
   try {
     // No Cancel: OpenCASCADE's gluing cannot be stopped part-way.
     MergeResult merged = *runInBackground(
-        this, tr("Imprinting and merging %1 volumes...").arg(model.volumes().size()), [model] {
-          MergeResult result = imprintAndMerge(model);
+        this, tr("Imprinting and merging %1 volumes...").arg(model->volumes().size()), [model] {
+          MergeResult result = imprintAndMerge(*model);
           result.model.prepareDisplay();  // off the GUI thread too
           return result;
         });

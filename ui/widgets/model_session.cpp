@@ -30,7 +30,7 @@ class SettingsEdit : public QUndoCommand {
 class ModelSwap : public QUndoCommand {
  public:
   struct State {
-    Model model;
+    std::shared_ptr<const Model> model;
     Settings settings;
     bool merged;
   };
@@ -74,27 +74,29 @@ ModelSession::ModelSession(Model model, QString modelSpec, Settings settings, bo
 
 ModelSession::ModelSession(PreparedModel prepared, QString modelSpec, bool merged, QObject* parent)
     : QObject(parent),
-      model_(std::move(prepared.model)),
+      model_(std::make_shared<const Model>(std::move(prepared.model))),
       spec_(std::move(modelSpec)),
       settings_(std::move(prepared.settings)),
-      system_(std::move(prepared.system)),
+      system_(std::make_shared<const ConstraintSystem>(std::move(prepared.system))),
       merged_(merged) {}
 
 std::optional<QString> ModelSession::adoptMerged(const QString& text, Model merged) {
   const Settings kept = volumeLevelSettings(settings_);
   merged.prepareDisplay();
   try {
-    (void)buildConstraintSystem(merged, kept);
+    pending_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(merged, kept));
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
-  undo_.push(
-      new ModelSwap(this, {model_, settings_, merged_}, {std::move(merged), kept, true}, text));
+  undo_.push(new ModelSwap(this, {model_, settings_, merged_},
+                           {std::make_shared<const Model>(std::move(merged)), kept, true}, text));
+  pending_.reset();
   return std::nullopt;
 }
 
-void ModelSession::restoreModel(const Model& model, const Settings& settings, bool merged) {
-  model_ = model;
+void ModelSession::restoreModel(std::shared_ptr<const Model> model, const Settings& settings,
+                                bool merged) {
+  model_ = std::move(model);
   merged_ = merged;
   emit modelReplaced();
   restore(settings);
@@ -104,7 +106,7 @@ std::optional<QString> ModelSession::edit(const QString& text, const Settings& s
   // Nothing changed (a spin box reports Return and then the focus leaving it): no history entry.
   if (settingsToJson(settings) == settingsToJson(settings_)) return std::nullopt;
   try {
-    pending_ = buildConstraintSystem(model_, settings);
+    pending_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
@@ -117,10 +119,10 @@ std::optional<QString> ModelSession::edit(const QString& text, const Settings& s
 
 void ModelSession::restore(const Settings& settings) {
   if (pending_) {
-    system_ = std::move(*pending_);
+    system_ = std::move(pending_);
     pending_.reset();
-  } else {
-    system_ = buildConstraintSystem(model_, settings);  // validated when the edit was made
+  } else {  // undo, redo: validated when the edit was made
+    system_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
   }
   settings_ = settings;
   emit changed();

@@ -2,10 +2,15 @@
 // One open model with the user's settings and the engine's constraint system for them, and the
 // undo history of every edit. Edits go through edit(): the engine validates and recomputes; a
 // refused edit changes nothing and is not put on the history, so no work is lost.
+// The model and the system are immutable and shared (views, panels, the solver and the undo
+// history hold the same objects): an edit makes a new system and a merge a new model instead of
+// changing them in place, so whoever still holds the old ones holds valid objects, and nothing
+// is copied per edit.
 
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <memory>
 #include <optional>
 
 #include "iastudio/constraint_system.h"
@@ -41,10 +46,14 @@ class ModelSession : public QObject {
   ModelSession(PreparedModel prepared, QString modelSpec, bool merged = false,
                QObject* parent = nullptr);
 
-  [[nodiscard]] const Model& model() const { return model_; }
+  [[nodiscard]] const Model& model() const { return *model_; }
+  [[nodiscard]] const std::shared_ptr<const Model>& sharedModel() const { return model_; }
   [[nodiscard]] const QString& modelSpec() const { return spec_; }
   [[nodiscard]] const Settings& settings() const { return settings_; }
-  [[nodiscard]] const ConstraintSystem& system() const { return system_; }
+  [[nodiscard]] const ConstraintSystem& system() const { return *system_; }
+  [[nodiscard]] const std::shared_ptr<const ConstraintSystem>& sharedSystem() const {
+    return system_;
+  }
   [[nodiscard]] QUndoStack* undoStack() { return &undo_; }
 
   /// An undoable edit named `text` ("Set scheme of surface 4 to pave"). Returns the engine's
@@ -64,7 +73,7 @@ class ModelSession : public QObject {
   /// the settings kept fail on the merged model; then nothing changes.
   std::optional<QString> adoptMerged(const QString& text, Model merged);
   /// Sets a model, its settings and merge state without history (used by the undo commands).
-  void restoreModel(const Model& model, const Settings& settings, bool merged);
+  void restoreModel(std::shared_ptr<const Model> model, const Settings& settings, bool merged);
 
  signals:
   /// The model itself was replaced (merge, or its undo): views holding it must take the new one.
@@ -74,11 +83,12 @@ class ModelSession : public QObject {
   void changed();
 
  private:
-  Model model_;
+  std::shared_ptr<const Model> model_;
   QString spec_;
   Settings settings_;
-  ConstraintSystem system_;
-  std::optional<ConstraintSystem> pending_;  ///< built by edit(), taken by the redo it pushes
+  std::shared_ptr<const ConstraintSystem> system_;
+  /// Built by edit() (or adoptMerged()), taken by the redo it pushes.
+  std::shared_ptr<const ConstraintSystem> pending_;
   QUndoStack undo_;
   bool merged_ = false;
 };

@@ -23,9 +23,10 @@ SolveRunner::~SolveRunner() {
   watcher_.waitForFinished();
 }
 
-void SolveRunner::request(const Model& model, const ConstraintSystem& system) {
-  model_ = std::make_shared<const Model>(model);
-  system_ = std::make_shared<const ConstraintSystem>(system);
+void SolveRunner::request(std::shared_ptr<const Model> model,
+                          std::shared_ptr<const ConstraintSystem> system) {
+  model_ = std::move(model);
+  system_ = std::move(system);
   ++generation_;
   pending_ = true;
   if (stopRunning_) *stopRunning_ = true;

@@ -24,8 +24,9 @@ class SolveRunner : public QObject {
  public:
   explicit SolveRunner(QObject* parent = nullptr);
   ~SolveRunner() override;
-  /// Asks for a solve of this state; supersedes every earlier request.
-  void request(const Model& model, const ConstraintSystem& system);
+  /// Asks for a solve of this state; supersedes every earlier request. The runner shares the
+  /// (immutable) model and system with the session instead of copying them.
+  void request(std::shared_ptr<const Model> model, std::shared_ptr<const ConstraintSystem> system);
   [[nodiscard]] bool busy() const { return pending_ || watcher_.isRunning(); }
   /// Whether the last solution delivered answers the newest request (nothing newer is pending).
   [[nodiscard]] bool current() const { return !busy() && delivered_ == generation_; }

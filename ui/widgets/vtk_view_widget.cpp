@@ -110,13 +110,13 @@ void VtkViewWidget::resizeGL(int w, int h) {
 
 void VtkViewWidget::paintGL() { renderIntoFramebuffer(vtk_->window, defaultFramebufferObject()); }
 
-void VtkViewWidget::setModel(const Model& model) {
+void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   Vtk& v = *vtk_;
   v.renderer->RemoveAllViewProps();
-  scene_ = std::make_unique<ModelScene>(model);
+  box_ = model->boundingBox();
+  scene_ = std::make_unique<ModelScene>(std::move(model));
   scene_->addTo(v.renderer);
   scene_->setSurfaceDisplay(surfaceDisplay_);
-  box_ = model.boundingBox();
   fitted_ = CameraView::Iso;
   applyCameraView(v.renderer, CameraView::Iso, *box_);
   update();

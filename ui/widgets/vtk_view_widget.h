@@ -31,7 +31,7 @@ class VtkViewWidget : public QOpenGLWidget {
   ~VtkViewWidget() override;
 
   /// Shows a model (replacing the previous one) and fits it in the iso view.
-  void setModel(const Model& model);
+  void setModel(std::shared_ptr<const Model> model);
   /// Removes the model from the view.
   void clearModel();
   /// Highlights a surface or curve; nullopt clears.
