@@ -32,14 +32,21 @@ namespace iastudio::cli {
 
 namespace {
 
-/// 0 with intervals; 1 without, and for an infeasible problem the rows and bounds that conflict.
+/// 0 with intervals; 1 without, saying why on stderr: for an infeasible problem the rows and
+/// bounds that conflict, otherwise the solver's explanation (the part with no point in time, the
+/// number out of range).
 int solveExitCode(const SolveResult& r) {
   if (r.status == SolveStatus::Infeasible) {
     std::cerr << "error: infeasible; these rows and bounds have no integer solution together:\n"
               << r.explanation;
     return 1;
   }
-  return r.x.empty() ? 1 : 0;
+  if (!r.x.empty()) return 0;
+  std::cerr << "error: ";
+  if (r.status != SolveStatus::Error) std::cerr << solveStatusName(r.status) << ": ";
+  std::cerr << (r.explanation.empty() ? "no intervals" : r.explanation);
+  if (r.explanation.empty() || r.explanation.back() != '\n') std::cerr << "\n";
+  return 1;
 }
 
 /// Prints the rows that combine into 0 = k, when there are any.

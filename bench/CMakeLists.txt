@@ -27,3 +27,9 @@ add_executable(iastudio-bench-real-files bench_real_files.cpp)
 target_link_libraries(iastudio-bench-real-files PRIVATE iastudio_engine CLI11::CLI11)
 target_include_directories(iastudio-bench-real-files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iastudio_warnings(iastudio-bench-real-files)
+
+add_executable(iastudio-bench-robustness bench_robustness.cpp)
+target_link_libraries(iastudio-bench-robustness PRIVATE CLI11::CLI11)
+target_compile_definitions(iastudio-bench-robustness PRIVATE
+  IASTUDIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+iastudio_warnings(iastudio-bench-robustness)

@@ -40,6 +40,7 @@ add_executable(iastudio_engine_tests
   engine/solve/solve_cache_test.cpp
   engine/solve/solver_limits_test.cpp
   engine/solve/solver_test.cpp
+  engine/solve/solver_threads_test.cpp
   engine/io/constraint_json_test.cpp
   engine/io/export_test.cpp
   engine/io/files_test.cpp
@@ -210,6 +211,13 @@ iastudio_cli_test(import_crashing_step 1 "error: [^\n]*vector-direction-is-a-poi
                   info ${DATA}/fuzz/vector-direction-is-a-point.step)
 iastudio_cli_test(import_crashing_step_missing_reference 1 "error: [^\n]*vector-direction-missing.step: the STEP file holds no shape the reader could transfer"
                   info ${DATA}/fuzz/vector-direction-missing.step)
+# Found by the robustness campaign (bench/bench_robustness.cpp): a refused number said nothing.
+iastudio_cli_test(solve_problem_bound_beyond_range 1 "error: x1: bound 1099511627777 outside \\+-2\\^40"
+  solve-problem ${DATA}/fuzz/problem-bound-beyond-range.json)
+iastudio_cli_test(solve_denormal_size 1 "error: curve 1: a goal of inf intervals \\(length 4 / size [^)]*\\) is beyond the largest supported, 2\\^40"
+  solve example:l-block --settings ${DATA}/fuzz/settings-denormal-size.json)
+iastudio_cli_test(solve_tiny_size_option 1 "error: curve 1: a goal of 4e\\+300 intervals"
+  solve example:l-block --size 1e-300)
 iastudio_cli_test(solve_problem_empty 1 "error: [^\n]*empty-problem.json: no variables: nothing to solve"
                   solve-problem ${DATA}/empty-problem.json)
 iastudio_cli_test(solve_problem_device 1 "error: /dev/zero: not a regular file \\(the problem file must be a file\\)"

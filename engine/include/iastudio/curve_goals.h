@@ -20,9 +20,14 @@ struct CurveGoal {
   double size = 0;         ///< the size the goal came from (0 for an explicit count)
 };
 
+/// The most intervals a goal may ask for: the solver's documented range of values (2^40), so a
+/// size of 1e-300 is refused by name here instead of reaching the solver as an infinite goal.
+constexpr double kLargestGoal = 1099511627776.0;
+
 /// Curve goals from sizes and explicit counts. Size precedence: the curve's own, else the
 /// smallest size set on a surface using it, else the smallest set on a volume holding it, else
 /// the default size. goal = max(1, length / size). A hard count fixes both bounds.
+/// @throws InputError naming the curve when its goal is beyond kLargestGoal.
 [[nodiscard]] ById<CurveGoal> curveGoals(const Model& model, const Settings& settings);
 
 }  // namespace iastudio

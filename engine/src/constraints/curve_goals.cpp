@@ -3,6 +3,9 @@
 #include "iastudio/curve_goals.h"
 
 #include <algorithm>
+#include <sstream>
+
+#include "iastudio/error.h"
 
 namespace iastudio {
 
@@ -45,6 +48,13 @@ ById<CurveGoal> curveGoals(const Model& model, const Settings& settings) {
       const long minimum = settings.closedCurveMinimum.value_or(kClosedCurveMinimum);
       g.lo = std::max(g.lo, minimum);
       g.goal = std::max(g.goal, static_cast<double>(minimum));
+    }
+    if (!(g.goal <= kLargestGoal)) {
+      std::ostringstream s;
+      s << displayName(EntityKind::Curve, c.id) << ": a goal of " << g.goal << " intervals";
+      if (g.size > 0) s << " (length " << c.length << " / size " << g.size << ")";
+      s << " is beyond the largest supported, 2^40";
+      throw InputError(s.str());
     }
     if (cs && cs->lo) g.lo = *cs->lo;
     if (cs && cs->hi) g.hi = *cs->hi;

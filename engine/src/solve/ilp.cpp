@@ -3,6 +3,7 @@
 #include <lpsolve/lp_lib.h>
 
 #include <cmath>
+#include <map>
 #include <mutex>
 
 namespace iastudio {
@@ -38,10 +39,16 @@ IlpResult solveIlp(const IlpModel& m, const SearchLimits& limits) {
   set_add_rowmode(lp, TRUE);
   std::vector<double> values;
   std::vector<int> columns;
+  std::map<int, double> merged;
   for (const IlpRow& row : m.rows) {
     values.clear();
     columns.clear();
-    for (const auto& [c, a] : row.terms) values.push_back(a), columns.push_back(c + 1);
+    // lp_solve keeps one of two entries for the same column: a row naming a column twice
+    // (x3 + x5 + x3) is summed first.
+    merged.clear();
+    for (const auto& [c, a] : row.terms) merged[c + 1] += a;
+    for (const auto& [c, a] : merged)
+      if (a != 0) values.push_back(a), columns.push_back(c);
     const int count = static_cast<int>(values.size());
     if (row.lo == row.hi) {
       add_constraintex(lp, count, values.data(), columns.data(), EQ, row.lo);

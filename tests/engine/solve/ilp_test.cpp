@@ -18,6 +18,19 @@ TEST(Ilp, IntegerOptimumOfASmallProgram) {
   EXPECT_DOUBLE_EQ(r.x[0] + r.x[1], 3);
 }
 
+TEST(Ilp, ARowNamingAColumnTwiceCountsItTwice) {
+  // x + y + x = 7 with x, y in [0, 10], min y: x = 3, y = 1 (lp_solve alone keeps one of the two
+  // entries of x and answers x = 7, y = 0).
+  IlpModel m;
+  const int x = m.addColumn(0, 10, true), y = m.addColumn(0, 10, true);
+  m.rows.push_back({{{x, 1}, {y, 1}, {x, 1}}, 7, 7});
+  m.objective = {{y, 1}};
+  const IlpResult r = solveIlp(m, SearchLimits{});
+  ASSERT_EQ(r.status, IlpStatus::Optimal);
+  EXPECT_DOUBLE_EQ(r.x[0], 3);
+  EXPECT_DOUBLE_EQ(r.x[1], 1);
+}
+
 TEST(Ilp, ParityWithoutAnIntegerPointIsInfeasible) {
   // 2x = 3: the relaxation has x = 1.5, no integer point.
   IlpModel m;
