@@ -77,3 +77,21 @@ TEST_F(GuiTest, EveryFieldOfThePanelsSaysWhatItDoes) {
     }
   EXPECT_GE(fields, 15);
 }
+
+TEST_F(GuiTest, EveryMenuCommandSaysWhatItDoes) {
+  // Hovering a command shows a tooltip and the status bar says the same: every action of every
+  // menu (not separators or submenus), the examples included.
+  int commands = 0;
+  for (QAction* top : window_->menuBar()->actions()) {
+    QMenu* menu = top->menu();
+    ASSERT_NE(menu, nullptr) << top->text().toStdString();
+    EXPECT_TRUE(menu->toolTipsVisible()) << menu->title().toStdString();
+    for (QAction* a : menu->actions()) {
+      if (a->isSeparator() || a->menu()) continue;
+      ++commands;
+      EXPECT_FALSE(a->statusTip().isEmpty()) << a->text().toStdString();
+      EXPECT_EQ(a->toolTip(), a->statusTip()) << a->text().toStdString();
+    }
+  }
+  EXPECT_GE(commands, 35);
+}

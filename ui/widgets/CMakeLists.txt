@@ -12,6 +12,7 @@ add_library(iastudio_ui STATIC
   main_window_quality.cpp
   main_window_sweeps.cpp
   main_window_help.cpp
+  main_window_menus.cpp
   help_pages.cpp
   edit_names.cpp
   ratio_histogram.cpp

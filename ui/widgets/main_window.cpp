@@ -1,12 +1,8 @@
 #include "main_window.h"
 
 #include <QAction>
-#include <QApplication>
 #include <QDockWidget>
-#include <QFileDialog>
-#include <QInputDialog>
 #include <QLineEdit>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -21,7 +17,6 @@
 #include "edit_names.h"
 #include "iastudio/by_id.h"
 #include "iastudio/curve_limits.h"
-#include "iastudio/examples.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
 #include "message_panel.h"
@@ -29,7 +24,6 @@
 #include "model_tree.h"
 #include "properties_panel.h"
 #include "ratio_histogram.h"
-#include "save_dialog.h"
 #include "solve_indicator.h"
 #include "solve_runner.h"
 #include "surface_overlay.h"
@@ -252,146 +246,6 @@ bool MainWindow::applySettings(const QString& text, const Settings& settings) {
     messages_->report(tr("left unswept: %1").arg(QString::fromStdString(reason)),
                       MessagePanel::Severity::Warning);
   return true;
-}
-
-void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  auto askSavePath = [this] {
-    return askSaveFileName(this, tr("Save project"), tr("IA Studio projects (*.iaproj)"));
-  };
-  QAction* open = file->addAction(tr("&Open model..."), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open model"), QString(),
-        tr("CAD models (*.step *.stp *.step.gz *.stp.gz *.brep *.brp);;All files (*)"));
-    if (!path.isEmpty()) openModel(path);
-  });
-  open->setShortcut(QKeySequence::Open);
-  file->addAction(tr("Open &project..."), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(),
-                                                      tr("IA Studio projects (*.iaproj)"));
-    if (!path.isEmpty()) openProject(path);
-  });
-  QAction* save = file->addAction(tr("&Save project"), this, [this, askSavePath] {
-    const QString path = projectPath_.isEmpty() ? askSavePath() : projectPath_;
-    if (!path.isEmpty()) saveProject(path);
-  });
-  save->setShortcut(QKeySequence::Save);
-  file->addAction(tr("Save project &as..."), this, [this, askSavePath] {
-    const QString path = askSavePath();
-    if (!path.isEmpty()) saveProject(path);
-  });
-  file->addSeparator();
-  QAction* merge =
-      file->addAction(tr("Imprint and &merge volumes"), this, [this] { imprintAndMergeVolumes(); });
-  merge->setStatusTip(
-      tr("Share the surfaces and curves where volumes touch, as Cubit's "
-         "imprint all; merge all (undoable)"));
-  file->addSeparator();
-  file->addAction(tr("Load settings..."), this, [this] {
-    if (!session_) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load settings"), QString(),
-                                                      tr("Settings (*.json);;All files (*)"));
-    if (!path.isEmpty()) loadSettings(path);
-  });
-  file->addAction(tr("Save settings..."), this, [this] {
-    if (!session_) return;
-    const QString path = askSaveFileName(this, tr("Save settings"), tr("Settings (*.json)"));
-    if (!path.isEmpty()) saveSettings(path);
-  });
-  file->addAction(tr("Export &intervals..."), this, [this] {
-    if (!session_) return;
-    const QString path =
-        askSaveFileName(this, tr("Export intervals"),
-                        tr("Cubit journal (*.jou);;Gmsh geometry (*.geo);;JSON (*.json)"));
-    if (!path.isEmpty()) exportIntervalsTo(path);
-  });
-  file->addAction(tr("Export &image..."), this, [this] {
-    if (!session_) return;
-    bool ok = false;
-    const QString size = QInputDialog::getText(
-        this, tr("Export image"), tr("Size (width x height)"), QLineEdit::Normal, "1600x1200", &ok);
-    const QStringList parts = size.split('x');
-    if (!ok || parts.size() != 2) return;
-    const QString path = askSaveFileName(this, tr("Export image"), tr("PNG images (*.png)"));
-    if (!path.isEmpty()) exportImage(path, parts[0].trimmed().toInt(), parts[1].trimmed().toInt());
-  });
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
-  quit->setShortcut(QKeySequence::Quit);
-
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  undo_ = edit->addAction(tr("&Undo"), this, [this] {
-    if (session_) session_->undoStack()->undo();
-  });
-  undo_->setShortcut(QKeySequence::Undo);
-  undo_->setEnabled(false);
-  redo_ = edit->addAction(tr("&Redo"), this, [this] {
-    if (session_) session_->undoStack()->redo();
-  });
-  redo_->setShortcut(QKeySequence::Redo);
-  redo_->setEnabled(false);
-  edit->addSeparator();
-  addSizeActions(edit);
-
-  QMenu* examples = menuBar()->addMenu(tr("&Examples"));
-  for (const ExampleInfo& info : listExamples()) {
-    QString name = QString::fromStdString(info.name);
-    if (name == "plate-holes-N") name = "plate-holes-16";
-    if (name == "stacked-blocks-N") name = "stacked-blocks-4";
-    QAction* action =
-        examples->addAction(name, this, [this, name] { openModel("example:" + name); });
-    action->setToolTip(QString::fromStdString(info.description));
-    action->setStatusTip(QString::fromStdString(info.description));
-  }
-
-  QMenu* sweep = menuBar()->addMenu(tr("&Sweep"));
-  sweep->addAction(tr("Sweep along -z"), this, [this] { sweepAll(Vec3{0, 0, -1}); });
-  sweep->addAction(tr("Sweep along direction..."), this, [this] {
-    bool ok = false;
-    const QString text = QInputDialog::getText(this, tr("Sweep direction"), tr("x, y, z"),
-                                               QLineEdit::Normal, "0, 0, -1", &ok);
-    if (!ok) return;
-    const QStringList parts = text.split(',');
-    if (parts.size() != 3) {
-      messages_->report(tr("sweep direction '%1': expected x, y, z").arg(text));
-      return;
-    }
-    sweepAll(Vec3{parts[0].toDouble(), parts[1].toDouble(), parts[2].toDouble()});
-  });
-  sweep->addAction(tr("Automatic sweep"), this, [this] { sweepAll(std::nullopt); });
-  designate_ = sweep->addAction(tr("Designate by picking (click: source, Ctrl+click: target)"));
-  designate_->setCheckable(true);
-  connect(designate_, &QAction::toggled, this, &MainWindow::setDesignating);
-  sweep->addAction(tr("Clear sweeps"), this, [this] {
-    if (!session_) return;
-    Settings s = session_->settings();
-    s.sweeps.clear();
-    draft_.clear();
-    applySettings(tr("Clear sweeps"), s);
-  });
-
-  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
-  const std::pair<const char*, CameraView> views[] = {{"&Iso", CameraView::Iso},
-                                                      {"&Top", CameraView::Top},
-                                                      {"&Front", CameraView::Front},
-                                                      {"&Right", CameraView::Right}};
-  for (const auto& [label, cameraView] : views) {
-    const CameraView v = cameraView;
-    viewMenu->addAction(tr(label), this, [this, v] { view_->setCameraView(v); })
-        ->setShortcut(QKeySequence(QString("Alt+%1").arg(static_cast<int>(v) + 1)));
-  }
-  viewMenu->addSeparator();
-  viewMenu->addAction(tr("Clear selection"), this, [this] { select(std::nullopt); });
-  viewMenu->addSeparator();
-  colorByRatio_ =
-      viewMenu->addAction(tr("&Colour curves by f"), this, [this] { showCurveColors(); });
-  colorByRatio_->setCheckable(true);
-  colorByRatio_->setToolTip(tr("Green at the goal, yellow at f = 1.5, red from f = 2"));
-  viewMenu->addSeparator();
-  addSurfaceDisplayActions(viewMenu);
-  viewMenu->addSeparator();
-  addVolumeActions(viewMenu);
-  addHelpMenu();
 }
 
 void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& projectPath) {

@@ -142,6 +142,8 @@ class MainWindow : public QMainWindow {
   void addSurfaceDisplayActions(QMenu* view);
   /// Edit > sizes (main_window_sizes.cpp).
   void addSizeActions(QMenu* edit);
+  /// Gives a menu action its tooltip and status-bar text (what it does, in a sentence).
+  static QAction* describe(QAction* action, const QString& what);
   /// The volume(s) of the selected entity, for hide and isolate.
   [[nodiscard]] std::vector<Id> selectedVolumes() const;
   std::set<Id> hidden_;  // volumes not drawn

@@ -30,15 +30,18 @@ void MainWindow::addHelpMenu() {
       dialog->raise();
     };
   };
-  QAction* keys = help->addAction(
-      tr("&Keyboard shortcuts"), this,
-      page(tr("Keyboard shortcuts"), "shortcutsDialog", [this] { return shortcutsHtml(*this); }));
+  QAction* keys = describe(help->addAction(tr("&Keyboard shortcuts"), this,
+                                           page(tr("Keyboard shortcuts"), "shortcutsDialog",
+                                                [this] { return shortcutsHtml(*this); })),
+                           tr("Every shortcut of the menus, as they are now"));
   keys->setShortcut(QKeySequence::HelpContents);
-  help->addAction(tr("&How to read the views"), this,
-                  page(tr("How to read the views"), "viewGuideDialog", viewGuideHtml));
+  describe(help->addAction(tr("&How to read the views"), this,
+                           page(tr("How to read the views"), "viewGuideDialog", viewGuideHtml)),
+           tr("What the colours, markers, arrows and labels of the views mean"));
   help->addSeparator();
-  help->addAction(tr("&About IA Studio"), this,
-                  page(tr("About IA Studio"), "aboutDialog", aboutHtml));
+  describe(help->addAction(tr("&About IA Studio"), this,
+                           page(tr("About IA Studio"), "aboutDialog", aboutHtml)),
+           tr("The version, the paper it implements and the libraries it uses"));
 }
 
 }  // namespace iastudio::ui

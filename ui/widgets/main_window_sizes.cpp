@@ -13,38 +13,51 @@
 namespace iastudio::ui {
 
 void MainWindow::addSizeActions(QMenu* edit) {
-  edit->addAction(tr("Default interval &size..."), this, [this] {
-    if (!session_) return;
-    bool ok = false;
-    const double diagonal = session_->model().boundingBox().diagonal();
-    const double now = session_->settings().size.value_or(diagonal / 20);
-    const double size = QInputDialog::getDouble(this, tr("Default interval size"),
-                                                tr("Size for every curve without its own:"), now,
-                                                1e-9, 1e9, 4, &ok);
-    if (ok) setSize(std::nullopt, size);
-  });
-  edit->addAction(tr("Size of the selected &volume or surface..."), this, [this] {
-    if (!session_ || !selection_ ||
-        (selection_->kind != EntityKind::Volume && selection_->kind != EntityKind::Surface)) {
-      reportError(tr("select a volume or a surface first (a curve's size is in its panel)"));
-      return;
-    }
-    bool ok = false;
-    const QString name = QString::fromStdString(displayName(selection_->kind, selection_->id));
-    const double size = QInputDialog::getDouble(
-        this, tr("Interval size"), tr("Size on %1 (0 clears it):").arg(name), 0, 0, 1e9, 4, &ok);
-    if (ok) setSize(selection_, size > 0 ? std::optional<double>(size) : std::nullopt);
-  });
-  edit->addAction(tr("&Closed curve minimum..."), this, [this] {
-    if (!session_) return;
-    bool ok = false;
-    const int now =
-        static_cast<int>(session_->settings().closedCurveMinimum.value_or(kClosedCurveMinimum));
-    const int minimum =
-        QInputDialog::getInt(this, tr("Closed curve minimum"),
-                             tr("Fewest intervals on a full circle:"), now, 1, 1000000, 1, &ok);
-    if (ok) setClosedCurveMinimum(minimum);
-  });
+  describe(edit->addAction(tr("Default interval &size..."), this,
+                           [this] {
+                             if (!session_) return;
+                             bool ok = false;
+                             const double diagonal = session_->model().boundingBox().diagonal();
+                             const double now = session_->settings().size.value_or(diagonal / 20);
+                             const double size = QInputDialog::getDouble(
+                                 this, tr("Default interval size"),
+                                 tr("Size for every curve without its own:"), now, 1e-9, 1e9, 4,
+                                 &ok);
+                             if (ok) setSize(std::nullopt, size);
+                           }),
+           tr("The size every curve without its own size, or its surfaces' or volumes', gets"));
+  describe(edit->addAction(
+               tr("Size of the selected &volume or surface..."), this,
+               [this] {
+                 if (!session_ || !selection_ ||
+                     (selection_->kind != EntityKind::Volume &&
+                      selection_->kind != EntityKind::Surface)) {
+                   reportError(
+                       tr("select a volume or a surface first (a curve's size is in its panel)"));
+                   return;
+                 }
+                 bool ok = false;
+                 const QString name =
+                     QString::fromStdString(displayName(selection_->kind, selection_->id));
+                 const double size = QInputDialog::getDouble(
+                     this, tr("Interval size"), tr("Size on %1 (0 clears it):").arg(name), 0, 0,
+                     1e9, 4, &ok);
+                 if (ok) setSize(selection_, size > 0 ? std::optional<double>(size) : std::nullopt);
+               }),
+           tr("A size for the curves of the selected volume or surface (the smallest wins)"));
+  describe(
+      edit->addAction(tr("&Closed curve minimum..."), this,
+                      [this] {
+                        if (!session_) return;
+                        bool ok = false;
+                        const int now = static_cast<int>(
+                            session_->settings().closedCurveMinimum.value_or(kClosedCurveMinimum));
+                        const int minimum = QInputDialog::getInt(
+                            this, tr("Closed curve minimum"),
+                            tr("Fewest intervals on a full circle:"), now, 1, 1000000, 1, &ok);
+                        if (ok) setClosedCurveMinimum(minimum);
+                      }),
+      tr("The fewest intervals a full circle gets (3 unless set)"));
 }
 
 bool MainWindow::setSize(std::optional<PickedEntity> entity, std::optional<double> size) {

@@ -17,39 +17,48 @@
 namespace iastudio::ui {
 
 void MainWindow::addVolumeActions(QMenu* view) {
-  view->addAction(tr("&Hide the selection's volume"), this, [this] {
-    for (Id v : selectedVolumes()) hidden_.insert(v);
-    view_->setHiddenVolumes(hidden_);
-  });
-  view->addAction(tr("&Isolate the selection's volume"), this, [this] {
-    const std::vector<Id> keep = selectedVolumes();
-    if (!session_ || keep.empty()) return;
-    hidden_.clear();
-    for (const Volume& v : session_->model().volumes())
-      if (std::find(keep.begin(), keep.end(), v.id) == keep.end()) hidden_.insert(v.id);
-    view_->setHiddenVolumes(hidden_);
-  });
-  view->addAction(tr("Show &all volumes"), this, [this] {
-    hidden_.clear();
-    view_->setHiddenVolumes(hidden_);
-  });
+  describe(view->addAction(tr("&Hide the selection's volume"), this,
+                           [this] {
+                             for (Id v : selectedVolumes()) hidden_.insert(v);
+                             view_->setHiddenVolumes(hidden_);
+                           }),
+           tr("Hide the volume of the selected entity, to look inside an assembly"));
+  describe(view->addAction(tr("&Isolate the selection's volume"), this,
+                           [this] {
+                             const std::vector<Id> keep = selectedVolumes();
+                             if (!session_ || keep.empty()) return;
+                             hidden_.clear();
+                             for (const Volume& v : session_->model().volumes())
+                               if (std::find(keep.begin(), keep.end(), v.id) == keep.end())
+                                 hidden_.insert(v.id);
+                             view_->setHiddenVolumes(hidden_);
+                           }),
+           tr("Show only the volume of the selected entity"));
+  describe(view->addAction(tr("Show &all volumes"), this,
+                           [this] {
+                             hidden_.clear();
+                             view_->setHiddenVolumes(hidden_);
+                           }),
+           tr("Show every hidden volume again"));
 }
 
 void MainWindow::addSurfaceDisplayActions(QMenu* view) {
   auto* group = new QActionGroup(this);
-  const std::tuple<const char*, SurfaceDisplay, const char*> modes[] = {
-      {"&Shaded surfaces", SurfaceDisplay::Shaded, "Ctrl+1"},
-      {"&Transparent surfaces", SurfaceDisplay::Transparent, "Ctrl+2"},
-      {"&Wireframe (curves only)", SurfaceDisplay::Wireframe, "Ctrl+3"}};
-  for (const auto& [label, mode, shortcut] : modes) {
+  const std::tuple<const char*, SurfaceDisplay, const char*, const char*> modes[] = {
+      {"&Shaded surfaces", SurfaceDisplay::Shaded, "Ctrl+1", "Opaque surfaces, lit"},
+      {"&Transparent surfaces", SurfaceDisplay::Transparent, "Ctrl+2",
+       "See through the solid: hidden holes, targets and paths"},
+      {"&Wireframe (curves only)", SurfaceDisplay::Wireframe, "Ctrl+3",
+       "Curves and markers without surfaces"}};
+  for (const auto& [label, mode, shortcut, what] : modes) {
     const SurfaceDisplay d = mode;
-    QAction* action = view->addAction(tr(label), this, [this, d] { view_->setSurfaceDisplay(d); });
+    QAction* action = describe(
+        view->addAction(tr(label), this, [this, d] { view_->setSurfaceDisplay(d); }), tr(what));
     action->setCheckable(true);
     action->setChecked(d == SurfaceDisplay::Shaded);
     action->setShortcut(QKeySequence(shortcut));
     group->addAction(action);
   }
-  group->actions()[1]->setToolTip(tr("See through the solid: hidden holes, targets and paths"));
 }
 
 bool MainWindow::imprintAndMergeVolumes() {
