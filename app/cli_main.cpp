@@ -2,10 +2,15 @@
 // 3 internal failure.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
 #include "cli_commands.h"
 #include "iastudio/error.h"
+
+namespace {
+constexpr int kDeepestBrackets = 16;
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"IA Studio: interval assignment for swept hex meshing", "iastudio-cli"};
@@ -17,6 +22,18 @@ int main(int argc, char** argv) {
   if (!known) {
     std::cerr << "error: unknown command '" << argv[1] << "' (run with --help for the commands)\n";
     return 2;
+  }
+  // CLI11 reads "[a,b]" as a list, one level of recursion per bracket: a value with thousands of
+  // nested brackets would overflow the stack inside the parser.
+  for (int i = 1; i < argc; ++i) {
+    int depth = 0, deepest = 0;
+    for (const char* c = argv[i]; *c; ++c)
+      deepest = std::max(deepest, depth += *c == '[' ? 1 : (*c == ']' ? -1 : 0));
+    if (deepest > kDeepestBrackets) {
+      std::cerr << "error: argument " << i << " has brackets nested " << deepest
+                << " deep (at most " << kDeepestBrackets << ")\n";
+      return 2;
+    }
   }
   try {
     app.parse(argc, argv);

@@ -218,6 +218,10 @@ iastudio_cli_test(solve_denormal_size 1 "error: curve 1: a goal of inf intervals
   solve example:l-block --settings ${DATA}/fuzz/settings-denormal-size.json)
 iastudio_cli_test(solve_tiny_size_option 1 "error: curve 1: a goal of 4e\\+300 intervals"
   solve example:l-block --size 1e-300)
+# An option value of 20,000 nested brackets overflowed the stack inside CLI11 (the campaign).
+string(REPEAT "[" 20000 deep_brackets)
+iastudio_cli_test(option_deep_brackets 2 "error: argument 4 has brackets nested 20000 deep \\(at most 16\\)"
+  solve example:l-block --fix "${deep_brackets}curve:1=3")
 iastudio_cli_test(solve_problem_empty 1 "error: [^\n]*empty-problem.json: no variables: nothing to solve"
                   solve-problem ${DATA}/empty-problem.json)
 iastudio_cli_test(solve_problem_device 1 "error: /dev/zero: not a regular file \\(the problem file must be a file\\)"
