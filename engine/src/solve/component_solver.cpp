@@ -42,11 +42,17 @@ class Trace {
   SolveClock::time_point last_ = SolveClock::now();
 };
 
-// Components up to this many variables go to the exact search first.
+// Components up to this many variables go to the exact search when no dive found a point.
 constexpr size_t kExactVariables = 60;
 constexpr long kExactNodes = 200'000;
-// After the neighbourhood search, components up to this size get the exact search again.
-constexpr size_t kProofVariables = 150;
+// Before the neighbourhood search, components up to this size try the exact search from the
+// bisection's point, on a small budget: from a good point it often proves the optimum at once
+// (96 variables: 4 ms, against 73 ms of neighbourhoods), and when it does not it stops early.
+constexpr size_t kEarlyProofVariables = 150;
+constexpr long kEarlyProofNodes = 5000;
+// After the neighbourhood search, components up to this size get the exact search again: from
+// the improved point a proof is cheap (268 variables: 18 ms) where it was not from the first.
+constexpr size_t kProofVariables = 300;
 constexpr long kProofNodes = 20000;
 // The dive's budget of nodes, per variable.
 constexpr long kDiveNodesPerVariable = 1;
@@ -196,10 +202,10 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   }
   tryDive(std::max(8.0, 8 * floor.value), idealHints, "capped dive");
   trace.step("capped dive", point ? largestRatio(p, *point) : 0);
-  if (p.vars.size() <= kExactVariables) {
+  if (p.vars.size() <= kExactVariables && !point) {
     SearchLimits exact = limits;
     exact.nodes = kExactNodes;
-    const SearchResult r = lexicographicSearch(p, exact, point ? &*point : nullptr);
+    const SearchResult r = lexicographicSearch(p, exact);
     if (r.status == SearchStatus::Optimal) return optimal(p, *r.best, "exact search");
     if (r.status == SearchStatus::Infeasible) return infeasible("exact search");
     if (r.best) point = r.best, method = "exact search (stopped)";
@@ -262,6 +268,16 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (bound.value >= largest * (1 - 1e-9)) bound.firstLevelProved = true, bound.value = largest;
   }
   trace.step("capped-dive bisection", largest);
+  if (p.vars.size() <= kEarlyProofVariables && !limits.stop()) {
+    SearchLimits proof = limits;
+    // Small parts keep the exact search's full budget: it is their proof.
+    proof.nodes = p.vars.size() <= kExactVariables ? kExactNodes : kEarlyProofNodes;
+    const SearchResult r = lexicographicSearch(p, proof, &*point);
+    if (r.best) point = r.best;
+    trace.step("exact search from the bisection", largestRatio(p, *point));
+    if (r.status == SearchStatus::Optimal)
+      return optimal(p, std::move(*point), method + " + exact search");
+  }
   improveByNeighbourhoods(p, *point, limits);
   method += " + neighbourhoods";
   trace.step("neighbourhoods", largestRatio(p, *point));

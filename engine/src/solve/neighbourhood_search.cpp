@@ -52,6 +52,12 @@ class Improver {
       const auto [f, v] = heap_.top();
       heap_.pop();
       if (f != ratio(v) || stuck_[static_cast<size_t>(v)]) continue;  // stale entry
+      if (atOwnBest(v)) {
+        // No move lowers its ratio: a neighbourhood around it could only improve others, whose
+        // own turns come (most variables of a paved part's first point are at their best).
+        stuck_[static_cast<size_t>(v)] = 1;
+        continue;
+      }
       ++stats_.attempts;
       if (!tryNeighbourhood(v, kFreeVariables)) stuck_[static_cast<size_t>(v)] = 1;
       push(v);
@@ -62,6 +68,11 @@ class Improver {
 
  private:
   [[nodiscard]] bool isFree(int v) const { return !e_.dependent[static_cast<size_t>(v)]; }
+  /// Whether v is at its best value for its goals within its own domain.
+  [[nodiscard]] bool atOwnBest(int v) const {
+    const SearchVariable& var = p_.vars[static_cast<size_t>(v)];
+    return x_[static_cast<size_t>(v)] == bestValue(var, var.lo, var.hi, var.parity);
+  }
   double ratio(int v) const {
     return maxRatio(p_.vars[static_cast<size_t>(v)], x_[static_cast<size_t>(v)]);
   }
