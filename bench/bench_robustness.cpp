@@ -218,12 +218,19 @@ class Mutator {
  private:
   size_t at(const std::string& text) { return pick(text.size()); }
 
-  std::string replaceNumber(const std::string& text) {
-    static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
+  /// (position, length) of the first 20,000 matches.
+  static std::vector<std::pair<size_t, size_t>> matches(const std::string& text,
+                                                        const std::regex& pattern) {
     std::vector<std::pair<size_t, size_t>> spans;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern);
          it != std::sregex_iterator() && spans.size() < 20000; ++it)
       spans.push_back({static_cast<size_t>(it->position()), static_cast<size_t>(it->length())});
+    return spans;
+  }
+
+  std::string replaceNumber(const std::string& text) {
+    static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
+    const auto spans = matches(text, number);
     if (spans.empty()) return text;
     const auto [from, length] = spans[pick(spans.size())];
     return text.substr(0, from) + hostileNumber() + text.substr(from + length);
@@ -231,10 +238,7 @@ class Mutator {
 
   std::string replaceWord(const std::string& text) {
     static const std::regex word(R"([A-Za-z_][A-Za-z_0-9]*)");
-    std::vector<std::pair<size_t, size_t>> spans;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), word);
-         it != std::sregex_iterator() && spans.size() < 20000; ++it)
-      spans.push_back({static_cast<size_t>(it->position()), static_cast<size_t>(it->length())});
+    const auto spans = matches(text, word);
     if (spans.size() < 2) return text;
     const auto [from, length] = spans[pick(spans.size())];
     const auto [other, otherLength] = spans[pick(spans.size())];
@@ -386,7 +390,7 @@ int main(int argc, char** argv) {
       std::string errors;
       const Outcome o = run(args, dir / "out", timeout, errors);
       ++tally.inputs;
-      if (std::getenv("CAMPAIGN_VERBOSE"))
+      if (std::getenv("IASTUDIO_CAMPAIGN_VERBOSE"))  // each run's class and first stderr line
         std::cerr << kind << " " << i << " " << outcomeName(o) << ": "
                   << errors.substr(0, errors.find('\n')).substr(0, 200) << "\n";
       ++tally.counts[o];

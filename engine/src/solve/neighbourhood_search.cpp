@@ -1,6 +1,7 @@
 #include "solve/neighbourhood_search.h"
 
 #include <algorithm>
+#include <functional>
 #include <queue>
 #include <utility>
 
@@ -20,6 +21,8 @@ constexpr size_t kFreeVariables = 20;
 constexpr size_t kFromLongRow = 3;  // from a longer row, the free members with most room
 constexpr size_t kShortRow = 8;
 constexpr long kNodesPerAttempt = 4000;
+// Turns at least for variables passed over at their own best value (see run()).
+constexpr long kPassedOverAttempts = 50;
 
 /// Works on the equalities eliminated (equality_elimination.h): a neighbourhood is a set of free
 /// variables with every dependent variable they define, so each move is a combination of
@@ -47,14 +50,40 @@ class Improver {
   NeighbourhoodStats run() {
     if (e_.infeasible) return stats_;
     for (size_t k = 0; k < p_.vars.size(); ++k) push(static_cast<int>(k));
+    drain();
+    // Variables at their own best were passed over: a neighbourhood around one can still lower
+    // the ratios of the others in it. The worst of them get a turn, within half the attempts
+    // the first phase made (deterministic, unlike a share of the time).
+    std::vector<std::pair<double, int>> passed;
+    for (size_t k = 0; k < p_.vars.size(); ++k) {
+      const int v = static_cast<int>(k);
+      if (!p_.vars[k].goals.empty() && atOwnBest(v) && ratio(v) > 1 + 1e-12)
+        passed.push_back({ratio(v), v});
+    }
+    std::sort(passed.begin(), passed.end(), std::greater<>());
+    long budget = std::max(kPassedOverAttempts, stats_.attempts / 2);
+    for (const auto& [f, v] : passed) {
+      if (budget-- <= 0 || limits_.stop()) break;
+      if (!atOwnBest(v)) continue;  // moved meanwhile: the first phase's rules hold for it
+      ++stats_.attempts;
+      if (tryNeighbourhood(v, kFreeVariables)) drain();
+    }
+    std::copy(x_.begin(), x_.begin() + static_cast<long>(point_.size()), point_.begin());
+    return stats_;
+  }
+
+ private:
+  /// The worst variable first, each one's neighbourhood until none improves; variables at their
+  /// own best value are passed over (no move lowers their ratio, and most variables of a paved
+  /// part's first point are at their best: 629 neighbourhoods instead of 1,209 on a 734-variable
+  /// part).
+  void drain() {
     while (!heap_.empty()) {
       if (limits_.stop()) break;
       const auto [f, v] = heap_.top();
       heap_.pop();
       if (f != ratio(v) || stuck_[static_cast<size_t>(v)]) continue;  // stale entry
       if (atOwnBest(v)) {
-        // No move lowers its ratio: a neighbourhood around it could only improve others, whose
-        // own turns come (most variables of a paved part's first point are at their best).
         stuck_[static_cast<size_t>(v)] = 1;
         continue;
       }
@@ -62,11 +91,7 @@ class Improver {
       if (!tryNeighbourhood(v, kFreeVariables)) stuck_[static_cast<size_t>(v)] = 1;
       push(v);
     }
-    std::copy(x_.begin(), x_.begin() + static_cast<long>(point_.size()), point_.begin());
-    return stats_;
   }
-
- private:
   [[nodiscard]] bool isFree(int v) const { return !e_.dependent[static_cast<size_t>(v)]; }
   /// Whether v is at its best value for its goals within its own domain.
   [[nodiscard]] bool atOwnBest(int v) const {
