@@ -118,6 +118,10 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
 
   std::optional<std::vector<long>> point;
   std::string method;
+  // A small part dives and runs its exact search even past its share of the time (each looks
+  // at the clock only every few hundred nodes): its proof costs microseconds, and a part solved
+  // first among large ones must not be left unproved because its share was that small.
+  const bool small = p.vars.size() <= kExactVariables;
   Trace trace(p);
   if (options.parityJoin && parityJoinApplies(p)) {
     ParityJoinResult joined = solveParityJoin(p, limits);
@@ -156,7 +160,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   const std::vector<long> idealHints = extendPoint(p, ideal);
   auto tryDive = [&](double cap, const std::vector<long>& hints, const char* how,
                      bool allTimeLeft = false) {
-    if (point || limits.stop()) return false;
+    if (point || (limits.stop() && !small)) return false;
     // Each try gets a fifth of the time left, and no more than its size warrants (a dive that
     // succeeds takes well under a millisecond per variable), so a thrashing dive leaves room
     // for the next.
@@ -268,10 +272,10 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (bound.value >= largest * (1 - 1e-9)) bound.firstLevelProved = true, bound.value = largest;
   }
   trace.step("capped-dive bisection", largest);
-  if (p.vars.size() <= kEarlyProofVariables && !limits.stop()) {
+  if (p.vars.size() <= kEarlyProofVariables && (small || !limits.stop())) {
     SearchLimits proof = limits;
     // Small parts keep the exact search's full budget: it is their proof.
-    proof.nodes = p.vars.size() <= kExactVariables ? kExactNodes : kEarlyProofNodes;
+    proof.nodes = small ? kExactNodes : kEarlyProofNodes;
     const SearchResult r = lexicographicSearch(p, proof, &*point);
     if (r.best) point = r.best;
     trace.step("exact search from the bisection", largestRatio(p, *point));
@@ -281,7 +285,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   improveByNeighbourhoods(p, *point, limits);
   method += " + neighbourhoods";
   trace.step("neighbourhoods", largestRatio(p, *point));
-  if (p.vars.size() <= kProofVariables && !limits.stop()) {
+  if (p.vars.size() <= kProofVariables && (small || !limits.stop())) {
     SearchLimits proof = limits;
     proof.nodes = kProofNodes;
     const SearchResult r = lexicographicSearch(p, proof, &*point);

@@ -9,6 +9,7 @@
 
 #include "generators/problem_generators.h"
 #include "iastudio/solver.h"
+#include "solve/component_solver.h"
 
 using namespace iastudio;
 
@@ -123,4 +124,25 @@ TEST(SolverLimits, NumbersOutsideTheDocumentedRangeAreRefusedNamingThem) {
   r = solveProblem(p);
   EXPECT_EQ(r.status, SolveStatus::Error);
   EXPECT_NE(r.explanation.find("row 0: coefficient"), std::string::npos);
+}
+
+TEST(SolverLimits, ASmallPartIsProvedEvenWithItsShareOfTheTimeGone) {
+  // A part solved first among large ones gets a share of microseconds: on a loaded machine it is
+  // gone before the part's first point. The T-junction a = b + c (goals 10, 3, 3) is still proved.
+  SearchProblem p;
+  for (double g : {10.0, 3.0, 3.0}) {
+    SearchVariable v;
+    v.lo = 1;
+    v.goals.push_back({g, 1, 0});
+    p.vars.push_back(v);
+  }
+  SearchRow r;
+  r.terms = {{0, 1}, {1, -1}, {2, -1}};
+  r.lo = r.hi = 0;
+  p.rows.push_back(r);
+  SearchLimits gone;
+  gone.deadline = SolveClock::now() - std::chrono::seconds(1);
+  const ComponentOutcome out = solveComponent(p, gone, ComponentOptions{});
+  EXPECT_EQ(out.status, SolveStatus::Optimal) << out.method;
+  EXPECT_EQ(out.x, (std::vector<long>{8, 4, 4}));
 }
