@@ -345,4 +345,10 @@ class Assembly {
 
 GeneratedProblem assemblyProblem(const AssemblyShape& shape) { return Assembly(shape).build(); }
 
+Problem assemblyProblem(int blocksPerLayer, int layers, uint32_t seed) {
+  AssemblyShape shape;
+  shape.blocksPerLayer = blocksPerLayer, shape.layers = layers, shape.seed = seed;
+  return assemblyProblem(shape).problem;
+}
+
 }  // namespace iastudio::bench

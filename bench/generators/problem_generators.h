@@ -39,5 +39,7 @@ struct GeneratedProblem {
 };
 
 [[nodiscard]] GeneratedProblem assemblyProblem(const AssemblyShape& shape);
+/// The problem of an assembly with the default fractions (paved, holes, fixed, bounded).
+[[nodiscard]] Problem assemblyProblem(int blocksPerLayer, int layers, uint32_t seed);
 
 }  // namespace iastudio::bench

@@ -119,9 +119,8 @@ std::optional<QString> ModelSession::edit(const QString& text, const Settings& s
 
 void ModelSession::restore(const Settings& settings) {
   if (pending_) {
-    system_ = std::move(pending_);
-    pending_.reset();
-  } else {  // undo, redo: validated when the edit was made
+    system_ = std::move(pending_);  // leaves pending_ empty
+  } else {                          // undo, redo: validated when the edit was made
     system_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
   }
   settings_ = settings;

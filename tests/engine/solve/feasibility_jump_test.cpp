@@ -92,9 +92,7 @@ TEST(FeasibilityJump, FindsAPointOfALargeAssemblyWhereTheDiveThrashes) {
   // The generated 250 x 8 assembly presolves to one part of 6,821 classes and 7,435 rows, where
   // a dive of 3,000 nodes finds no point (its contradictions show some 200 decisions after
   // their cause); the local search finds one.
-  bench::AssemblyShape shape;
-  shape.blocksPerLayer = 250, shape.layers = 8, shape.seed = 18;
-  const Presolved pre = presolve(bench::assemblyProblem(shape).problem);
+  const Presolved pre = presolve(bench::assemblyProblem(250, 8, 18));
   ASSERT_FALSE(pre.infeasible);
   const Eliminated e = eliminateEqualities(pre.problem, false, 64);
   SearchLimits limits;

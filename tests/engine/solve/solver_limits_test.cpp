@@ -16,11 +16,7 @@ using namespace iastudio;
 namespace {
 
 /// A large generated assembly (thousands of variables, one big part).
-Problem largeAssembly() {
-  bench::AssemblyShape shape;
-  shape.blocksPerLayer = 120, shape.layers = 6, shape.seed = 17;
-  return bench::assemblyProblem(shape).problem;
-}
+Problem largeAssembly() { return bench::assemblyProblem(120, 6, 17); }
 
 /// A small part whose optimum is not its ideal point: a = b + c with goals 10, 3, 3.
 void addTJunction(Problem& p) {

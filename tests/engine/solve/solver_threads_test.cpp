@@ -20,11 +20,7 @@ namespace {
 
 /// A generated assembly of several parts, large enough (over 2,000 row terms) that the solver
 /// hands its parts to two workers.
-Problem severalParts() {
-  bench::AssemblyShape shape;
-  shape.blocksPerLayer = 30, shape.layers = 3, shape.seed = 15;
-  return bench::assemblyProblem(shape).problem;
-}
+Problem severalParts() { return bench::assemblyProblem(30, 3, 15); }
 
 /// A random small integer program with a planted point: rows of 2-5 terms over 12 columns
 /// (every third an equality, the others ">=" with some slack), a goal-like objective.
@@ -116,9 +112,7 @@ TEST(SolverThreads, ACacheSharedByTwoWorkersReturnsEveryProvedPart) {
 }
 
 TEST(SolverThreads, AnInterruptFromAnotherThreadStopsBothWorkers) {
-  bench::AssemblyShape shape;
-  shape.blocksPerLayer = 120, shape.layers = 6, shape.seed = 17;
-  const Problem p = bench::assemblyProblem(shape).problem;
+  const Problem p = bench::assemblyProblem(120, 6, 17);
   std::atomic<bool> stop{false};
   SolveOptions o;
   o.timeLimitSeconds = 600;
