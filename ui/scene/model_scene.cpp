@@ -28,6 +28,8 @@
 
 #include <algorithm>
 
+#include "legend_panel.h"
+
 namespace iastudio::ui {
 
 namespace {
@@ -205,9 +207,9 @@ void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
   surfaceActor_->SetVisibility(display != SurfaceDisplay::Wireframe);
   surfaceActor_->GetProperty()->SetOpacity(
       display == SurfaceDisplay::Transparent ? style_.transparentOpacity : 1.0);
-  // Translucent surfaces in the right order whatever the camera (VTK's depth peeling); off for
-  // opaque ones, where it only costs.
-  if (renderer_) renderer_->SetUseDepthPeeling(display == SurfaceDisplay::Transparent);
+  // No depth peeling: with it on, VTK 9.1 on Mesa drew only the first of the 2D actors right
+  // (the legend panel came out blank white, its swatches and text gone). Every see-through
+  // surface has the same opacity, so blending them in any order looks alike.
 }
 
 vtkActor* ModelScene::surfaceActor() const { return surfaceActor_; }
@@ -223,7 +225,6 @@ void ModelScene::addTo(vtkRenderer* renderer) {
   renderer->AddActor(vertexActor_);
   renderer->AddActor(highlightActor_);
   if (ratioBar_) renderer->AddViewProp(ratioBar_);
-  renderer->SetUseDepthPeeling(surfaceDisplay_ == SurfaceDisplay::Transparent);
 }
 
 namespace {
@@ -415,24 +416,32 @@ void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
 
 namespace {
 
-vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers, double radius) {
+/// One actor for all the markers: a unit sphere glyphed at each, scaled by its own radius.
+vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto colors = colorArray();
+  auto radii = vtkSmartPointer<vtkFloatArray>::New();
+  radii->SetName("radius");
   for (const SweepMarker& m : markers) {
     points->InsertNextPoint(m.position.x, m.position.y, m.position.z);
     colors->InsertNextTypedTuple(bytes(m.color, 200).data());
+    radii->InsertNextValue(static_cast<float>(m.radius));
   }
   auto centers = vtkSmartPointer<vtkPolyData>::New();
   centers->SetPoints(points);
-  centers->GetPointData()->SetScalars(colors);
+  centers->GetPointData()->AddArray(colors);
+  centers->GetPointData()->SetScalars(radii);
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(radius);
+  sphere->SetRadius(1);
   sphere->SetThetaResolution(20);
   sphere->SetPhiResolution(14);
   vtkNew<vtkGlyph3D> glyphs;
   glyphs->SetInputData(centers);
   glyphs->SetSourceConnection(sphere->GetOutputPort());
-  glyphs->SetScaleModeToDataScalingOff();
+  glyphs->SetScaleModeToScaleByScalar();
+  glyphs->SetScaleFactor(1);
+  glyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "radius");
+  glyphs->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "colors");
   glyphs->SetColorModeToColorByScalar();
   return pointColoredActor(glyphs);
 }
@@ -448,13 +457,10 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   recolor();
   if (!overlay) return;
   const double diagonal = std::max(1e-9, surfaces_->GetLength());
-  if (!overlay->superVertices.empty())
-    sweepProps_.push_back(spheres(overlay->superVertices, 0.028 * diagonal));
-  if (!overlay->subVertices.empty())
-    sweepProps_.push_back(spheres(overlay->subVertices, 0.013 * diagonal));
+  if (!overlay->superVertices.empty()) sweepProps_.push_back(spheres(overlay->superVertices));
+  if (!overlay->subVertices.empty()) sweepProps_.push_back(spheres(overlay->subVertices));
   for (const SweepMarker& m : overlay->superVertices)
-    sweepProps_.push_back(
-        label(m.label, m.position + Vec3{0, 0, 0.05 * diagonal}, {0.1, 0.1, 0.1}, 15));
+    sweepProps_.push_back(label(m.label, m.labelAt, {0.1, 0.1, 0.1}, 15));
   // Ties from each loop to its super-vertex, then the paths as tubes.
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
@@ -467,8 +473,11 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   ties->SetPoints(points);
   ties->SetLines(lines);
   auto tieActor = actorFor(ties, false);
+  // Light and thin: a plate's hundreds of loops tie to one super-vertex.
   tieActor->GetProperty()->SetColor(0.2, 0.2, 0.2);
-  tieActor->GetProperty()->SetLineWidth(2);
+  const size_t tieCount = overlay->ties.size();
+  tieActor->GetProperty()->SetOpacity(tieCount > 200 ? 0.12 : (tieCount > 24 ? 0.3 : 0.8));
+  tieActor->GetProperty()->SetLineWidth(tieCount > 24 ? 1 : 2);
   tieActor->GetProperty()->LightingOff();
   tieActor->PickableOff();
   sweepProps_.push_back(tieActor);
@@ -489,23 +498,11 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   pathData->GetPointData()->SetScalars(pathColors);
   vtkNew<vtkTubeFilter> tubes;
   tubes->SetInputData(pathData);
-  tubes->SetRadius(0.009 * diagonal);
+  tubes->SetRadius(overlay->pathRadius > 0 ? overlay->pathRadius : 0.009 * diagonal);
   tubes->SetNumberOfSides(12);
   tubes->CappingOn();
   sweepProps_.push_back(pointColoredActor(tubes));
-  // Legend, top left.
-  for (size_t i = 0; i < overlay->legend.size(); ++i) {
-    auto text = vtkSmartPointer<vtkTextActor>::New();
-    text->SetInput(overlay->legend[i].first.c_str());
-    text->GetTextProperty()->SetColor(overlay->legend[i].second.data());
-    text->GetTextProperty()->SetFontSize(14);
-    text->GetTextProperty()->BoldOn();
-    text->GetTextProperty()->SetShadow(1);
-    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    text->GetPositionCoordinate()->SetValue(0.02, 0.95 - 0.05 * static_cast<double>(i));
-    text->GetTextProperty()->SetVerticalJustificationToTop();
-    sweepProps_.push_back(text);
-  }
+  for (auto& prop : legendPanel(overlay->legend)) sweepProps_.push_back(prop);
   if (renderer_)
     for (const auto& prop : sweepProps_) renderer_->AddViewProp(prop);
 }

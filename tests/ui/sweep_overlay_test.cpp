@@ -1,0 +1,93 @@
+// The sweep overlay's markers, colours and legend (ui/scene): sizes by the feature marked,
+// colours that a view never repeats and that stay clear of source, target and selection.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "iastudio/constraint_system.h"
+#include "iastudio/model_io.h"
+#include "iastudio/sweep.h"
+#include "legend_panel.h"
+#include "scene_style.h"
+#include "sweep_overlay.h"
+
+namespace iastudio::ui {
+namespace {
+
+double distance(const Rgb& a, const Rgb& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+SweepOverlay overlayOf(const Model& model) {
+  Settings settings;
+  for (const SweepSpec& s : intendedSweeps(model)) settings.sweeps[s.volume] = s;
+  return makeSweepOverlay(model, buildConstraintSystem(model, settings).sweeps);
+}
+
+TEST(SweepOverlay, AHolesMarkerFitsTheHoleOnAPlateOfHundreds) {
+  const Model model = loadModel("example:plate-holes-400");
+  const SweepOverlay o = overlayOf(model);
+  const double diagonal = model.boundingBox().diagonal();
+  // Every hole is a loop of both caps (source and target): two loop markers per hole, plus the
+  // outer boundary's.
+  ASSERT_GE(o.subVertices.size(), 800u);
+  size_t fitting = 0;
+  for (const SweepMarker& m : o.subVertices) {
+    EXPECT_GT(m.radius, 0);
+    EXPECT_LE(m.radius, 0.013 * diagonal + 1e-12);
+    // The holes of plate-holes-400 are about a hundredth of the plate's diagonal across.
+    if (m.radius < 0.004 * diagonal) ++fitting;
+  }
+  EXPECT_GE(fitting, 800u) << "loop markers sized by the model, not by their hole";
+  for (const SweepMarker& m : o.superVertices) EXPECT_LE(m.radius, 0.028 * diagonal + 1e-12);
+  EXPECT_GT(o.pathRadius, 0);
+  EXPECT_LE(o.pathRadius, 0.7 * 0.004 * diagonal);
+}
+
+TEST(SweepOverlay, LabelsSitOffTheirSurfaceOnTheSideAwayFromTheSolid) {
+  const Model model = loadModel("example:through-hole-block");
+  const SweepOverlay o = overlayOf(model);
+  ASSERT_EQ(o.superVertices.size(), 2u);
+  const BoundingBox box = model.boundingBox();
+  for (const SweepMarker& m : o.superVertices) {
+    // A source's label above the top cap, a target's below the bottom one: outside the solid.
+    const bool outside = m.labelAt.z > box.max.z || m.labelAt.z < box.min.z;
+    EXPECT_TRUE(outside) << m.label << " at z " << m.labelAt.z;
+  }
+}
+
+TEST(LinkingSetColors, NoTwoOfThreeThousandAlikeAndNoneNearSourceTargetOrSelection) {
+  const SceneStyle style;
+  std::set<std::array<int, 3>> seen;
+  for (int i = 1; i <= 3000; ++i) {
+    const Rgb c = linkingSetColor(i);
+    for (double v : c) {
+      EXPECT_GE(v, 0);
+      EXPECT_LE(v, 1);
+    }
+    EXPECT_TRUE(seen.insert({static_cast<int>(c[0] * 255), static_cast<int>(c[1] * 255),
+                             static_cast<int>(c[2] * 255)})
+                    .second)
+        << "linking set " << i << " repeats a colour";
+    EXPECT_GT(distance(c, sourceColor()), 0.2) << "linking set " << i << " near source";
+    EXPECT_GT(distance(c, targetColor()), 0.2) << "linking set " << i << " near target";
+    EXPECT_GT(distance(c, style.highlight), 0.2) << "linking set " << i << " near selection";
+  }
+  // The fixed palette's neighbours are far apart: a view of a few sets reads at a glance.
+  for (int i = 1; i < 9; ++i)
+    EXPECT_GT(distance(linkingSetColor(i), linkingSetColor(i + 1)), 0.25) << i;
+}
+
+TEST(LegendPanel, OnePanelAndOneTextPerEntry) {
+  EXPECT_TRUE(legendPanel({}).empty());
+  const auto props = legendPanel({{"linking set 1: outer shell", linkingSetColor(1)},
+                                  {"source", sourceColor()},
+                                  {"target", targetColor()}});
+  EXPECT_EQ(props.size(), 4u);
+}
+
+}  // namespace
+}  // namespace iastudio::ui

@@ -1,0 +1,27 @@
+#pragma once
+// The sweep legend drawn in the view and in every exported picture: a near-opaque panel at the
+// top left with a colour swatch and a line of dark text per entry. Text in the entry's own colour
+// on no backdrop did not read (light green on a green plate; legend over the model).
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene_style.h"
+
+class vtkProp;
+
+namespace iastudio::ui {
+
+/// Pixel layout of the panel: each line this high, text this large.
+constexpr int kLegendLineHeight = 16;
+constexpr int kLegendFontSize = 12;
+
+/// The panel (one 2D actor for backdrop and swatches) and a text actor per entry, placed in
+/// pixels from the viewport's top-left corner so they keep their size and place on a resize.
+[[nodiscard]] std::vector<vtkSmartPointer<vtkProp>> legendPanel(
+    const std::vector<std::pair<std::string, Rgb>>& entries);
+
+}  // namespace iastudio::ui
