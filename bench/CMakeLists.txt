@@ -33,3 +33,11 @@ target_link_libraries(iastudio-bench-robustness PRIVATE CLI11::CLI11)
 target_compile_definitions(iastudio-bench-robustness PRIVATE
   IASTUDIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 iastudio_warnings(iastudio-bench-robustness)
+
+# The GUI's live loop headless: the real scene drawn by OSMesa (linked first, as in the CLI's
+# renderer).
+add_executable(iastudio-bench-live bench_live.cpp)
+target_link_libraries(iastudio-bench-live PRIVATE iastudio_osmesa_shim iastudio_osmesa
+                                                  iastudio_scene CLI11::CLI11)
+target_include_directories(iastudio-bench-live PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+iastudio_warnings(iastudio-bench-live)

@@ -54,6 +54,8 @@ constexpr long kEarlyProofNodes = 5000;
 // the improved point a proof is cheap (268 variables: 18 ms) where it was not from the first.
 constexpr size_t kProofVariables = 300;
 constexpr long kProofNodes = 20000;
+// Of those, how many times at most the neighbourhood search stops for a proof when it stalls.
+constexpr int kStallProofs = 4;
 // The dive's budget of nodes, per variable.
 constexpr long kDiveNodesPerVariable = 1;
 // A first dive's time: fixed, plus per variable.
@@ -282,9 +284,26 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (r.status == SearchStatus::Optimal)
       return optimal(p, std::move(*point), method + " + exact search");
   }
-  improveByNeighbourhoods(p, *point, limits);
+  // Where the exact proof fits, it also runs whenever the neighbourhoods stall (a few times at
+  // most): from a point no neighbourhood improves it is often cheap, and showing that no
+  // neighbourhood improves takes far longer (assembly-30x3: 195 neighbourhoods for 8 moves).
+  std::optional<std::vector<long>> proved;
+  int checks = 0;
+  const auto proveAtStall = [&](const std::vector<long>& x) {
+    if (checks++ >= kStallProofs || (limits.stop() && !small)) return false;
+    SearchLimits proof = limits;
+    proof.nodes = kProofNodes;
+    SearchResult r = lexicographicSearch(p, proof, &x);
+    if (r.status != SearchStatus::Optimal || !r.best) return false;
+    proved = std::move(r.best);
+    return true;
+  };
+  improveByNeighbourhoods(
+      p, *point, limits,
+      p.vars.size() <= kProofVariables ? StallCheck(proveAtStall) : StallCheck());
+  trace.step("neighbourhoods", largestRatio(p, proved ? *proved : *point));
+  if (proved) return optimal(p, std::move(*proved), method + " + neighbourhoods + exact proof");
   method += " + neighbourhoods";
-  trace.step("neighbourhoods", largestRatio(p, *point));
   if (p.vars.size() <= kProofVariables && (small || !limits.stop())) {
     SearchLimits proof = limits;
     proof.nodes = kProofNodes;

@@ -23,14 +23,20 @@ constexpr size_t kShortRow = 8;
 constexpr long kNodesPerAttempt = 4000;
 // Turns at least for variables passed over at their own best value (see run()).
 constexpr long kPassedOverAttempts = 50;
+// Neighbourhoods in a row with no move before the caller's stall check runs. Most of the
+// search's time goes into showing that no neighbourhood improves the last point (assembly-30x3:
+// 195 attempts for 8 moves), where an exact proof from that point takes a few milliseconds.
+constexpr long kStallAttempts = 12;
 
 /// Works on the equalities eliminated (equality_elimination.h): a neighbourhood is a set of free
 /// variables with every dependent variable they define, so each move is a combination of
 /// null-space directions and keeps every equality by construction.
 class Improver {
  public:
-  Improver(const SearchProblem& p, std::vector<long>& x, const SearchLimits& limits)
-      : e_(eliminateEqualities(p, false)),
+  Improver(const SearchProblem& p, std::vector<long>& x, const SearchLimits& limits,
+           const StallCheck& onStall)
+      : onStall_(onStall),
+        e_(eliminateEqualities(p, false)),
         p_(e_.problem),
         point_(x),
         x_(extendPoint(p, x)),
@@ -63,10 +69,10 @@ class Improver {
     std::sort(passed.begin(), passed.end(), std::greater<>());
     long budget = std::max(kPassedOverAttempts, stats_.attempts / 2);
     for (const auto& [f, v] : passed) {
-      if (budget-- <= 0 || limits_.stop()) break;
+      if (budget-- <= 0 || limits_.stop() || proved_) break;
       if (!atOwnBest(v)) continue;  // moved meanwhile: the first phase's rules hold for it
       ++stats_.attempts;
-      if (tryNeighbourhood(v, kFreeVariables)) drain();
+      if (attempt(v)) drain();
     }
     std::copy(x_.begin(), x_.begin() + static_cast<long>(point_.size()), point_.begin());
     return stats_;
@@ -79,7 +85,7 @@ class Improver {
   /// part).
   void drain() {
     while (!heap_.empty()) {
-      if (limits_.stop()) break;
+      if (limits_.stop() || proved_) break;
       const auto [f, v] = heap_.top();
       heap_.pop();
       if (f != ratio(v) || stuck_[static_cast<size_t>(v)]) continue;  // stale entry
@@ -88,9 +94,25 @@ class Improver {
         continue;
       }
       ++stats_.attempts;
-      if (!tryNeighbourhood(v, kFreeVariables)) stuck_[static_cast<size_t>(v)] = 1;
+      if (!attempt(v)) stuck_[static_cast<size_t>(v)] = 1;
       push(v);
     }
+  }
+  /// One neighbourhood around v; after a run of them with no move (and a move since the last
+  /// check), the caller's stall check.
+  bool attempt(int v) {
+    if (tryNeighbourhood(v, kFreeVariables)) {
+      failures_ = 0;
+      movedSinceCheck_ = true;
+      return true;
+    }
+    if (++failures_ >= kStallAttempts && movedSinceCheck_ && onStall_) {
+      failures_ = 0;
+      movedSinceCheck_ = false;
+      std::copy(x_.begin(), x_.begin() + static_cast<long>(point_.size()), point_.begin());
+      proved_ = onStall_(point_);
+    }
+    return false;
   }
   [[nodiscard]] bool isFree(int v) const { return !e_.dependent[static_cast<size_t>(v)]; }
   /// Whether v is at its best value for its goals within its own domain.
@@ -208,6 +230,10 @@ class Improver {
     return true;
   }
 
+  const StallCheck& onStall_;
+  long failures_ = 0;            // neighbourhoods in a row with no move
+  bool movedSinceCheck_ = true;  // the bisection's point was never checked here
+  bool proved_ = false;          // the stall check proved the point optimal
   const Eliminated e_;
   const SearchProblem& p_;  ///< the eliminated problem: its variables are the original ones, then
                             ///< one per parity row
@@ -225,8 +251,8 @@ class Improver {
 }  // namespace
 
 NeighbourhoodStats improveByNeighbourhoods(const SearchProblem& problem, std::vector<long>& x,
-                                           const SearchLimits& limits) {
-  return Improver(problem, x, limits).run();
+                                           const SearchLimits& limits, const StallCheck& onStall) {
+  return Improver(problem, x, limits, onStall).run();
 }
 
 }  // namespace iastudio

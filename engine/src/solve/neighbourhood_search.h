@@ -9,6 +9,7 @@
 // once a move changes a row of its. This is how Mitchell's incremental assignment moves along
 // integer null-space vectors, with the moves found exactly inside each neighbourhood.
 
+#include <functional>
 #include <vector>
 
 #include "solve/search_limits.h"
@@ -21,8 +22,14 @@ struct NeighbourhoodStats {
   long attempts = 0;  ///< neighbourhoods searched
 };
 
-/// Improves x (a point of `problem`) in place until no neighbourhood improves or the limits stop.
+/// Called with the point so far when the search stalls (a run of neighbourhoods with no move,
+/// after a move since the last call); true ends the search (the caller proved the point optimal).
+using StallCheck = std::function<bool(const std::vector<long>& x)>;
+
+/// Improves x (a point of `problem`) in place until no neighbourhood improves, the limits stop
+/// or `onStall` says the point is the optimum.
 NeighbourhoodStats improveByNeighbourhoods(const SearchProblem& problem, std::vector<long>& x,
-                                           const SearchLimits& limits);
+                                           const SearchLimits& limits,
+                                           const StallCheck& onStall = {});
 
 }  // namespace iastudio

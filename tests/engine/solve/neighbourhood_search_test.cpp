@@ -144,3 +144,47 @@ TEST(NeighbourhoodSearch, AnInterruptStopsItWithAPointThatKeepsTheRows) {
   EXPECT_TRUE(satisfies(p, y));
   EXPECT_LT(compareRatioVectors(problemRatios(p, y), problemRatios(p, x)), 0);
 }
+
+TEST(NeighbourhoodSearch, AStallCheckSeesEachStalledPointAndItsYesEndsTheSearch) {
+  std::mt19937 rng(7);
+  SearchProblem p;
+  for (int k = 0; k < 200; ++k) {
+    SearchVariable v;
+    v.lo = 1, v.hi = 1000;
+    v.goals.push_back({std::uniform_int_distribution<int>(8, 80)(rng) / 4.0, 1, 0});
+    p.vars.push_back(v);
+  }
+  for (int k = 0; k + 2 < 200; k += 2)
+    p.rows.push_back({{{k, 1}, {k + 1, -1}, {k + 2, -1}}, 0, 0, false, 0});
+  std::vector<long> start(200, 1);
+  for (int k = 198; k >= 0; k -= 2)
+    start[static_cast<size_t>(k)] = k + 2 < 200 ? start[k + 2] + 1 : 1;
+  ASSERT_TRUE(satisfies(p, start));
+
+  // Without a check the search runs to a point no neighbourhood improves.
+  std::vector<long> full = start;
+  const NeighbourhoodStats alone = improveByNeighbourhoods(p, full, SearchLimits{});
+  ASSERT_GT(alone.moves, 0);
+
+  // A check that declines sees points that keep the rows and are no worse than the start, and
+  // leaves the search's result as it was.
+  int seen = 0;
+  std::vector<long> declined = start;
+  const NeighbourhoodStats checked =
+      improveByNeighbourhoods(p, declined, SearchLimits{}, [&](const std::vector<long>& x) {
+        ++seen;
+        EXPECT_TRUE(satisfies(p, x));
+        EXPECT_LE(compareRatioVectors(problemRatios(p, x), problemRatios(p, start)), 0);
+        return false;
+      });
+  EXPECT_GT(seen, 0);
+  EXPECT_EQ(checked.moves, alone.moves);
+  EXPECT_EQ(declined, full);
+
+  // A check that says yes at once ends the search there: fewer neighbourhoods searched.
+  std::vector<long> stopped = start;
+  const NeighbourhoodStats early = improveByNeighbourhoods(
+      p, stopped, SearchLimits{}, [](const std::vector<long>&) { return true; });
+  EXPECT_LT(early.attempts, alone.attempts);
+  EXPECT_TRUE(satisfies(p, stopped));
+}
