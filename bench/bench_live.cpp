@@ -5,14 +5,15 @@
 //   open:  load -> display triangles -> constraint system -> solve -> scene (with the sweep
 //          overlay and the intervals) -> first frame;
 //   edit:  a goal edit -> constraint system -> cached re-solve -> intervals on the scene -> frame;
-//   orbit: the camera turned 5 degrees -> frame (what a drag costs).
+//   orbit: the camera turned 5 degrees -> frame, with the scene the view draws while dragging
+//          (ModelScene::setInteracting: markers and node marks left out on large models).
 // "peak MB" is the process's peak resident size so far: run one model per call for its own.
 // Usage: iastudio-bench-live [--edits N] [--size WxH] [--output results.md] MODEL...
 
-#include <CLI/CLI.hpp>
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -90,7 +91,6 @@ Row measure(const std::string& spec, int edits, int width, int height) {
     window->WaitForCompletion();
   };
   row.firstFrame = seconds(frame);
-
   std::vector<double> build, solve, update, draw, total, orbit;
   const size_t curves = model->curves().size();
   for (int e = 0; e < edits; ++e) {
@@ -103,10 +103,13 @@ Row measure(const std::string& spec, int edits, int width, int height) {
     const double f = seconds(frame);
     build.push_back(b), solve.push_back(s), update.push_back(u), draw.push_back(f);
     total.push_back(b + s + u + f);
+    // A drag step as the view does it: the lighter scene of ModelScene::setInteracting.
+    scene->setInteracting(true);
     orbit.push_back(seconds([&] {
       renderer->GetActiveCamera()->Azimuth(5);
       frame();
     }));
+    scene->setInteracting(false);
   }
   row.editConstraints = median(build), row.editSolve = median(solve);
   row.editScene = median(update), row.editFrame = median(draw), row.editTotal = median(total);
@@ -145,11 +148,11 @@ int main(int argc, char** argv) {
     try {
       const Row r = measure(spec, edits, width, height);
       const double open = r.load + r.display + r.constraints + r.solve + r.scene + r.firstFrame;
-      table << "| " << r.spec << " | " << r.curves << " | " << r.load << " | " << r.display
-            << " | " << r.constraints << " | " << r.solve << " | " << r.scene << " | "
-            << r.firstFrame << " | " << open << " | " << r.editConstraints << " | "
-            << r.editSolve << " | " << r.editScene << " | " << r.editFrame << " | "
-            << r.editTotal << " | " << r.orbit << " | " << r.megabytes << " |\n";
+      table << "| " << r.spec << " | " << r.curves << " | " << r.load << " | " << r.display << " | "
+            << r.constraints << " | " << r.solve << " | " << r.scene << " | " << r.firstFrame
+            << " | " << open << " | " << r.editConstraints << " | " << r.editSolve << " | "
+            << r.editScene << " | " << r.editFrame << " | " << r.editTotal << " | " << r.orbit
+            << " | " << r.megabytes << " |\n";
       std::cerr << spec << ": open " << open << " s, edit " << r.editTotal << " s, orbit "
                 << r.orbit << " s\n";
     } catch (const std::exception& e) {

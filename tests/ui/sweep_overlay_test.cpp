@@ -2,14 +2,19 @@
 // colours that a view never repeats and that stay clear of source, target and selection.
 
 #include <gtest/gtest.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 
 #include <cmath>
 #include <set>
 
 #include "iastudio/constraint_system.h"
 #include "iastudio/model_io.h"
+#include "iastudio/model_solve.h"
 #include "iastudio/sweep.h"
 #include "legend_panel.h"
+#include "model_scene.h"
 #include "scene_style.h"
 #include "sweep_overlay.h"
 
@@ -87,6 +92,48 @@ TEST(LegendPanel, OnePanelAndOneTextPerEntry) {
                                   {"source", sourceColor()},
                                   {"target", targetColor()}});
   EXPECT_EQ(props.size(), 4u);
+}
+
+size_t visibleProps(vtkRenderer* renderer) {
+  size_t n = 0;
+  vtkPropCollection* props = renderer->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp()) n += p->GetVisibility() ? 1 : 0;
+  return n;
+}
+
+TEST(ModelScene, ADragOnALargeModelLeavesOutMarkersAndNodeMarksAndTheReleaseBringsThemBack) {
+  for (const char* spec : {"example:plate-holes-700", "example:cam-shaft"}) {
+    SCOPED_TRACE(spec);
+    auto model = std::make_shared<Model>(loadModel(spec));
+    Settings settings;
+    for (const SweepSpec& s : intendedSweeps(*model)) settings.sweeps[s.volume] = s;
+    const ConstraintSystem system = buildConstraintSystem(*model, settings);
+    const ModelSolution solution = solveModel(*model, system, 60);
+    ASSERT_EQ(solution.result.x.size(), model->curves().size());
+    ModelScene scene(model);
+    vtkNew<vtkRenderer> renderer;
+    scene.addTo(renderer);
+    const SweepOverlay overlay = makeSweepOverlay(*model, system.sweeps);
+    scene.setSweepOverlay(&overlay);
+    scene.setIntervals(&solution.result.x);
+    const size_t all = visibleProps(renderer);
+    scene.setInteracting(true);
+    const bool large = model->curves().size() > ModelScene::kLightCurves;
+    if (large) {
+      // Left out: vertices, node marks, spheres (two kinds), ties, the super-vertex labels.
+      EXPECT_LE(visibleProps(renderer) + 5, all);
+      EXPECT_GE(visibleProps(renderer), 3u);  // surfaces, curves, paths and the legend stay
+    } else {
+      EXPECT_EQ(visibleProps(renderer), all);
+    }
+    // A new solve while dragging draws everything again, as does the release.
+    scene.setIntervals(&solution.result.x);
+    EXPECT_EQ(visibleProps(renderer), all);
+    scene.setInteracting(true);
+    scene.setInteracting(false);
+    EXPECT_EQ(visibleProps(renderer), all);
+  }
 }
 
 }  // namespace

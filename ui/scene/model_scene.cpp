@@ -17,6 +17,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkProp.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -215,6 +216,25 @@ void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
 vtkActor* ModelScene::surfaceActor() const { return surfaceActor_; }
 vtkActor* ModelScene::curveActor() const { return curveActor_; }
 
+void ModelScene::setInteracting(bool on) {
+  if (on == interacting_) return;
+  interacting_ = on;
+  if (on) {
+    heavyProps_.clear();
+    if (model_->curves().size() <= kLightCurves) return;
+    heavyProps_.push_back(vertexActor_);
+    // Interval marks and labels; of the sweep overlay everything but the path tubes and legend
+    // (the spheres, ties and super-vertex labels).
+    for (const auto& p : intervalProps_) heavyProps_.push_back(p);
+    for (const auto& p : sweepProps_)
+      if (sweepPathsAndLegend_.count(p.Get()) == 0) heavyProps_.push_back(p);
+    for (const auto& p : heavyProps_) p->VisibilityOff();
+  } else {
+    for (const auto& p : heavyProps_) p->VisibilityOn();
+    heavyProps_.clear();
+  }
+}
+
 void ModelScene::addTo(vtkRenderer* renderer) {
   renderer_ = renderer;
   renderer->SetBackground(style_.background.data());
@@ -330,6 +350,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
 void ModelScene::setIntervals(const std::vector<long>* intervals) {
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->RemoveViewProp(prop);
+  setInteracting(false);
   intervalProps_.clear();
   if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -433,8 +454,11 @@ vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers) {
   centers->GetPointData()->SetScalars(radii);
   vtkNew<vtkSphereSource> sphere;
   sphere->SetRadius(1);
-  sphere->SetThetaResolution(20);
-  sphere->SetPhiResolution(14);
+  // Coarser where there are many: 6,000 loop markers of 476 triangles each were 3 million
+  // triangles, most of a frame on plate-holes-3000; each is a few pixels across there.
+  const bool many = markers.size() > 200;
+  sphere->SetThetaResolution(many ? 8 : 20);
+  sphere->SetPhiResolution(many ? 6 : 14);
   vtkNew<vtkGlyph3D> glyphs;
   glyphs->SetInputData(centers);
   glyphs->SetSourceConnection(sphere->GetOutputPort());
@@ -451,7 +475,9 @@ vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers) {
 void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   if (renderer_)
     for (const auto& prop : sweepProps_) renderer_->RemoveViewProp(prop);
+  setInteracting(false);
   sweepProps_.clear();
+  sweepPathsAndLegend_.clear();
   surfaceColors_.clear();
   if (overlay) surfaceColors_ = overlay->surfaceColors;
   recolor();
@@ -499,10 +525,14 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   vtkNew<vtkTubeFilter> tubes;
   tubes->SetInputData(pathData);
   tubes->SetRadius(overlay->pathRadius > 0 ? overlay->pathRadius : 0.009 * diagonal);
-  tubes->SetNumberOfSides(12);
+  tubes->SetNumberOfSides(overlay->paths.size() > 200 ? 6 : 12);
   tubes->CappingOn();
   sweepProps_.push_back(pointColoredActor(tubes));
-  for (auto& prop : legendPanel(overlay->legend)) sweepProps_.push_back(prop);
+  sweepPathsAndLegend_.insert(sweepProps_.back().Get());
+  for (auto& prop : legendPanel(overlay->legend)) {
+    sweepProps_.push_back(prop);
+    sweepPathsAndLegend_.insert(prop.Get());
+  }
   if (renderer_)
     for (const auto& prop : sweepProps_) renderer_->AddViewProp(prop);
 }

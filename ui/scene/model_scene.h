@@ -66,6 +66,12 @@ class ModelScene {
   /// picked in wireframe: what is seen is what a click finds.
   void setSurfaceDisplay(SurfaceDisplay display);
   [[nodiscard]] SurfaceDisplay surfaceDisplay() const { return surfaceDisplay_; }
+  /// While the camera moves: on a large model (more than kLightCurves curves) the markers,
+  /// ties, node marks and labels are left out of the frame, so a drag stays fluid on software
+  /// GL; surfaces, curves, paths and the legend stay. Off draws everything again.
+  void setInteracting(bool on);
+  [[nodiscard]] bool interacting() const { return interacting_; }
+  static constexpr size_t kLightCurves = 2000;
   /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
@@ -98,6 +104,9 @@ class ModelScene {
   std::vector<double> curveRatios_;    // by curve id - 1; empty: plain colours
   vtkSmartPointer<vtkProp> ratioBar_;  // the colour bar while coloured by ratio
   SurfaceDisplay surfaceDisplay_ = SurfaceDisplay::Shaded;
+  bool interacting_ = false;
+  std::vector<vtkSmartPointer<vtkProp>> heavyProps_;  // what setInteracting(true) leaves out
+  std::set<const vtkProp*> sweepPathsAndLegend_;      // of sweepProps_, kept while interacting
 };
 
 }  // namespace iastudio::ui

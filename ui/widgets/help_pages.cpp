@@ -70,7 +70,9 @@ QString viewGuideHtml() {
       "<i>limited by</i> lists the rows and bounds a better count of that curve alone would "
       "break.</p>"
       "<p><b>View &gt; Transparent surfaces</b> shows what is inside: a blind hole's target, "
-      "paths through the solid. <b>Wireframe</b> leaves the surfaces out.</p>");
+      "paths through the solid. <b>Wireframe</b> leaves the surfaces out.</p>"
+      "<p>While you drag a model of more than 2,000 curves the markers, node marks and labels "
+      "are left out so that the view follows the mouse; they come back on release.</p>");
 }
 
 QString aboutHtml() {

@@ -23,6 +23,7 @@ struct VtkViewWidget::Vtk {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   vtkNew<vtkCallbackCommand> makeCurrent, isCurrent, supportsGl, isDirect, renderRequest;
+  vtkNew<vtkCallbackCommand> interactionStart, interactionEnd;
 };
 
 namespace {
@@ -68,6 +69,21 @@ VtkViewWidget::VtkViewWidget(QWidget* parent)
     static_cast<VtkViewWidget*>(self)->update();
   });
   v.interactor->AddObserver(vtkCommand::RenderEvent, v.renderRequest);
+  // A drag draws a lighter scene on large models (ModelScene::setInteracting), the full one on
+  // release.
+  v.interactionStart->SetClientData(this);
+  v.interactionStart->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    auto* widget = static_cast<VtkViewWidget*>(self);
+    if (widget->scene_) widget->scene_->setInteracting(true);
+  });
+  v.interactionEnd->SetClientData(this);
+  v.interactionEnd->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    auto* widget = static_cast<VtkViewWidget*>(self);
+    if (widget->scene_) widget->scene_->setInteracting(false);
+    widget->update();
+  });
+  v.style->AddObserver(vtkCommand::StartInteractionEvent, v.interactionStart);
+  v.style->AddObserver(vtkCommand::EndInteractionEvent, v.interactionEnd);
 }
 
 VtkViewWidget::~VtkViewWidget() {
