@@ -21,6 +21,7 @@ add_library(iastudio_scene STATIC
   scene/surface_overlay.cpp
   scene/sweep_overlay.cpp
   scene/legend_panel.cpp
+  scene/marker_actors.cpp
 )
 target_include_directories(iastudio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 target_link_libraries(iastudio_scene PUBLIC iastudio_engine ${IASTUDIO_VTK_TARGETS} OpenGL::EGL)

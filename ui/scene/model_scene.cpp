@@ -21,7 +21,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
@@ -30,6 +29,7 @@
 #include <algorithm>
 
 #include "legend_panel.h"
+#include "marker_actors.h"
 
 namespace iastudio::ui {
 
@@ -249,21 +249,6 @@ void ModelScene::addTo(vtkRenderer* renderer) {
 
 namespace {
 
-/// An unpickable actor drawing a copy of `source`'s output, coloured by its point scalars.
-vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
-  source->Update();
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(data);
-  mapper->SetScalarModeToUsePointData();
-  mapper->SetColorModeToDirectScalars();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->PickableOff();
-  return actor;
-}
-
 vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, Vec3 at, const Rgb& color,
                                                int size) {
   auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
@@ -435,43 +420,6 @@ void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
   recolor();
 }
 
-namespace {
-
-/// One actor for all the markers: a unit sphere glyphed at each, scaled by its own radius.
-vtkSmartPointer<vtkActor> spheres(const std::vector<SweepMarker>& markers) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto colors = colorArray();
-  auto radii = vtkSmartPointer<vtkFloatArray>::New();
-  radii->SetName("radius");
-  for (const SweepMarker& m : markers) {
-    points->InsertNextPoint(m.position.x, m.position.y, m.position.z);
-    colors->InsertNextTypedTuple(bytes(m.color, 200).data());
-    radii->InsertNextValue(static_cast<float>(m.radius));
-  }
-  auto centers = vtkSmartPointer<vtkPolyData>::New();
-  centers->SetPoints(points);
-  centers->GetPointData()->AddArray(colors);
-  centers->GetPointData()->SetScalars(radii);
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(1);
-  // Coarser where there are many: 6,000 loop markers of 476 triangles each were 3 million
-  // triangles, most of a frame on plate-holes-3000; each is a few pixels across there.
-  const bool many = markers.size() > 200;
-  sphere->SetThetaResolution(many ? 8 : 20);
-  sphere->SetPhiResolution(many ? 6 : 14);
-  vtkNew<vtkGlyph3D> glyphs;
-  glyphs->SetInputData(centers);
-  glyphs->SetSourceConnection(sphere->GetOutputPort());
-  glyphs->SetScaleModeToScaleByScalar();
-  glyphs->SetScaleFactor(1);
-  glyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "radius");
-  glyphs->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "colors");
-  glyphs->SetColorModeToColorByScalar();
-  return pointColoredActor(glyphs);
-}
-
-}  // namespace
-
 void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   if (renderer_)
     for (const auto& prop : sweepProps_) renderer_->RemoveViewProp(prop);
@@ -483,8 +431,8 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   recolor();
   if (!overlay) return;
   const double diagonal = std::max(1e-9, surfaces_->GetLength());
-  if (!overlay->superVertices.empty()) sweepProps_.push_back(spheres(overlay->superVertices));
-  if (!overlay->subVertices.empty()) sweepProps_.push_back(spheres(overlay->subVertices));
+  if (!overlay->superVertices.empty()) sweepProps_.push_back(markerSpheres(overlay->superVertices));
+  if (!overlay->subVertices.empty()) sweepProps_.push_back(markerSpheres(overlay->subVertices));
   for (const SweepMarker& m : overlay->superVertices)
     sweepProps_.push_back(label(m.label, m.labelAt, {0.1, 0.1, 0.1}, 15));
   // Ties from each loop to its super-vertex, then the paths as tubes.

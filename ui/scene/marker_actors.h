@@ -1,0 +1,23 @@
+#pragma once
+// Actors of the scene's markers, shared by its overlays: glyphs copied into one unpickable actor
+// coloured by their point scalars.
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+#include "sweep_overlay.h"
+
+class vtkActor;
+class vtkAlgorithm;
+
+namespace iastudio::ui {
+
+/// An unpickable actor drawing a copy of `source`'s output, coloured by its point scalars.
+[[nodiscard]] vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source);
+
+/// One actor for all the markers: a unit sphere glyphed at each, scaled by its own radius and
+/// coarser where there are many.
+[[nodiscard]] vtkSmartPointer<vtkActor> markerSpheres(const std::vector<SweepMarker>& markers);
+
+}  // namespace iastudio::ui
