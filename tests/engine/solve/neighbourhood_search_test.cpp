@@ -1,7 +1,8 @@
 // Improvement by exact search on neighbourhoods (solve/neighbourhood_search.h): from the worst
 // point of small random problems it must reach the lexicographic optimum that enumeration finds
 // (a problem this small fits in one neighbourhood, so a point no neighbourhood improves is
-// optimal), keeping every row on the way; from the optimum it must not move.
+// optimal), keeping every row on the way; from the optimum it must not move. A caller's stall
+// check sees the stalled points and can end the search.
 
 #include "solve/neighbourhood_search.h"
 
@@ -10,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include "iastudio/ratio.h"
 #include "solve/lexicographic_search.h"
@@ -91,6 +93,25 @@ SearchProblem randomProblem(std::mt19937& rng) {
   return p;
 }
 
+/// A chain of T-junctions x_k = x_{k+1} + y_k over n variables with random goals, long enough
+/// that the search has work to do, and a point of it far from the goals.
+std::pair<SearchProblem, std::vector<long>> tJunctionChain(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  SearchProblem p;
+  for (int k = 0; k < n; ++k) {
+    SearchVariable v;
+    v.lo = 1, v.hi = 1000;
+    v.goals.push_back({std::uniform_int_distribution<int>(8, 80)(rng) / 4.0, 1, 0});
+    p.vars.push_back(v);
+  }
+  for (int k = 0; k + 2 < n; k += 2)
+    p.rows.push_back({{{k, 1}, {k + 1, -1}, {k + 2, -1}}, 0, 0, false, 0});
+  std::vector<long> x(static_cast<size_t>(n), 1);
+  for (int k = n - 2; k >= 0; k -= 2)
+    x[static_cast<size_t>(k)] = k + 2 < n ? x[static_cast<size_t>(k + 2)] + 1 : 1;
+  return {p, x};
+}
+
 }  // namespace
 
 TEST(NeighbourhoodSearch, FromTheWorstPointOfSmallProblemsItReachesTheOptimum) {
@@ -118,19 +139,7 @@ TEST(NeighbourhoodSearch, FromTheWorstPointOfSmallProblemsItReachesTheOptimum) {
 }
 
 TEST(NeighbourhoodSearch, AnInterruptStopsItWithAPointThatKeepsTheRows) {
-  std::mt19937 rng(99);
-  SearchProblem p;
-  // A chain of T-junctions x_k = x_{k+1} + y_k: long enough that the search has work to do.
-  for (int k = 0; k < 400; ++k) {
-    SearchVariable v;
-    v.lo = 1, v.hi = 1000;
-    v.goals.push_back({std::uniform_int_distribution<int>(8, 80)(rng) / 4.0, 1, 0});
-    p.vars.push_back(v);
-  }
-  for (int k = 0; k + 2 < 400; k += 2)
-    p.rows.push_back({{{k, 1}, {k + 1, -1}, {k + 2, -1}}, 0, 0, false, 0});
-  std::vector<long> x(400, 1);
-  for (int k = 398; k >= 0; k -= 2) x[static_cast<size_t>(k)] = k + 2 < 400 ? x[k + 2] + 1 : 1;
+  const auto [p, x] = tJunctionChain(400, 99);
   ASSERT_TRUE(satisfies(p, x));
   std::atomic<bool> stop{true};
   SearchLimits limits;
@@ -146,19 +155,7 @@ TEST(NeighbourhoodSearch, AnInterruptStopsItWithAPointThatKeepsTheRows) {
 }
 
 TEST(NeighbourhoodSearch, AStallCheckSeesEachStalledPointAndItsYesEndsTheSearch) {
-  std::mt19937 rng(7);
-  SearchProblem p;
-  for (int k = 0; k < 200; ++k) {
-    SearchVariable v;
-    v.lo = 1, v.hi = 1000;
-    v.goals.push_back({std::uniform_int_distribution<int>(8, 80)(rng) / 4.0, 1, 0});
-    p.vars.push_back(v);
-  }
-  for (int k = 0; k + 2 < 200; k += 2)
-    p.rows.push_back({{{k, 1}, {k + 1, -1}, {k + 2, -1}}, 0, 0, false, 0});
-  std::vector<long> start(200, 1);
-  for (int k = 198; k >= 0; k -= 2)
-    start[static_cast<size_t>(k)] = k + 2 < 200 ? start[k + 2] + 1 : 1;
+  const auto [p, start] = tJunctionChain(200, 7);
   ASSERT_TRUE(satisfies(p, start));
 
   // Without a check the search runs to a point no neighbourhood improves.
