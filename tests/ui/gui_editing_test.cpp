@@ -240,7 +240,11 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
   EXPECT_TRUE(window_->messages()->latest().contains("curve 3 bounds [1, 1]"))
       << window_->messages()->latest().toStdString();
   EXPECT_FALSE(window_->view()->scene()->emphasizedCurves().empty());
-  EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 0u);
+  // The last good intervals stay on screen, grey, and the status bar says so.
+  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);
+  EXPECT_TRUE(window_->view()->scene()->intervalsStale());
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains("shown in grey"))
+      << window_->statusBar()->currentMessage().toStdString();
   // The Messages tab comes to the front, the curve panel says why there is no count, and
   // double-clicking the explanation selects the first entity it names.
   EXPECT_TRUE(window_->messages()->isVisible());
@@ -254,6 +258,11 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
   ASSERT_TRUE(window_->selection().has_value());
   EXPECT_EQ(window_->selection()->kind, named->kind);
   EXPECT_EQ(window_->selection()->id, named->id);
+  // Undone, the model solves again and its intervals are fresh.
+  window_->session()->undoStack()->undo();
+  const ModelSolution& again = waitForSolution(*window_);
+  ASSERT_FALSE(again.result.x.empty());
+  EXPECT_FALSE(window_->view()->scene()->intervalsStale());
 }
 
 TEST(MessagePanel, TheFirstNamedEntityOfAMessageIsFound) {
@@ -386,6 +395,9 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   }
   ASSERT_TRUE(indicator->cancelButton()->isVisible()) << "no Cancel while solving";
   EXPECT_TRUE(indicator->text().startsWith("solving... ")) << indicator->text().toStdString();
+  // The intervals on screen answer the settings before the edit: grey while it solves.
+  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);
+  EXPECT_TRUE(window_->view()->scene()->intervalsStale());
   window_->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-solving.png");  // for the docs
   QTest::mouseClick(indicator->cancelButton(), Qt::LeftButton);
   const qint64 cancelledAt = clock.elapsed();
@@ -396,6 +408,7 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   EXPECT_LT(longestGap, 1000) << "the event loop stalled while solving";
   EXPECT_TRUE(solution.result.interrupted);
   EXPECT_FALSE(solution.result.x.empty());
+  EXPECT_FALSE(window_->view()->scene()->intervalsStale());  // the best point so far, in blue
   EXPECT_TRUE(indicator->text().startsWith("stopped by Cancel after"))
       << indicator->text().toStdString();
   ASSERT_TRUE(indicator->continueButton()->isVisible());

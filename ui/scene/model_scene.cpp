@@ -332,7 +332,10 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
 }
 
-void ModelScene::setIntervals(const std::vector<long>* intervals) {
+void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
+  intervalsStale_ = stale;
+  // Fresh counts in blue; stale ones in a grey that reads as "not this answer".
+  const Rgb ink = stale ? Rgb{0.55, 0.56, 0.58} : Rgb{0.05, 0.25, 0.55};
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->RemoveViewProp(prop);
   setInteracting(false);
@@ -358,14 +361,13 @@ void ModelScene::setIntervals(const std::vector<long>* intervals) {
       const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
       verts->InsertNextCell(1, &id);
     }
-    if (labels)
-      intervalProps_.push_back(label(std::to_string(k), c.midpoint, {0.05, 0.25, 0.55}, 13));
+    if (labels) intervalProps_.push_back(label(std::to_string(k), c.midpoint, ink, 13));
   }
   auto nodes = vtkSmartPointer<vtkPolyData>::New();
   nodes->SetPoints(points);
   nodes->SetVerts(verts);
   auto actor = actorFor(nodes, false);
-  actor->GetProperty()->SetColor(0.05, 0.25, 0.55);
+  actor->GetProperty()->SetColor(ink[0], ink[1], ink[2]);
   actor->GetProperty()->SetPointSize(4);
   actor->GetProperty()->LightingOff();
   actor->PickableOff();

@@ -50,8 +50,11 @@ class ModelScene {
   [[nodiscard]] size_t sweepPropCount() const { return sweepProps_.size(); }
   /// Draws each curve's assigned intervals: node marks along it and (for models of up to 400
   /// curves) the count at its middle. nullptr removes them. intervals[c - 1] is curve c's.
-  void setIntervals(const std::vector<long>* intervals);
+  /// `stale` draws them grey: intervals that do not answer the current settings (the last good
+  /// ones kept while the model is infeasible, or while a slow solve runs).
+  void setIntervals(const std::vector<long>* intervals, bool stale = false);
   [[nodiscard]] size_t intervalPropCount() const { return intervalProps_.size(); }
+  [[nodiscard]] bool intervalsStale() const { return intervalsStale_ && !intervalProps_.empty(); }
   /// Volumes not drawn (their surfaces, and curves on no shown volume); empty shows all. For
   /// looking inside an assembly (a stud in its plates).
   void setHiddenVolumes(const std::set<Id>& volumes);
@@ -105,6 +108,7 @@ class ModelScene {
   vtkSmartPointer<vtkProp> ratioBar_;  // the colour bar while coloured by ratio
   SurfaceDisplay surfaceDisplay_ = SurfaceDisplay::Shaded;
   bool interacting_ = false;
+  bool intervalsStale_ = false;
   std::vector<vtkSmartPointer<vtkProp>> heavyProps_;  // what setInteracting(true) leaves out
   std::set<const vtkProp*> sweepPathsAndLegend_;      // of sweepProps_, kept while interacting
 };

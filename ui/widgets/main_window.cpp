@@ -47,6 +47,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildInspector();
   solver_ = new SolveRunner(this);
   connect(solver_, &SolveRunner::solved, this, &MainWindow::showSolution);
+  // A solve that runs past 0.2 s (the solve indicator's delay: quick ones do not flicker) greys
+  // the intervals on screen, which no longer answer the settings.
+  staleTimer_ = new QTimer(this);
+  staleTimer_->setSingleShot(true);
+  staleTimer_->setInterval(200);
+  connect(solver_, &SolveRunner::started, staleTimer_, qOverload<>(&QTimer::start));
+  connect(staleTimer_, &QTimer::timeout, this, [this] {
+    if (solver_->busy() && session_ && lastGood_.size() == session_->model().curves().size())
+      view_->setIntervals(&lastGood_, true);
+  });
   solveIndicator_ = new SolveIndicator(solver_, this);
   statusBar()->addPermanentWidget(solveIndicator_);
   connect(solveIndicator_, &SolveIndicator::continueRequested, this, [this](double limit) {
@@ -204,19 +214,24 @@ void MainWindow::showSolution(const ModelSolution& solution) {
   const QString time = QString::number(r.seconds * 1000, 'f', 1);
   curves_->setIntervals(r.x);
   histogram_->show(&session_->system(), r.x);
+  staleTimer_->stop();
   if (r.x.empty()) {
-    view_->setIntervals(nullptr);
+    // The last good intervals stay on screen, grey; none before on this model: none drawn.
+    const bool keep = lastGood_.size() == session_->model().curves().size();
+    view_->setIntervals(keep ? &lastGood_ : nullptr, true);
     showCurveColors();  // no counts, no colours
     view_->setEmphasizedCurves(solution.conflictCurves);
     const QString message =
         tr("no intervals: %1 (%2 ms)").arg(QString::fromStdString(solveStatusName(r.status)), time);
-    statusBar()->showMessage(message);
+    statusBar()->showMessage(keep ? message + tr("; the last intervals found are shown in grey")
+                                  : message);
     messages_->report(message + (r.explanation.empty()
                                      ? QString()
                                      : ":\n" + QString::fromStdString(r.explanation).trimmed()));
     // Why there are no intervals is the first thing to read.
     if (auto* dock = qobject_cast<QDockWidget*>(messages_->parentWidget())) dock->raise();
   } else {
+    lastGood_ = r.x;
     view_->setIntervals(&r.x);
     view_->setEmphasizedCurves(emphasized_);
     showCurveColors();
@@ -257,6 +272,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
     draft_.clear();
     emphasized_.clear();
     solution_.reset();
+    lastGood_.clear();
     hidden_.clear();
     view_->setModel(session_->sharedModel());
     tree_->setModel(&session_->model());
@@ -267,6 +283,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
     solver_->request(session_->sharedModel(), session_->sharedSystem());
   });
   solution_.reset();
+  lastGood_.clear();
   messages_->clear();  // the last model's messages are about ids this one does not share
   history_->setStack(session_->undoStack());
   undo_->setEnabled(false);

@@ -171,6 +171,10 @@ class MainWindow : public QMainWindow {
   void showCurveColors();
   static constexpr double kLiveTimeLimit = 20;  ///< seconds per live solve (Solve longer: more)
   std::unique_ptr<ModelSolution> solution_;
+  /// The last intervals found on this model: drawn grey while it is infeasible or a slow solve
+  /// runs, so the user keeps the picture of the last good state.
+  std::vector<long> lastGood_;
+  QTimer* staleTimer_ = nullptr;  // greys the intervals when a solve runs past 0.2 s
   void showSolution(const ModelSolution& solution);
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;

@@ -163,9 +163,9 @@ void VtkViewWidget::setSweepOverlay(const SweepOverlay* overlay) {
   update();
 }
 
-void VtkViewWidget::setIntervals(const std::vector<long>* intervals) {
+void VtkViewWidget::setIntervals(const std::vector<long>* intervals, bool stale) {
   if (!scene_) return;
-  scene_->setIntervals(intervals);
+  scene_->setIntervals(intervals, stale);
   update();
 }
 

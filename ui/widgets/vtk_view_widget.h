@@ -43,7 +43,7 @@ class VtkViewWidget : public QOpenGLWidget {
   /// Draws (or with nullptr removes) the swept volumes' linking sets, super-vertices and paths.
   void setSweepOverlay(const SweepOverlay* overlay);
   /// Each curve's intervals as node marks and counts (nullptr removes them).
-  void setIntervals(const std::vector<long>* intervals);
+  void setIntervals(const std::vector<long>* intervals, bool stale = false);
   /// Curves drawn thick (a selected constraint row's).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   /// Curves coloured by their ratio f (ModelScene::setCurveRatios); nullptr: plain colours.
