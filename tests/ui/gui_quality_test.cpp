@@ -84,3 +84,36 @@ TEST_F(GuiTest, TheHistogramBinsEveryCurveByFAndABarClickSelectsItsCurves) {
       shown.contains(limits.direction > 0 ? "more would be better" : "fewer would be better"))
       << shown.toStdString();
 }
+
+TEST_F(GuiTest, AnImageExportCanCarryTheHistogramInItsCornerAndLeavesTheRestAsTheView) {
+  const ModelSolution& solution = waitForSolution(*window_);
+  ASSERT_FALSE(solution.result.x.empty());
+  const QString dir = QString(IASTUDIO_TEST_OUTPUT_DIR);
+  ASSERT_TRUE(window_->exportImage(dir + "/gui-export-plain.png", 960, 720));
+  ASSERT_TRUE(window_->exportImage(dir + "/gui-export-histogram.png", 960, 720, true))
+      << window_->messages()->latest().toStdString();
+  const QImage plain(dir + "/gui-export-plain.png"), with(dir + "/gui-export-histogram.png");
+  ASSERT_EQ(plain.size(), QSize(960, 720));
+  ASSERT_EQ(with.size(), plain.size());
+  // The inset: at least 440x190 (a third of the width, a quarter of the height beyond), lower
+  // right, mostly new pixels;
+  // the picture elsewhere untouched.
+  auto differing = [&](const QRect& r) {
+    int n = 0;
+    for (int y = r.top(); y <= r.bottom(); ++y)
+      for (int x = r.left(); x <= r.right(); ++x) n += plain.pixel(x, y) != with.pixel(x, y);
+    return n;
+  };
+  const QRect inset(960 - 440 - 8, 720 - 190 - 8, 440, 190);
+  EXPECT_GT(differing(inset), inset.width() * inset.height() / 4);
+  EXPECT_EQ(differing(QRect(0, 0, 500, 500)), 0);
+  // No intervals (an infeasible edit): the export is the plain view, no empty histogram.
+  Settings s = window_->session()->settings();
+  s.curves[3].hi = 1;
+  s.curves[1].lo = 50;
+  ASSERT_TRUE(window_->applySettings("Bound curves 1 and 3", s));
+  ASSERT_TRUE(waitForSolution(*window_).result.x.empty());
+  ASSERT_TRUE(window_->exportImage(dir + "/gui-export-none.png", 960, 720, true));
+  const QImage none(dir + "/gui-export-none.png");
+  EXPECT_EQ(none.size(), QSize(960, 720));
+}

@@ -86,7 +86,9 @@ class MainWindow : public QMainWindow {
   bool saveSettings(const QString& path);
   /// Renders what the view shows (camera, selection, sweep overlay, highlighted row) offscreen at
   /// width x height into a PNG; errors go to the panel.
-  bool exportImage(const QString& path, int width, int height);
+  /// `withHistogram` insets the quality histogram of the solution shown (lower right, a third of
+  /// the width) when there is one.
+  bool exportImage(const QString& path, int width, int height, bool withHistogram = false);
   /// Writes the current intervals for a mesher: format from the extension (.jou Cubit journal,
   /// .geo Gmsh, .json); errors (no solution yet, unwritable path) go to the panel.
   bool exportIntervalsTo(const QString& path);
@@ -120,6 +122,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] PropertiesPanel* properties() const { return properties_; }
 
  private:
+  /// Paints the quality histogram of `intervals` into the image at `path` (lower right).
+  bool insetHistogram(const QString& path, const std::vector<long>& intervals);
   void closeEvent(QCloseEvent* event) override;
   void buildMenus();
   void adopt(std::unique_ptr<ModelSession> session, const QString& projectPath);

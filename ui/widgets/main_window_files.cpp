@@ -8,8 +8,10 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QImage>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QSaveFile>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -23,6 +25,7 @@
 #include "message_panel.h"
 #include "model_session.h"
 #include "offscreen_render.h"
+#include "ratio_histogram.h"
 #include "save_dialog.h"
 #include "solve_runner.h"
 #include "surface_overlay.h"
@@ -77,7 +80,7 @@ bool MainWindow::exportIntervalsTo(const QString& path) {
   return true;
 }
 
-bool MainWindow::exportImage(const QString& path, int width, int height) {
+bool MainWindow::exportImage(const QString& path, int width, int height, bool withHistogram) {
   if (!session_) return false;
   const Model& model = session_->model();
   RenderOptions options;
@@ -102,7 +105,36 @@ bool MainWindow::exportImage(const QString& path, int width, int height) {
     messages_->report(tr("cannot export the image: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
+  if (withHistogram && !options.intervals.empty() && !insetHistogram(path, options.intervals))
+    return false;
   statusBar()->showMessage(tr("wrote %1 (%2x%3)").arg(path).arg(width).arg(height));
+  return true;
+}
+
+bool MainWindow::insetHistogram(const QString& path, const std::vector<long>& intervals) {
+  QImage image(path);
+  if (image.isNull()) {
+    messages_->report(tr("cannot export the image: %1 could not be read back").arg(path));
+    return false;
+  }
+  // A histogram of its own at the inset's size (the docked one keeps its size), on a white card.
+  RatioHistogram histogram;
+  histogram.show(&session_->system(), intervals);
+  // No smaller than the docked widget is designed for (its labels need that width).
+  const int w = std::max(440, image.width() / 3), h = std::max(190, image.height() / 4);
+  histogram.resize(w, h);
+  const QPoint at(image.width() - w - 8, image.height() - h - 8);
+  {
+    QPainter painter(&image);
+    painter.fillRect(QRect(at, QSize(w, h)).adjusted(-4, -4, 4, 4), QColor(250, 250, 250));
+    histogram.render(&painter, at);
+  }
+  // Written beside the file and renamed over it, as every export: never half an image.
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit()) {
+    messages_->report(tr("cannot export the image: %1: %2").arg(path, file.errorString()));
+    return false;
+  }
   return true;
 }
 

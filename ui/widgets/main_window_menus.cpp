@@ -94,30 +94,31 @@ void MainWindow::buildMenus() {
                              if (!path.isEmpty()) exportIntervalsTo(path);
                            }),
            tr("Write the solved intervals as a Cubit journal, a Gmsh geometry or JSON"));
-  describe(
-      file->addAction(
-          tr("Export &image..."), this,
-          [this] {
-            if (!session_) return;
-            bool ok = false;
-            const QString size =
-                QInputDialog::getText(this, tr("Export image"), tr("Size (width x height)"),
-                                      QLineEdit::Normal, "1600x1200", &ok);
-            if (!ok) return;
-            const QStringList parts = size.toLower().split('x');
-            bool wide = false, high = false;
-            if (parts.size() == 2) parts[0].trimmed().toInt(&wide), parts[1].trimmed().toInt(&high);
-            if (!wide || !high) {
-              reportError(
-                  tr("image size '%1': expected WIDTHxHEIGHT in pixels, e.g. 1600x1200").arg(size));
-              return;
-            }
-            const QString path =
-                askSaveFileName(this, tr("Export image"), tr("PNG images (*.png)"));
-            if (!path.isEmpty())
-              exportImage(path, parts[0].trimmed().toInt(), parts[1].trimmed().toInt());
-          }),
-      tr("Render the view as it is to a PNG of a chosen size"));
+  // The size asked, then the file: the view as a PNG, with the quality histogram inset or not.
+  auto askAndExportImage = [this](bool withHistogram) {
+    if (!session_) return;
+    bool ok = false;
+    const QString size = QInputDialog::getText(
+        this, tr("Export image"), tr("Size (width x height)"), QLineEdit::Normal, "1600x1200", &ok);
+    if (!ok) return;
+    const QStringList parts = size.toLower().split('x');
+    bool wide = false, high = false;
+    if (parts.size() == 2) parts[0].trimmed().toInt(&wide), parts[1].trimmed().toInt(&high);
+    if (!wide || !high) {
+      reportError(tr("image size '%1': expected WIDTHxHEIGHT in pixels, e.g. 1600x1200").arg(size));
+      return;
+    }
+    const QString path = askSaveFileName(this, tr("Export image"), tr("PNG images (*.png)"));
+    if (!path.isEmpty())
+      exportImage(path, parts[0].trimmed().toInt(), parts[1].trimmed().toInt(), withHistogram);
+  };
+  describe(file->addAction(tr("Export &image..."), this,
+                           [askAndExportImage] { askAndExportImage(false); }),
+           tr("Render the view as it is to a PNG of a chosen size"));
+  describe(file->addAction(tr("Export image with &histogram..."), this,
+                           [askAndExportImage] { askAndExportImage(true); }),
+           tr("The same picture with the quality histogram (f of every curve) in its lower right "
+              "corner, for a report"));
   file->addSeparator();
   QAction* quit = describe(file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows),
                            tr("Close every window (unsaved edits are asked about first)"));
