@@ -24,6 +24,8 @@ TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
   // The user paves it: the engine recomputes, the table follows.
   choose(panel->schemeBox(), "pave");
   EXPECT_EQ(window_->session()->system().surfaces[flank].scheme, Scheme::Pave);
+  EXPECT_EQ(window_->session()->undoStack()->undoText(),
+            QString("surface %1 scheme automatic -> pave").arg(flank));
   EXPECT_EQ(panel->constraintTable()->rowCount(), 1);  // even and at least 4
   EXPECT_EQ(panel->constraintTable()->item(0, 1)->text(), "pave-even");
 
@@ -32,6 +34,8 @@ TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
   auto* type = qobject_cast<QComboBox*>(panel->vertexTable()->cellWidget(0, 3));
   ASSERT_NE(type, nullptr);
   choose(type, "side");
+  EXPECT_TRUE(window_->session()->undoStack()->undoText().endsWith("type automatic -> side"))
+      << window_->session()->undoStack()->undoText().toStdString();
   EXPECT_EQ(window_->session()->system().surfaces[flank].scheme, Scheme::TriPrimitive);
   EXPECT_EQ(panel->constraintTable()->rowCount(), 4);  // even and at least 6, three sides
   EXPECT_TRUE(window_->messages()->latest().isEmpty());
@@ -285,7 +289,7 @@ TEST_F(GuiTest, LoopMinimumsAndUserConstraintsAreUndoableEdits) {
   loopMin->setValue(30);
   emit loopMin->editingFinished();
   EXPECT_EQ(window_->session()->settings().surfaces.at(top).loopMin, 30);
-  EXPECT_EQ(stack->undoText(), QString("Set the loop minimum of surface %1 to 30").arg(top));
+  EXPECT_EQ(stack->undoText(), QString("surface %1 loop minimum none -> 30").arg(top));
   int loopRows = 0;
   for (const ConstraintRow& r : window_->session()->system().rows)
     loopRows += r.origin.kind == RowKind::LoopMin && r.origin.entity == top;
@@ -529,14 +533,16 @@ TEST_F(GuiTest, SizesAtEveryLevelAreUndoableEditsTheGoalsFollow) {
   QUndoStack* undo = window_->session()->undoStack();
   const int before = undo->count();
   ASSERT_TRUE(window_->setSize(std::nullopt, 0.5));
+  EXPECT_EQ(undo->undoText(), "default size none -> 0.5");
   const Id flank = camFlank(model);
   const Id edge = surfaceCurves(model, model.surface(flank)).front();
   const double length = model.curve(edge).length;
   EXPECT_NEAR(window_->session()->system().curves[edge].goal, std::max(1.0, length / 0.5), 1e-9);
   ASSERT_TRUE(window_->setSize(PickedEntity{EntityKind::Surface, flank}, 0.25));
   EXPECT_NEAR(window_->session()->system().curves[edge].goal, std::max(1.0, length / 0.25), 1e-9);
-  EXPECT_EQ(undo->undoText(), QString("Size 0.25 on surface %1").arg(flank));
+  EXPECT_EQ(undo->undoText(), QString("surface %1 size inherited -> 0.25").arg(flank));
   ASSERT_TRUE(window_->setClosedCurveMinimum(8));
+  EXPECT_EQ(undo->undoText(), "closed curve minimum 3 -> 8");
   int closed = 0;
   for (const Curve& c : model.curves()) {
     if (!c.closed) continue;

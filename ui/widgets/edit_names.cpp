@@ -33,4 +33,12 @@ QString curveEditName(Id curve, const CurveSettings& before, const CurveSettings
   return QString("curve %1 %2").arg(curve).arg(changes.join(", "));
 }
 
+QString changeName(const QString& what, const QString& before, const QString& after) {
+  return QString("%1 %2 -> %3").arg(what, before, after);
+}
+
+QString sizeText(const std::optional<double>& size, const QString& unset) {
+  return size ? number(*size) : unset;
+}
+
 }  // namespace iastudio::ui

@@ -149,21 +149,24 @@ void MainWindow::buildInspector() {
   connect(surfacePanel_, &SurfacePanel::schemeChosen, this,
           [this](Id surface, std::optional<Scheme> scheme) {
             Settings s = session_->settings();
+            auto name = [this](const std::optional<Scheme>& x) {
+              return x ? QString::fromStdString(schemeName(*x)) : tr("automatic");
+            };
+            const QString before = name(s.surfaces[surface].scheme);
             s.surfaces[surface].scheme = scheme;
-            applySettings(
-                tr("Set the scheme of surface %1 to %2")
-                    .arg(surface)
-                    .arg(scheme ? QString::fromStdString(schemeName(*scheme)) : tr("automatic")),
-                s);
+            applySettings(changeName(tr("surface %1 scheme").arg(surface), before, name(scheme)),
+                          s);
           });
   connect(surfacePanel_, &SurfacePanel::loopMinimumChosen, this,
           [this](Id surface, std::optional<long> minimum) {
             Settings s = session_->settings();
+            auto text = [this](const std::optional<long>& m) {
+              return m ? QString::number(*m) : tr("none");
+            };
+            const QString before = text(s.surfaces[surface].loopMin);
             s.surfaces[surface].loopMin = minimum;
             applySettings(
-                minimum ? tr("Set the loop minimum of surface %1 to %2").arg(surface).arg(*minimum)
-                        : tr("Remove the loop minimum of surface %1").arg(surface),
-                s);
+                changeName(tr("surface %1 loop minimum").arg(surface), before, text(minimum)), s);
           });
   connect(constraints_, &ConstraintsPanel::userConstraintAdded, this, [this](const QString& text) {
     Settings s = session_->settings();
@@ -181,16 +184,20 @@ void MainWindow::buildInspector() {
   connect(surfacePanel_, &SurfacePanel::vertexTypeChosen, this,
           [this](Id surface, Id vertex, std::optional<VertexType> type) {
             Settings s = session_->settings();
+            auto name = [this](const std::optional<VertexType>& t) {
+              return t ? QString::fromStdString(vertexTypeName(*t)) : tr("automatic");
+            };
+            auto& types = s.surfaces[surface].vertexTypes;
+            const auto was = types.find(vertex);
+            const QString before =
+                name(was == types.end() ? std::nullopt : std::optional<VertexType>(was->second));
             if (type)
-              s.surfaces[surface].vertexTypes[vertex] = *type;
+              types[vertex] = *type;
             else
-              s.surfaces[surface].vertexTypes.erase(vertex);
-            applySettings(
-                tr("Type vertex %1 of surface %2 as %3")
-                    .arg(vertex)
-                    .arg(surface)
-                    .arg(type ? QString::fromStdString(vertexTypeName(*type)) : tr("automatic")),
-                s);
+              types.erase(vertex);
+            applySettings(changeName(tr("surface %1 vertex %2 type").arg(surface).arg(vertex),
+                                     before, name(type)),
+                          s);
           });
   connect(curvePanel_, &CurvePanel::edited, this, [this](Id curve, CurveSettings edited) {
     Settings s = session_->settings();

@@ -7,6 +7,7 @@
 #include <QInputDialog>
 #include <QMenu>
 
+#include "edit_names.h"
 #include "main_window.h"
 #include "model_session.h"
 
@@ -64,32 +65,37 @@ bool MainWindow::setSize(std::optional<PickedEntity> entity, std::optional<doubl
   if (!session_) return false;
   Settings s = session_->settings();
   if (!entity) {
+    const QString before = sizeText(s.size, tr("none"));
     s.size = size;
-    return applySettings(size ? tr("Default size %1").arg(*size) : tr("Clear default size"), s);
+    return applySettings(changeName(tr("default size"), before, sizeText(size, tr("none"))), s);
   }
   const QString name = QString::fromStdString(displayName(entity->kind, entity->id));
+  std::optional<double>* slot = nullptr;
   switch (entity->kind) {
     case EntityKind::Volume:
-      s.volumes[session_->model().volume(entity->id).id].size = size;
+      slot = &s.volumes[session_->model().volume(entity->id).id].size;
       break;
     case EntityKind::Surface:
-      s.surfaces[session_->model().surface(entity->id).id].size = size;
+      slot = &s.surfaces[session_->model().surface(entity->id).id].size;
       break;
     case EntityKind::Curve:
-      s.curves[session_->model().curve(entity->id).id].size = size;
+      slot = &s.curves[session_->model().curve(entity->id).id].size;
       break;
     default:
       return false;
   }
-  return applySettings(
-      size ? tr("Size %1 on %2").arg(*size).arg(name) : tr("Clear the size on %1").arg(name), s);
+  const QString before = sizeText(*slot, tr("inherited"));
+  *slot = size;
+  return applySettings(changeName(name + tr(" size"), before, sizeText(size, tr("inherited"))), s);
 }
 
 bool MainWindow::setClosedCurveMinimum(long minimum) {
   if (!session_) return false;
   Settings s = session_->settings();
+  const long before = s.closedCurveMinimum.value_or(kClosedCurveMinimum);
   s.closedCurveMinimum = minimum;
-  return applySettings(tr("Closed curves at least %1").arg(minimum), s);
+  return applySettings(
+      changeName(tr("closed curve minimum"), QString::number(before), QString::number(minimum)), s);
 }
 
 }  // namespace iastudio::ui
