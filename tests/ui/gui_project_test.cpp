@@ -38,6 +38,10 @@ TEST_F(GuiTest, FiveEditsUndoThreeRedoOneSaveAndReopen) {
   QTemporaryDir dir;
   const QString project = dir.filePath("cam.iaproj");
   const std::vector<long> solvedBeforeSaving = waitForSolution(*window_).result.x;
+  // A camera of the user's own (not a standard view): the project keeps it.
+  CameraState camera = window_->view()->cameraState();
+  camera.position[0] += 3, camera.position[2] -= 1;
+  window_->view()->setCameraState(camera);
   ASSERT_TRUE(window_->saveProject(project));
   EXPECT_EQ(readProject(project.toStdString()).solution, solvedBeforeSaving);  // the last solution
   EXPECT_TRUE(stack->isClean());
@@ -48,6 +52,13 @@ TEST_F(GuiTest, FiveEditsUndoThreeRedoOneSaveAndReopen) {
   EXPECT_EQ(settingsToJson(reopened.session()->settings()), settingsToJson(afterThree));
   EXPECT_EQ(systemText(reopened.session()->system()), before);
   EXPECT_TRUE(reopened.session()->undoStack()->isClean());
+  // ... looking from where it looked ...
+  const CameraState back = reopened.view()->cameraState();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(back.position[i], window_->view()->cameraState().position[i], 1e-9);
+    EXPECT_NEAR(back.focalPoint[i], camera.focalPoint[i], 1e-9);
+  }
+  EXPECT_NEAR(back.position[0], camera.position[0], 1e-9);
   // ... and the same intervals.
   const std::vector<long> intervals = waitForSolution(*window_).result.x;
   ASSERT_FALSE(intervals.empty());

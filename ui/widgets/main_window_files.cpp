@@ -15,6 +15,7 @@
 #include <QSaveFile>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <algorithm>
 
 #include "background_job.h"
 #include "iastudio/error.h"
@@ -149,7 +150,8 @@ bool MainWindow::openModel(const QString& spec) {
         Settings settings;
         for (const SweepSpec& d : intendedSweeps(model))
           settings.sweeps[d.volume] = {d.volume, d.sources, d.targets, std::nullopt, false, {}};
-        return OpenedModel{prepareModel(std::move(model), std::move(settings)), spec, false};
+        return OpenedModel{prepareModel(std::move(model), std::move(settings)), spec, false,
+                           std::nullopt};
       },
       stop, QString());
 }
@@ -161,7 +163,8 @@ bool MainWindow::openProject(const QString& path) {
       [path, stop] {
         const Project project = readProject(path.toStdString());
         return OpenedModel{prepareModel(loadProjectModel(project, stop.get()), project.settings),
-                           QString::fromStdString(project.modelSpec), project.merge};
+                           QString::fromStdString(project.modelSpec), project.merge,
+                           project.camera};
       },
       stop, path);
 }
@@ -185,6 +188,16 @@ bool MainWindow::openInBackground(const QString& what, const std::function<Opene
   adopt(std::make_unique<ModelSession>(std::move(opened->prepared), opened->modelSpec,
                                        opened->merged),
         projectPath);
+  // A project reopens looking where it looked when saved.
+  if (opened->camera) {
+    CameraState camera;
+    std::copy(opened->camera->position.begin(), opened->camera->position.end(), camera.position);
+    std::copy(opened->camera->focalPoint.begin(), opened->camera->focalPoint.end(),
+              camera.focalPoint);
+    std::copy(opened->camera->viewUp.begin(), opened->camera->viewUp.end(), camera.viewUp);
+    camera.viewAngle = opened->camera->viewAngle;
+    view_->setCameraState(camera);
+  }
   return true;
 }
 
@@ -211,6 +224,13 @@ Project MainWindow::currentProject() const {
   p.merge = session_->merged();
   // The intervals on screen, when they answer these settings (not a solve still running).
   if (solution_ && solver_->current()) p.solution = solution_->result.x;
+  const CameraState camera = view_->cameraState();
+  ProjectCamera saved;
+  std::copy(camera.position, camera.position + 3, saved.position.begin());
+  std::copy(camera.focalPoint, camera.focalPoint + 3, saved.focalPoint.begin());
+  std::copy(camera.viewUp, camera.viewUp + 3, saved.viewUp.begin());
+  saved.viewAngle = camera.viewAngle;
+  p.camera = saved;
   return p;
 }
 

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "iastudio/constraint_system.h"
+#include "iastudio/project.h"
 #include "iastudio/settings.h"
 #include "iastudio/topology.h"
 
@@ -34,6 +35,7 @@ struct OpenedModel {
   PreparedModel prepared;
   QString modelSpec;
   bool merged = false;
+  std::optional<ProjectCamera> camera;  ///< a project's saved view
 };
 
 class ModelSession : public QObject {

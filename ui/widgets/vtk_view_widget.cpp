@@ -196,6 +196,12 @@ void VtkViewWidget::setSurfaceDisplay(SurfaceDisplay display) {
 
 CameraState VtkViewWidget::cameraState() const { return cameraStateOf(vtk_->renderer); }
 
+void VtkViewWidget::setCameraState(const CameraState& state) {
+  applyCameraState(vtk_->renderer, state);
+  fitted_.reset();  // no longer one of the standard views: a resize must not refit it
+  update();
+}
+
 void VtkViewWidget::setCameraView(CameraView view) {
   if (!box_) return;
   fitted_ = view;

@@ -38,6 +38,8 @@ class VtkViewWidget : public QOpenGLWidget {
   void setHighlight(std::optional<PickedEntity> entity);
   void setCameraView(CameraView view);
   [[nodiscard]] CameraState cameraState() const;
+  /// Puts the camera where `state` says (a reopened project's view); a resize keeps it.
+  void setCameraState(const CameraState& state);
   /// Draws (or with nullptr removes) a surface's vertex types and curve-use labels.
   void setSurfaceOverlay(const SurfaceOverlay* overlay);
   /// Draws (or with nullptr removes) the swept volumes' linking sets, super-vertices and paths.

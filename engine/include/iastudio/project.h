@@ -7,7 +7,9 @@
 //  "settings": {...the settings document...}, "solution": [8, 26, ...]}   (solution optional)
 // An example model's spec is "example:NAME" and its hash "example" (built in, nothing to compare).
 
+#include <array>
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,12 +19,19 @@
 
 namespace iastudio {
 
+/// The view's camera when the project was saved; the GUI puts it back when the project opens.
+struct ProjectCamera {
+  std::array<double, 3> position{0, 0, 1}, focalPoint{0, 0, 0}, viewUp{0, 1, 0};
+  double viewAngle = 30;  ///< degrees, in (0, 180)
+};
+
 struct Project {
   std::string modelSpec;  ///< a file path (absolute) or "example:NAME"
   std::string modelHash;  ///< contentHash(modelSpec) when saved
   bool merge = false;     ///< the model is imprinted and merged after loading (merge.h)
   Settings settings;
   std::vector<long> solution;  ///< the last intervals per curve (curve id - 1), when solved
+  std::optional<ProjectCamera> camera;
 };
 
 /// "crc32:<hex>:<bytes>" of a model file (zlib's CRC-32 of its bytes), "example" for a built-in

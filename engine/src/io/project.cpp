@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,46 @@ std::string contentHash(const std::string& spec) {
   return text;
 }
 
+namespace {
+
+/// The "camera" block; every value finite, the camera not at its focal point, an up direction.
+ProjectCamera parseCamera(const json& c, const std::string& path) {
+  if (!c.is_object())
+    throw InputError(path +
+                     ": camera: expected {\"position\", \"focal_point\", \"view_up\", "
+                     "\"view_angle\"}");
+  auto vector = [&](const char* key) {
+    const std::string where = path + ": camera." + key;
+    if (!c.contains(key) || !c[key].is_array() || c[key].size() != 3)
+      throw InputError(where + ": expected [x, y, z]");
+    std::array<double, 3> v{};
+    for (size_t i = 0; i < 3; ++i) {
+      if (!c[key][i].is_number() || !std::isfinite(c[key][i].get<double>()))
+        throw InputError(where + ": expected finite numbers");
+      v[i] = c[key][i].get<double>();
+    }
+    return v;
+  };
+  ProjectCamera camera;
+  camera.position = vector("position");
+  camera.focalPoint = vector("focal_point");
+  camera.viewUp = vector("view_up");
+  if (camera.position == camera.focalPoint)
+    throw InputError(path + ": camera: position and focal_point are the same point");
+  if (camera.viewUp == std::array<double, 3>{0, 0, 0})
+    throw InputError(path + ": camera.view_up: expected a direction, not 0, 0, 0");
+  if (c.contains("view_angle")) {
+    const json& a = c["view_angle"];
+    if (!a.is_number() || !std::isfinite(a.get<double>()) || a.get<double>() <= 0 ||
+        a.get<double>() >= 180)
+      throw InputError(path + ": camera.view_angle: expected degrees between 0 and 180");
+    camera.viewAngle = a.get<double>();
+  }
+  return camera;
+}
+
+}  // namespace
+
 std::string projectToJson(const Project& p) {
   json doc;
   doc["format"] = kFormat;
@@ -50,6 +91,11 @@ std::string projectToJson(const Project& p) {
   if (p.merge) doc["model"]["merge"] = true;
   doc["settings"] = json::parse(settingsToJson(p.settings));
   if (!p.solution.empty()) doc["solution"] = p.solution;
+  if (p.camera)
+    doc["camera"] = {{"position", p.camera->position},
+                     {"focal_point", p.camera->focalPoint},
+                     {"view_up", p.camera->viewUp},
+                     {"view_angle", p.camera->viewAngle}};
   return doc.dump(2) + "\n";
 }
 
@@ -92,6 +138,7 @@ Project parseProject(const std::string& text, const std::string& path) {
       p.solution.push_back(x[i].get<long>());
     }
   }
+  if (doc.contains("camera")) p.camera = parseCamera(doc["camera"], path);
   return p;
 }
 

@@ -52,6 +52,7 @@ TEST(Project, RoundTripKeepsModelHashAndSettings) {
   p.settings.curves[3] = {std::nullopt, 8.0, Firmness::Hard, std::nullopt, std::nullopt};
   p.settings.sweeps[1].direction = Vec3{0, 0, -1};
   p.solution = std::vector<long>(15, 3);
+  p.camera = ProjectCamera{{4, -3, 2.5}, {0.5, 0.5, 0.5}, {0, 0, 1}, 25};
   const fs::path file = dir / "a.iaproj";
   writeProject(p, file.string());
   const Project back = readProject(file.string());
@@ -59,6 +60,11 @@ TEST(Project, RoundTripKeepsModelHashAndSettings) {
   EXPECT_EQ(back.modelHash, p.modelHash);
   EXPECT_EQ(settingsToJson(back.settings), settingsToJson(p.settings));
   EXPECT_EQ(back.solution, p.solution);
+  ASSERT_TRUE(back.camera.has_value());
+  EXPECT_EQ(back.camera->position, p.camera->position);
+  EXPECT_EQ(back.camera->focalPoint, p.camera->focalPoint);
+  EXPECT_EQ(back.camera->viewUp, p.camera->viewUp);
+  EXPECT_EQ(back.camera->viewAngle, 25);
   EXPECT_EQ(loadProjectModel(back).curves().size(), 15u);
   // No temporary file is left beside it.
   int files = 0;
@@ -93,6 +99,32 @@ TEST(Project, BadProjectsAreRefusedNamingTheFile) {
             std::string::npos);
   EXPECT_EQ(failure([&] { (void)readProject((dir / "missing.iaproj").string()); }),
             (dir / "missing.iaproj").string() + ": cannot open the project file");
+  // A camera that cannot be put back is refused naming its field.
+  const std::string head =
+      R"({"format": "iastudio-project/1", "model": {"spec": "example:l-block", "hash": "example"},
+          "camera": )";
+  const std::pair<const char*, const char*> cameras[] = {
+      {R"({"position": [1, 2], "focal_point": [0, 0, 0], "view_up": [0, 0, 1]})",
+       "camera.position: expected [x, y, z]"},
+      {R"({"position": [1, 2, 3], "focal_point": [0, "a", 0], "view_up": [0, 0, 1]})",
+       "camera.focal_point: expected finite numbers"},
+      {R"({"position": [1, 2, 3], "focal_point": [1, 2, 3], "view_up": [0, 0, 1]})",
+       "camera: position and focal_point are the same point"},
+      {R"({"position": [1, 2, 3], "focal_point": [0, 0, 0], "view_up": [0, 0, 0]})",
+       "camera.view_up: expected a direction"},
+      {R"({"position": [1, 2, 3], "focal_point": [0, 0, 0], "view_up": [0, 0, 1],
+           "view_angle": 0})",
+       "camera.view_angle: expected degrees between 0 and 180"},
+      {R"([1, 2, 3])", "camera: expected {"}};
+  for (const auto& [camera, message] : cameras) {
+    std::ofstream(file) << head << camera << "}";
+    EXPECT_NE(failure([&] { (void)readProject(file.string()); }).find(message), std::string::npos)
+        << camera;
+  }
+  std::ofstream(file)
+      << head << R"({"position": [1, 2, 3], "focal_point": [0, 0, 0], "view_up": [0, 0, 1]})"
+      << "}";
+  EXPECT_EQ(readProject(file.string()).camera->viewAngle, 30);  // the default when left out
   fs::remove_all(dir);
 }
 
@@ -100,7 +132,7 @@ TEST(Project, AChangedOrMissingModelIsReportedNotApplied) {
   const fs::path dir = scratch();
   const fs::path step = dir / "part.step";
   writeStep(buildExample("l-block"), step.string());
-  Project p{step.string(), contentHash(step.string()), false, {}, {}};
+  Project p{step.string(), contentHash(step.string()), false, {}, {}, std::nullopt};
   writeStep(buildExample("through-hole-block"), step.string());  // someone edits the part
   const std::string changed = failure([&] { (void)loadProjectModel(p); });
   EXPECT_NE(changed.find("part.step: changed since the project was saved"), std::string::npos)
@@ -141,7 +173,7 @@ TEST(Project, AFailedWriteLeavesTheOldFileAndNoLitter) {
 TEST(Project, AMergedProjectLoadsItsModelMergedAgain) {
   const fs::path dir = scratch();
   const std::string boxes = (fs::path(IASTUDIO_DATA_DIR) / "two-touching-boxes.step").string();
-  Project p{boxes, contentHash(boxes), true, {}, {}};
+  Project p{boxes, contentHash(boxes), true, {}, {}, std::nullopt};
   const fs::path file = dir / "merged.iaproj";
   writeProject(p, file.string());
   EXPECT_NE(content(file).find("\"merge\": true"), std::string::npos);
