@@ -166,3 +166,47 @@ TEST_F(GuiTest, SurfacesCanBeSeenThroughOrLeftOutAndTheChoiceOutlivesTheModel) {
   EXPECT_TRUE(actor()->GetVisibility());
   EXPECT_DOUBLE_EQ(actor()->GetProperty()->GetOpacity(), 1.0);
 }
+
+TEST_F(GuiTest, ThePickFilterDecidesWhatAClickFindsAndARestingPointerNamesIt) {
+  const Model& model = *window_->model();
+  // The flank line nearest the eye, as in ClickOnACurveSelectsTheCurve, and the top cap.
+  Id line = 0;
+  double score = -1e9;
+  for (const Curve& c : model.curves()) {
+    if (c.geometry != "line" || std::abs(c.startTangent.z) < 0.99) continue;
+    if (c.midpoint.x - c.midpoint.y > score) score = c.midpoint.x - c.midpoint.y, line = c.id;
+  }
+  ASSERT_NE(line, 0);
+  const QPoint onLine = window_->view()->projectToWidget(model.curve(line).midpoint);
+  const QPoint onTop = onCamTop();
+  // Curves only: the cap under the pointer is not found, the line is.
+  menuAction(*window_, "Pick curves o&nly")->trigger();
+  EXPECT_EQ(window_->view()->pickFilter(), PickFilter::CurvesOnly);
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, onTop);
+  EXPECT_FALSE(window_->selection().has_value());
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, onLine);
+  ASSERT_TRUE(window_->selection().has_value());
+  EXPECT_EQ(window_->selection()->kind, EntityKind::Curve);
+  // Surfaces only: at the line the flank surface behind it is found.
+  menuAction(*window_, "Pick surfaces onl&y")->trigger();
+  QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, onLine);
+  ASSERT_TRUE(window_->selection().has_value());
+  EXPECT_EQ(window_->selection()->kind, EntityKind::Surface);
+  // The filter outlives the model.
+  ASSERT_TRUE(window_->openModel("example:l-block"));
+  EXPECT_EQ(window_->view()->scene()->pickFilter(), PickFilter::SurfacesOnly);
+  menuAction(*window_, "Pick curves an&d surfaces")->trigger();
+  ASSERT_TRUE(window_->openModel("example:cam-shaft"));
+  // Hover: resting on the line names it; moving on clears the name until the pointer rests.
+  QTest::mouseMove(window_->view(), onLine);
+  QElapsedTimer clock;
+  clock.start();
+  while (window_->view()->hoverText().isEmpty() && clock.elapsed() < 3000)
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  EXPECT_EQ(window_->view()->hoverText(), QString("curve %1").arg(line));
+  // On the background, once the pointer rests there too: no name.
+  QTest::mouseMove(window_->view(), QPoint(3, 3));
+  clock.restart();
+  while (clock.elapsed() < 600) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  EXPECT_TRUE(window_->view()->hoverText().isEmpty()) << window_->view()->hoverText().toStdString();
+}

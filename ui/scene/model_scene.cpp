@@ -543,6 +543,9 @@ std::optional<PickedEntity> ModelScene::pick(vtkRenderer* renderer, double x, do
        {std::tuple{curveActor_.Get(), curves_.Get(), EntityKind::Curve},
         std::tuple{surfaceActor_.Get(), surfaces_.Get(), EntityKind::Surface}}) {
     if (!actor->GetVisibility()) continue;  // wireframe: no surface to click on
+    if ((kind == EntityKind::Curve && pickFilter_ == PickFilter::SurfacesOnly) ||
+        (kind == EntityKind::Surface && pickFilter_ == PickFilter::CurvesOnly))
+      continue;
     picker_->InitializePickList();
     picker_->AddPickList(actor);
     picker_->PickFromListOn();

@@ -81,6 +81,9 @@ class ModelScene {
   /// The curve or surface under display position (x, y) (VTK's pixel convention: origin bottom
   /// left); curves win over the surface behind them.
   [[nodiscard]] std::optional<PickedEntity> pick(vtkRenderer* renderer, double x, double y) const;
+  /// Which kinds pick() may return.
+  void setPickFilter(PickFilter filter) { pickFilter_ = filter; }
+  [[nodiscard]] PickFilter pickFilter() const { return pickFilter_; }
 
   [[nodiscard]] vtkActor* surfaceActor() const;
   [[nodiscard]] vtkActor* curveActor() const;
@@ -108,6 +111,7 @@ class ModelScene {
   vtkSmartPointer<vtkProp> ratioBar_;  // the colour bar while coloured by ratio
   SurfaceDisplay surfaceDisplay_ = SurfaceDisplay::Shaded;
   bool interacting_ = false;
+  PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
   bool intervalsStale_ = false;
   std::vector<vtkSmartPointer<vtkProp>> heavyProps_;  // what setInteracting(true) leaves out
   std::set<const vtkProp*> sweepPathsAndLegend_;      // of sweepProps_, kept while interacting

@@ -11,4 +11,8 @@ struct PickedEntity {
   Id id = 0;
 };
 
+/// What a click or hover may hit (View > Pick): a curve in front of a surface wins unless only
+/// surfaces are picked; a surface is found behind its curves when only surfaces are.
+enum class PickFilter { CurvesAndSurfaces, CurvesOnly, SurfacesOnly };
+
 }  // namespace iastudio::ui

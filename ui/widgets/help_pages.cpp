@@ -73,6 +73,8 @@ QString viewGuideHtml() {
       "break.</p>"
       "<p><b>View &gt; Transparent surfaces</b> shows what is inside: a blind hole's target, "
       "paths through the solid. <b>Wireframe</b> leaves the surfaces out.</p>"
+      "<p>Rest the pointer on a curve or surface to see its name; View &gt; Pick chooses "
+      "whether clicks find curves, surfaces or both.</p>"
       "<p>While you drag a model of more than 2,000 curves the markers, node marks and labels "
       "are left out so that the view follows the mouse; they come back on release.</p>");
 }

@@ -213,6 +213,8 @@ void MainWindow::buildMenus() {
   viewMenu->addSeparator();
   addSurfaceDisplayActions(viewMenu);
   viewMenu->addSeparator();
+  addPickFilterActions(viewMenu);
+  viewMenu->addSeparator();
   addVolumeActions(viewMenu);
   addHelpMenu();
   for (QAction* top : menuBar()->actions())

@@ -61,6 +61,24 @@ void MainWindow::addSurfaceDisplayActions(QMenu* view) {
   }
 }
 
+void MainWindow::addPickFilterActions(QMenu* view) {
+  auto* group = new QActionGroup(this);
+  const std::tuple<const char*, PickFilter, const char*> filters[] = {
+      {"Pick curves an&d surfaces", PickFilter::CurvesAndSurfaces,
+       "A click selects the curve near the pointer, else the surface under it"},
+      {"Pick curves o&nly", PickFilter::CurvesOnly, "Clicks and hovering find curves only"},
+      {"Pick surfaces onl&y", PickFilter::SurfacesOnly,
+       "Clicks and hovering find surfaces only, also right beside their curves"}};
+  for (const auto& [label, filter, what] : filters) {
+    const PickFilter f = filter;
+    QAction* action = describe(
+        view->addAction(tr(label), this, [this, f] { view_->setPickFilter(f); }), tr(what));
+    action->setCheckable(true);
+    action->setChecked(f == PickFilter::CurvesAndSurfaces);
+    group->addAction(action);
+  }
+}
+
 bool MainWindow::imprintAndMergeVolumes() {
   if (!session_) return false;
   if (session_->model().volumes().size() < 2) {

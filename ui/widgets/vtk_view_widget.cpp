@@ -1,5 +1,8 @@
 #include "vtk_view_widget.h"
 
+#include <QTimer>
+#include <QToolTip>
+
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
@@ -32,7 +35,12 @@ double ratio(const QWidget* w) { return w->devicePixelRatioF(); }
 
 VtkViewWidget::VtkViewWidget(QWidget* parent)
     : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()) {
-  setMouseTracking(false);
+  // Tracking for the hover tooltip; the pick waits for the pointer to rest.
+  setMouseTracking(true);
+  hoverTimer_ = new QTimer(this);
+  hoverTimer_->setSingleShot(true);
+  hoverTimer_->setInterval(300);
+  connect(hoverTimer_, &QTimer::timeout, this, &VtkViewWidget::showHover);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 150);
   Vtk& v = *vtk_;
@@ -132,6 +140,7 @@ void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   box_ = model->boundingBox();
   scene_ = std::make_unique<ModelScene>(std::move(model));
   scene_->addTo(v.renderer);
+  scene_->setPickFilter(pickFilter_);
   scene_->setSurfaceDisplay(surfaceDisplay_);
   fitted_ = CameraView::Iso;
   applyCameraView(v.renderer, CameraView::Iso, *box_);
@@ -275,6 +284,26 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
   forwardMouse(event, vtkCommand::MouseMoveEvent);
+  // Hover: the entity under a resting pointer, named in a tooltip; never while dragging.
+  hoverText_.clear();
+  QToolTip::hideText();
+  if (event->buttons() == Qt::NoButton && scene_) {
+    hoverAt_ = event->position().toPoint();
+    hoverTimer_->start();
+  } else {
+    hoverTimer_->stop();
+  }
+}
+
+void VtkViewWidget::showHover() {
+  const std::optional<PickedEntity> entity = pickAt(hoverAt_);
+  hoverText_ = entity ? QString::fromStdString(displayName(entity->kind, entity->id)) : QString();
+  if (!hoverText_.isEmpty()) QToolTip::showText(mapToGlobal(hoverAt_), hoverText_, this);
+}
+
+void VtkViewWidget::setPickFilter(PickFilter filter) {
+  pickFilter_ = filter;
+  if (scene_) scene_->setPickFilter(filter);
 }
 
 void VtkViewWidget::wheelEvent(QWheelEvent* event) {

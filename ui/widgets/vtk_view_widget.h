@@ -17,6 +17,8 @@ class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
 
+class QTimer;
+
 namespace iastudio::ui {
 
 class ModelScene;  // VTK behind it: only vtk_view_widget.cpp sees its definition
@@ -56,6 +58,12 @@ class VtkViewWidget : public QOpenGLWidget {
   void setSurfaceDisplay(SurfaceDisplay display);
   /// The entity under a widget position (Qt's convention: origin top left, logical pixels).
   [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
+  /// Which kinds a click or hover picks (kept across models).
+  void setPickFilter(PickFilter filter);
+  [[nodiscard]] PickFilter pickFilter() const { return pickFilter_; }
+  /// What the pointer rests on ("curve 12"), shown as a tooltip after a short rest; empty when
+  /// nothing.
+  [[nodiscard]] const QString& hoverText() const { return hoverText_; }
   /// Widget position (logical pixels) where a model point is drawn; for tests and tooltips.
   [[nodiscard]] QPoint projectToWidget(Vec3 point) const;
   [[nodiscard]] const ModelScene* scene() const { return scene_.get(); }
@@ -76,6 +84,7 @@ class VtkViewWidget : public QOpenGLWidget {
 
  private:
   void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+  void showHover();
   void releaseGraphics();
 
   struct Vtk;
@@ -87,6 +96,10 @@ class VtkViewWidget : public QOpenGLWidget {
   /// framing does not depend on the widget's size when the model was opened.
   std::optional<CameraView> fitted_;
   QPoint pressPosition_;
+  PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
+  QTimer* hoverTimer_ = nullptr;  // a pick once the pointer rests, not on every move
+  QPoint hoverAt_;
+  QString hoverText_;
   bool initialized_ = false;
   QMetaObject::Connection contextHook_;
 };
