@@ -34,11 +34,21 @@ QPoint GuiTest::onCamTop() const {
   return window_->view()->projectToWidget(best + Vec3{-0.3, 0, 0});
 }
 
+namespace {
+QAction* findIn(QMenu* menu, const QString& text) {
+  for (QAction* action : menu->actions()) {
+    if (action->text().startsWith(text)) return action;
+    if (action->menu())
+      if (QAction* inner = findIn(action->menu(), text)) return inner;
+  }
+  return nullptr;
+}
+}  // namespace
+
 QAction* menuAction(QMainWindow& window, const QString& text) {
   for (QAction* menu : window.menuBar()->actions())
     if (menu->menu())
-      for (QAction* action : menu->menu()->actions())
-        if (action->text().startsWith(text)) return action;
+      if (QAction* action = findIn(menu->menu(), text)) return action;
   return nullptr;
 }
 

@@ -167,7 +167,7 @@ TEST_F(GuiTest, SurfacesCanBeSeenThroughOrLeftOutAndTheChoiceOutlivesTheModel) {
   EXPECT_DOUBLE_EQ(actor()->GetProperty()->GetOpacity(), 1.0);
 }
 
-TEST_F(GuiTest, ThePickFilterDecidesWhatAClickFindsAndARestingPointerNamesIt) {
+TEST_F(GuiTest, ThePickFilterAndTheLayersShownOutliveTheModelAndARestingPointerNamesIt) {
   const Model& model = *window_->model();
   // The flank line nearest the eye, as in ClickOnACurveSelectsTheCurve, and the top cap.
   Id line = 0;
@@ -192,9 +192,17 @@ TEST_F(GuiTest, ThePickFilterDecidesWhatAClickFindsAndARestingPointerNamesIt) {
   QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier, onLine);
   ASSERT_TRUE(window_->selection().has_value());
   EXPECT_EQ(window_->selection()->kind, EntityKind::Surface);
-  // The filter outlives the model.
+  // The filter outlives the model, as do the layers switched off in View > Show.
+  QAction* markers = menuAction(*window_, "Sweep &markers");
+  ASSERT_NE(markers, nullptr);
+  markers->setChecked(false);
+  EXPECT_FALSE(window_->view()->scene()->layerVisible(SceneLayer::SweepMarkers));
   ASSERT_TRUE(window_->openModel("example:l-block"));
   EXPECT_EQ(window_->view()->scene()->pickFilter(), PickFilter::SurfacesOnly);
+  EXPECT_FALSE(window_->view()->scene()->layerVisible(SceneLayer::SweepMarkers));
+  EXPECT_TRUE(window_->view()->scene()->layerVisible(SceneLayer::Intervals));
+  markers->setChecked(true);
+  EXPECT_TRUE(window_->view()->scene()->layerVisible(SceneLayer::SweepMarkers));
   menuAction(*window_, "Pick curves an&d surfaces")->trigger();
   ASSERT_TRUE(window_->openModel("example:cam-shaft"));
   // Hover: resting on the line names it; moving on clears the name until the pointer rests.

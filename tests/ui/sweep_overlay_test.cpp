@@ -102,7 +102,7 @@ size_t visibleProps(vtkRenderer* renderer) {
   return n;
 }
 
-TEST(ModelScene, ADragOnALargeModelLeavesOutMarkersAndNodeMarksAndTheReleaseBringsThemBack) {
+TEST(ModelScene, ADragOnALargeModelLeavesOutMarkersAndNodeMarksAndLayersCanBeSwitchedOff) {
   for (const char* spec : {"example:plate-holes-700", "example:cam-shaft"}) {
     SCOPED_TRACE(spec);
     auto model = std::make_shared<Model>(loadModel(spec));
@@ -127,11 +127,25 @@ TEST(ModelScene, ADragOnALargeModelLeavesOutMarkersAndNodeMarksAndTheReleaseBrin
     } else {
       EXPECT_EQ(visibleProps(renderer), all);
     }
-    // A new solve while dragging draws everything again, as does the release.
+    // A new solve while dragging is drawn as light as the rest; the release shows everything.
+    const size_t light = visibleProps(renderer);
     scene.setIntervals(&solution.result.x);
+    EXPECT_EQ(visibleProps(renderer), light);
+    scene.setInteracting(false);
     EXPECT_EQ(visibleProps(renderer), all);
+    // Layers switched off stay off through a drag and a new solve; on again, all is back.
+    scene.setLayerVisible(SceneLayer::Intervals, false);
+    scene.setLayerVisible(SceneLayer::SweepMarkers, false);
+    const size_t without = visibleProps(renderer);
+    EXPECT_LE(without + 4, all);  // node marks, spheres (two), ties
     scene.setInteracting(true);
     scene.setInteracting(false);
+    scene.setIntervals(&solution.result.x);
+    EXPECT_EQ(visibleProps(renderer), without);
+    scene.setLayerVisible(SceneLayer::Legend, false);
+    EXPECT_LT(visibleProps(renderer), without);
+    for (SceneLayer l : {SceneLayer::Intervals, SceneLayer::SweepMarkers, SceneLayer::Legend})
+      scene.setLayerVisible(l, true);
     EXPECT_EQ(visibleProps(renderer), all);
   }
 }

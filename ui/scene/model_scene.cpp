@@ -219,19 +219,30 @@ vtkActor* ModelScene::curveActor() const { return curveActor_; }
 void ModelScene::setInteracting(bool on) {
   if (on == interacting_) return;
   interacting_ = on;
-  if (on) {
-    heavyProps_.clear();
-    if (model_->curves().size() <= kLightCurves) return;
-    heavyProps_.push_back(vertexActor_);
-    // Interval marks and labels; of the sweep overlay everything but the path tubes and legend
-    // (the spheres, ties and super-vertex labels).
-    for (const auto& p : intervalProps_) heavyProps_.push_back(p);
-    for (const auto& p : sweepProps_)
-      if (sweepPathsAndLegend_.count(p.Get()) == 0) heavyProps_.push_back(p);
-    for (const auto& p : heavyProps_) p->VisibilityOff();
-  } else {
-    for (const auto& p : heavyProps_) p->VisibilityOn();
-    heavyProps_.clear();
+  applyVisibility();
+}
+
+void ModelScene::setLayerVisible(SceneLayer layer, bool on) {
+  if (on)
+    hiddenLayers_.erase(layer);
+  else
+    hiddenLayers_.insert(layer);
+  applyVisibility();
+}
+
+void ModelScene::applyVisibility() {
+  // While the camera moves on a large model, the markers, ties, node marks and labels are left
+  // out; surfaces, curves, paths and the legend stay.
+  const bool light = interacting_ && model_->curves().size() > kLightCurves;
+  vertexActor_->SetVisibility(!light);
+  for (const auto& p : intervalProps_)
+    p->SetVisibility(layerVisible(SceneLayer::Intervals) && !light);
+  for (const auto& p : sweepProps_) {
+    const bool path = sweepPaths_.count(p.Get()) > 0, legend = sweepLegend_.count(p.Get()) > 0;
+    const SceneLayer layer = path     ? SceneLayer::SweepPaths
+                             : legend ? SceneLayer::Legend
+                                      : SceneLayer::SweepMarkers;
+    p->SetVisibility(layerVisible(layer) && (path || legend || !light));
   }
 }
 
@@ -338,7 +349,6 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   const Rgb ink = stale ? Rgb{0.55, 0.56, 0.58} : Rgb{0.05, 0.25, 0.55};
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->RemoveViewProp(prop);
-  setInteracting(false);
   intervalProps_.clear();
   if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -372,6 +382,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   actor->GetProperty()->LightingOff();
   actor->PickableOff();
   intervalProps_.push_back(actor);
+  applyVisibility();
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->AddViewProp(prop);
 }
@@ -425,9 +436,9 @@ void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
 void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   if (renderer_)
     for (const auto& prop : sweepProps_) renderer_->RemoveViewProp(prop);
-  setInteracting(false);
   sweepProps_.clear();
-  sweepPathsAndLegend_.clear();
+  sweepPaths_.clear();
+  sweepLegend_.clear();
   surfaceColors_.clear();
   if (overlay) surfaceColors_ = overlay->surfaceColors;
   recolor();
@@ -478,11 +489,12 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tubes->SetNumberOfSides(overlay->paths.size() > 200 ? 6 : 12);
   tubes->CappingOn();
   sweepProps_.push_back(pointColoredActor(tubes));
-  sweepPathsAndLegend_.insert(sweepProps_.back().Get());
+  sweepPaths_.insert(sweepProps_.back().Get());
   for (auto& prop : legendPanel(overlay->legend)) {
     sweepProps_.push_back(prop);
-    sweepPathsAndLegend_.insert(prop.Get());
+    sweepLegend_.insert(prop.Get());
   }
+  applyVisibility();
   if (renderer_)
     for (const auto& prop : sweepProps_) renderer_->AddViewProp(prop);
 }

@@ -71,10 +71,15 @@ class ModelScene {
   [[nodiscard]] SurfaceDisplay surfaceDisplay() const { return surfaceDisplay_; }
   /// While the camera moves: on a large model (more than kLightCurves curves) the markers,
   /// ties, node marks and labels are left out of the frame, so a drag stays fluid on software
-  /// GL; surfaces, curves, paths and the legend stay. Off draws everything again.
+  /// GL; surfaces, curves, paths and the legend stay. Overlays drawn meanwhile follow the same
+  /// rule; off draws everything again.
   void setInteracting(bool on);
   [[nodiscard]] bool interacting() const { return interacting_; }
   static constexpr size_t kLightCurves = 2000;
+  /// Overlay layers the user can switch off (View > Show): the choice holds for overlays drawn
+  /// later in this scene as well.
+  void setLayerVisible(SceneLayer layer, bool on);
+  [[nodiscard]] bool layerVisible(SceneLayer layer) const { return !hiddenLayers_.count(layer); }
   /// Curves drawn thick besides the highlighted entity (a selected constraint row's curves).
   void setEmphasizedCurves(const std::vector<Id>& curves);
   [[nodiscard]] const std::vector<Id>& emphasizedCurves() const { return emphasized_; }
@@ -91,6 +96,9 @@ class ModelScene {
  private:
   void recolor();
   void addColorArrays();
+  /// Each overlay prop shown when its layer is on and, while interacting on a large model, it
+  /// is not one of the heavy ones.
+  void applyVisibility();
 
   SceneStyle style_;
   vtkSmartPointer<vtkPolyData> surfaces_, curves_, vertices_;
@@ -113,8 +121,8 @@ class ModelScene {
   bool interacting_ = false;
   PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
   bool intervalsStale_ = false;
-  std::vector<vtkSmartPointer<vtkProp>> heavyProps_;  // what setInteracting(true) leaves out
-  std::set<const vtkProp*> sweepPathsAndLegend_;      // of sweepProps_, kept while interacting
+  std::set<const vtkProp*> sweepPaths_, sweepLegend_;  // of sweepProps_; the rest are markers
+  std::set<SceneLayer> hiddenLayers_;
 };
 
 }  // namespace iastudio::ui

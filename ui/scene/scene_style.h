@@ -28,6 +28,14 @@ enum class SurfaceDisplay { Shaded, Transparent, Wireframe };
   return std::nullopt;
 }
 
+/// The overlays a user can switch off one by one.
+enum class SceneLayer {
+  SweepMarkers,  ///< super- and sub-vertex spheres, their ties, source/target labels
+  SweepPaths,    ///< the edge paths' tubes
+  Legend,        ///< the linking-set legend
+  Intervals,     ///< node marks and interval counts
+};
+
 struct SceneStyle {
   Rgb background{0.93, 0.94, 0.96};
   Rgb backgroundTop{0.78, 0.82, 0.88};

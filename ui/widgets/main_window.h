@@ -145,6 +145,7 @@ class MainWindow : public QMainWindow {
   /// View > Shaded / Transparent surfaces / Wireframe (main_window_volumes.cpp).
   void addSurfaceDisplayActions(QMenu* view);
   void addPickFilterActions(QMenu* view);
+  void addLayerActions(QMenu* view);
   /// Edit > sizes (main_window_sizes.cpp).
   void addSizeActions(QMenu* edit);
   /// Gives a menu action its tooltip and status-bar text (what it does, in a sentence).

@@ -213,6 +213,7 @@ void MainWindow::buildMenus() {
   viewMenu->addSeparator();
   addSurfaceDisplayActions(viewMenu);
   viewMenu->addSeparator();
+  addLayerActions(viewMenu);
   addPickFilterActions(viewMenu);
   viewMenu->addSeparator();
   addVolumeActions(viewMenu);

@@ -61,6 +61,26 @@ void MainWindow::addSurfaceDisplayActions(QMenu* view) {
   }
 }
 
+void MainWindow::addLayerActions(QMenu* view) {
+  QMenu* show = view->addMenu(tr("S&how"));
+  show->setToolTipsVisible(true);
+  describe(show->menuAction(),
+           tr("Draw or leave out each overlay: markers, paths, legend, counts"));
+  const std::tuple<const char*, SceneLayer, const char*> layers[] = {
+      {"Sweep &markers", SceneLayer::SweepMarkers,
+       "Super- and sub-vertex spheres, their ties and the source/target labels"},
+      {"Sweep &paths", SceneLayer::SweepPaths, "The edge paths the sweep graph search found"},
+      {"&Legend", SceneLayer::Legend, "The linking-set legend, top left"},
+      {"&Intervals", SceneLayer::Intervals, "Node marks along the curves and interval counts"}};
+  for (const auto& [label, layer, what] : layers) {
+    const SceneLayer l = layer;
+    QAction* action = describe(show->addAction(tr(label)), tr(what));
+    action->setCheckable(true);
+    action->setChecked(true);
+    connect(action, &QAction::toggled, this, [this, l](bool on) { view_->setLayerVisible(l, on); });
+  }
+}
+
 void MainWindow::addPickFilterActions(QMenu* view) {
   auto* group = new QActionGroup(this);
   const std::tuple<const char*, PickFilter, const char*> filters[] = {

@@ -141,6 +141,7 @@ void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   scene_ = std::make_unique<ModelScene>(std::move(model));
   scene_->addTo(v.renderer);
   scene_->setPickFilter(pickFilter_);
+  for (SceneLayer layer : hiddenLayers_) scene_->setLayerVisible(layer, false);
   scene_->setSurfaceDisplay(surfaceDisplay_);
   fitted_ = CameraView::Iso;
   applyCameraView(v.renderer, CameraView::Iso, *box_);
@@ -299,6 +300,15 @@ void VtkViewWidget::showHover() {
   const std::optional<PickedEntity> entity = pickAt(hoverAt_);
   hoverText_ = entity ? QString::fromStdString(displayName(entity->kind, entity->id)) : QString();
   if (!hoverText_.isEmpty()) QToolTip::showText(mapToGlobal(hoverAt_), hoverText_, this);
+}
+
+void VtkViewWidget::setLayerVisible(SceneLayer layer, bool on) {
+  if (on)
+    hiddenLayers_.erase(layer);
+  else
+    hiddenLayers_.insert(layer);
+  if (scene_) scene_->setLayerVisible(layer, on);
+  update();
 }
 
 void VtkViewWidget::setPickFilter(PickFilter filter) {

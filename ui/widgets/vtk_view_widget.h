@@ -60,6 +60,8 @@ class VtkViewWidget : public QOpenGLWidget {
   [[nodiscard]] std::optional<PickedEntity> pickAt(QPoint position) const;
   /// Which kinds a click or hover picks (kept across models).
   void setPickFilter(PickFilter filter);
+  /// An overlay layer shown or not (kept across models).
+  void setLayerVisible(SceneLayer layer, bool on);
   [[nodiscard]] PickFilter pickFilter() const { return pickFilter_; }
   /// What the pointer rests on ("curve 12"), shown as a tooltip after a short rest; empty when
   /// nothing.
@@ -97,6 +99,7 @@ class VtkViewWidget : public QOpenGLWidget {
   std::optional<CameraView> fitted_;
   QPoint pressPosition_;
   PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
+  std::set<SceneLayer> hiddenLayers_;
   QTimer* hoverTimer_ = nullptr;  // a pick once the pointer rests, not on every move
   QPoint hoverAt_;
   QString hoverText_;
