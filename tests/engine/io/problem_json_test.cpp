@@ -147,6 +147,15 @@ TEST(Problem, HostileNumbersAndNestingAreClearInputErrors) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   EXPECT_NE(readFailure(deep).find("p.json: not valid JSON (nested more than 64 levels deep)"),
             std::string::npos);
+  // 64 levels are read (as far as nesting goes: then the document is not a problem), 65 are not,
+  // and brackets inside strings do not count.
+  const std::string at64 = std::string(64, '[') + std::string(64, ']');
+  const std::string at65 = std::string(65, '[') + std::string(65, ']');
+  EXPECT_EQ(readFailure(at64).find("nested more than"), std::string::npos) << readFailure(at64);
+  EXPECT_NE(readFailure(at65).find("nested more than 64 levels deep"), std::string::npos);
+  const std::string quoted =
+      R"({"format": "ia-problem/1", "name": "[[[[\"{{{{", "variables": [{"goal": 2}], "constraints": []})";
+  EXPECT_EQ(readFailure(quoted), "no error") << "a bracket inside a string counted as nesting";
 }
 
 TEST(Problem, DevicesAreRefusedBeforeTheyAreOpened) {
