@@ -58,16 +58,22 @@ TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {
   EXPECT_TRUE(window_->tree()->selectedItems().isEmpty());
 }
 
-TEST_F(GuiTest, ClickOnACurveSelectsTheCurve) {
-  const Model& model = *window_->model();
-  // The vertical flank line nearest the eye (the iso view looks from +x, -y, +z).
+namespace {
+/// The vertical flank line of the cam shaft nearest the eye (the iso view looks from +x, -y, +z).
+Id nearestFlankLine(const Model& model) {
   Id nearest = 0;
   double score = -1e9;
   for (const Curve& c : model.curves()) {
     if (c.geometry != "line" || std::abs(c.startTangent.z) < 0.99) continue;
-    const double d = c.midpoint.x - c.midpoint.y;
-    if (d > score) score = d, nearest = c.id;
+    if (c.midpoint.x - c.midpoint.y > score) score = c.midpoint.x - c.midpoint.y, nearest = c.id;
   }
+  return nearest;
+}
+}  // namespace
+
+TEST_F(GuiTest, ClickOnACurveSelectsTheCurve) {
+  const Model& model = *window_->model();
+  const Id nearest = nearestFlankLine(model);
   ASSERT_NE(nearest, 0);
   QTest::mouseClick(window_->view(), Qt::LeftButton, Qt::NoModifier,
                     window_->view()->projectToWidget(model.curve(nearest).midpoint));
@@ -169,13 +175,8 @@ TEST_F(GuiTest, SurfacesCanBeSeenThroughOrLeftOutAndTheChoiceOutlivesTheModel) {
 
 TEST_F(GuiTest, ThePickFilterAndTheLayersShownOutliveTheModelAndARestingPointerNamesIt) {
   const Model& model = *window_->model();
-  // The flank line nearest the eye, as in ClickOnACurveSelectsTheCurve, and the top cap.
-  Id line = 0;
-  double score = -1e9;
-  for (const Curve& c : model.curves()) {
-    if (c.geometry != "line" || std::abs(c.startTangent.z) < 0.99) continue;
-    if (c.midpoint.x - c.midpoint.y > score) score = c.midpoint.x - c.midpoint.y, line = c.id;
-  }
+  // The flank line nearest the eye and the top cap.
+  const Id line = nearestFlankLine(model);
   ASSERT_NE(line, 0);
   const QPoint onLine = window_->view()->projectToWidget(model.curve(line).midpoint);
   const QPoint onTop = onCamTop();
