@@ -14,6 +14,13 @@
 
 namespace iastudio::ui {
 
+vtkSmartPointer<vtkUnsignedCharArray> colorArray() {
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("colors");
+  colors->SetNumberOfComponents(3);
+  return colors;
+}
+
 vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
   source->Update();
   auto data = vtkSmartPointer<vtkPolyData>::New();
@@ -31,9 +38,7 @@ vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
 /// One actor for all the markers: a unit sphere glyphed at each, scaled by its own radius.
 vtkSmartPointer<vtkActor> markerSpheres(const std::vector<SweepMarker>& markers) {
   auto points = vtkSmartPointer<vtkPoints>::New();
-  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colors->SetName("colors");
-  colors->SetNumberOfComponents(3);
+  auto colors = colorArray();
   auto radii = vtkSmartPointer<vtkFloatArray>::New();
   radii->SetName("radius");
   for (const SweepMarker& m : markers) {

@@ -10,8 +10,12 @@
 
 class vtkActor;
 class vtkAlgorithm;
+class vtkUnsignedCharArray;
 
 namespace iastudio::ui {
+
+/// An empty RGB byte array named "colors", for point or cell colours.
+[[nodiscard]] vtkSmartPointer<vtkUnsignedCharArray> colorArray();
 
 /// An unpickable actor drawing a copy of `source`'s output, coloured by its point scalars.
 [[nodiscard]] vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source);

@@ -43,13 +43,6 @@ vtkSmartPointer<vtkIntArray> idArray() {
   return ids;
 }
 
-vtkSmartPointer<vtkUnsignedCharArray> colorArray() {
-  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colors->SetName("colors");
-  colors->SetNumberOfComponents(3);
-  return colors;
-}
-
 std::array<unsigned char, 3> bytes(const Rgb& c, double scale = 255) {
   return {static_cast<unsigned char>(c[0] * scale), static_cast<unsigned char>(c[1] * scale),
           static_cast<unsigned char>(c[2] * scale)};
@@ -237,13 +230,8 @@ void ModelScene::applyVisibility() {
   vertexActor_->SetVisibility(!light);
   for (const auto& p : intervalProps_)
     p->SetVisibility(layerVisible(SceneLayer::Intervals) && !light);
-  for (const auto& p : sweepProps_) {
-    const bool path = sweepPaths_.count(p.Get()) > 0, legend = sweepLegend_.count(p.Get()) > 0;
-    const SceneLayer layer = path     ? SceneLayer::SweepPaths
-                             : legend ? SceneLayer::Legend
-                                      : SceneLayer::SweepMarkers;
-    p->SetVisibility(layerVisible(layer) && (path || legend || !light));
-  }
+  for (const auto& [layer, p] : sweepProps_)
+    p->SetVisibility(layerVisible(layer) && (layer != SceneLayer::SweepMarkers || !light));
 }
 
 void ModelScene::addTo(vtkRenderer* renderer) {
@@ -435,19 +423,22 @@ void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
 
 void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   if (renderer_)
-    for (const auto& prop : sweepProps_) renderer_->RemoveViewProp(prop);
+    for (const auto& [layer, prop] : sweepProps_) renderer_->RemoveViewProp(prop);
   sweepProps_.clear();
-  sweepPaths_.clear();
-  sweepLegend_.clear();
   surfaceColors_.clear();
   if (overlay) surfaceColors_ = overlay->surfaceColors;
   recolor();
   if (!overlay) return;
   const double diagonal = std::max(1e-9, surfaces_->GetLength());
-  if (!overlay->superVertices.empty()) sweepProps_.push_back(markerSpheres(overlay->superVertices));
-  if (!overlay->subVertices.empty()) sweepProps_.push_back(markerSpheres(overlay->subVertices));
+  auto add = [this](SceneLayer layer, vtkSmartPointer<vtkProp> prop) {
+    sweepProps_.emplace_back(layer, std::move(prop));
+  };
+  if (!overlay->superVertices.empty())
+    add(SceneLayer::SweepMarkers, markerSpheres(overlay->superVertices));
+  if (!overlay->subVertices.empty())
+    add(SceneLayer::SweepMarkers, markerSpheres(overlay->subVertices));
   for (const SweepMarker& m : overlay->superVertices)
-    sweepProps_.push_back(label(m.label, m.labelAt, {0.1, 0.1, 0.1}, 15));
+    add(SceneLayer::SweepMarkers, label(m.label, m.labelAt, {0.1, 0.1, 0.1}, 15));
   // Ties from each loop to its super-vertex, then the paths as tubes.
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
@@ -467,7 +458,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tieActor->GetProperty()->SetLineWidth(tieCount > 24 ? 1 : 2);
   tieActor->GetProperty()->LightingOff();
   tieActor->PickableOff();
-  sweepProps_.push_back(tieActor);
+  add(SceneLayer::SweepMarkers, tieActor);
   auto pathPoints = vtkSmartPointer<vtkPoints>::New();
   auto pathLines = vtkSmartPointer<vtkCellArray>::New();
   auto pathColors = colorArray();
@@ -488,15 +479,11 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tubes->SetRadius(overlay->pathRadius > 0 ? overlay->pathRadius : 0.009 * diagonal);
   tubes->SetNumberOfSides(overlay->paths.size() > 200 ? 6 : 12);
   tubes->CappingOn();
-  sweepProps_.push_back(pointColoredActor(tubes));
-  sweepPaths_.insert(sweepProps_.back().Get());
-  for (auto& prop : legendPanel(overlay->legend)) {
-    sweepProps_.push_back(prop);
-    sweepLegend_.insert(prop.Get());
-  }
+  add(SceneLayer::SweepPaths, pointColoredActor(tubes));
+  for (auto& prop : legendPanel(overlay->legend)) add(SceneLayer::Legend, prop);
   applyVisibility();
   if (renderer_)
-    for (const auto& prop : sweepProps_) renderer_->AddViewProp(prop);
+    for (const auto& [layer, prop] : sweepProps_) renderer_->AddViewProp(prop);
 }
 
 void ModelScene::setHighlight(std::optional<PickedEntity> entity) {

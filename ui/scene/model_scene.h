@@ -108,7 +108,8 @@ class ModelScene {
   std::optional<PickedEntity> highlight_;
   vtkRenderer* renderer_ = nullptr;  // the renderer given to addTo (not owned)
   std::vector<vtkSmartPointer<vtkProp>> overlayProps_;
-  std::vector<vtkSmartPointer<vtkProp>> sweepProps_;
+  /// The sweep overlay's props, each with the layer View > Show switches it with.
+  std::vector<std::pair<SceneLayer, vtkSmartPointer<vtkProp>>> sweepProps_;
   std::vector<vtkSmartPointer<vtkProp>> intervalProps_;
   std::shared_ptr<const Model> model_;  // the model the scene was built from
   std::map<Id, Rgb> surfaceColors_;     // from the sweep overlay; style colour otherwise
@@ -121,7 +122,6 @@ class ModelScene {
   bool interacting_ = false;
   PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
   bool intervalsStale_ = false;
-  std::set<const vtkProp*> sweepPaths_, sweepLegend_;  // of sweepProps_; the rest are markers
   std::set<SceneLayer> hiddenLayers_;
 };
 

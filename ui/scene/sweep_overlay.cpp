@@ -90,9 +90,11 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
         normal = model.surfaceNormalAt(onSurface, on);
       } catch (const std::exception&) {
       }
-      double groupExtent = 0;
-      for (const SubVertex& sub : g.subVertices)
-        groupExtent = std::max(groupExtent, loopExtent(model, sub.curves));
+      // Each loop's extent, once: it sizes the loop's marker and, the largest, the group's.
+      std::vector<double> extents;
+      for (const SubVertex& sub : g.subVertices) extents.push_back(loopExtent(model, sub.curves));
+      const double groupExtent =
+          extents.empty() ? 0.0 : *std::max_element(extents.begin(), extents.end());
       const double groupLift = groupExtent > 0 ? std::min(lift, 0.2 * groupExtent) : lift;
       const Vec3 at = on + groupLift * normal;
       groupAt[g.id] = at;
@@ -105,8 +107,9 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
       o.superVertices.push_back({at, c,
                                  volume + (g.source ? "source " : "target ") + std::to_string(g.id),
                                  radius, at + (2 * radius + 0.01 * diagonal) * normal});
-      for (const SubVertex& sub : g.subVertices) {
-        const double extent = loopExtent(model, sub.curves);
+      for (size_t i = 0; i < g.subVertices.size(); ++i) {
+        const SubVertex& sub = g.subVertices[i];
+        const double extent = extents[i];
         const double r = extent > 0 ? std::min(subRadius, 0.12 * extent) : subRadius;
         smallestSub = std::min(smallestSub, r);
         const Vec3 loopAt = sub.position + std::min(lift, r) * normal;

@@ -35,6 +35,26 @@
 
 namespace iastudio::ui {
 
+namespace {
+// The view's camera as the project file keeps it, and back.
+ProjectCamera projectCameraOf(const CameraState& c) {
+  ProjectCamera p;
+  std::copy(c.position, c.position + 3, p.position.begin());
+  std::copy(c.focalPoint, c.focalPoint + 3, p.focalPoint.begin());
+  std::copy(c.viewUp, c.viewUp + 3, p.viewUp.begin());
+  p.viewAngle = c.viewAngle;
+  return p;
+}
+CameraState cameraStateOf(const ProjectCamera& p) {
+  CameraState c;
+  std::copy(p.position.begin(), p.position.end(), c.position);
+  std::copy(p.focalPoint.begin(), p.focalPoint.end(), c.focalPoint);
+  std::copy(p.viewUp.begin(), p.viewUp.end(), c.viewUp);
+  c.viewAngle = p.viewAngle;
+  return c;
+}
+}  // namespace
+
 bool MainWindow::loadSettings(const QString& path) {
   if (!session_) return false;
   try {
@@ -189,15 +209,7 @@ bool MainWindow::openInBackground(const QString& what, const std::function<Opene
                                        opened->merged),
         projectPath);
   // A project reopens looking where it looked when saved.
-  if (opened->camera) {
-    CameraState camera;
-    std::copy(opened->camera->position.begin(), opened->camera->position.end(), camera.position);
-    std::copy(opened->camera->focalPoint.begin(), opened->camera->focalPoint.end(),
-              camera.focalPoint);
-    std::copy(opened->camera->viewUp.begin(), opened->camera->viewUp.end(), camera.viewUp);
-    camera.viewAngle = opened->camera->viewAngle;
-    view_->setCameraState(camera);
-  }
+  if (opened->camera) view_->setCameraState(cameraStateOf(*opened->camera));
   return true;
 }
 
@@ -224,13 +236,7 @@ Project MainWindow::currentProject() const {
   p.merge = session_->merged();
   // The intervals on screen, when they answer these settings (not a solve still running).
   if (solution_ && solver_->current()) p.solution = solution_->result.x;
-  const CameraState camera = view_->cameraState();
-  ProjectCamera saved;
-  std::copy(camera.position, camera.position + 3, saved.position.begin());
-  std::copy(camera.focalPoint, camera.focalPoint + 3, saved.focalPoint.begin());
-  std::copy(camera.viewUp, camera.viewUp + 3, saved.viewUp.begin());
-  saved.viewAngle = camera.viewAngle;
-  p.camera = saved;
+  p.camera = projectCameraOf(view_->cameraState());
   return p;
 }
 
