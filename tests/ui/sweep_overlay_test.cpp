@@ -2,8 +2,12 @@
 // colours that a view never repeats and that stay clear of source, target and selection.
 
 #include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkPolyData.h>
 #include <vtkProp.h>
 #include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
@@ -14,6 +18,7 @@
 #include "iastudio/model_solve.h"
 #include "iastudio/sweep.h"
 #include "legend_panel.h"
+#include "marker_actors.h"
 #include "model_scene.h"
 #include "scene_style.h"
 #include "sweep_overlay.h"
@@ -148,6 +153,52 @@ TEST(ModelScene, ADragOnALargeModelLeavesOutMarkersAndNodeMarksAndLayersCanBeSwi
       scene.setLayerVisible(l, true);
     EXPECT_EQ(visibleProps(renderer), all);
   }
+}
+
+TEST(MarkerActors, ManyMarkersAreOneTriangleImpostorsAndFewAreSpheresEachOfItsOwnSize) {
+  std::vector<SweepMarker> markers;
+  for (int i = 0; i < 10; ++i)
+    markers.push_back({{double(i), 0, 0}, {0.2, 0.4, 0.6}, "", 0.1 * (i + 1), {}});
+  vtkSmartPointer<vtkActor> few = markerSpheres(markers);
+  EXPECT_EQ(vtkPointGaussianMapper::SafeDownCast(few->GetMapper()), nullptr);
+  auto* spheres = vtkPolyData::SafeDownCast(few->GetMapper()->GetInput());
+  ASSERT_NE(spheres, nullptr);
+  EXPECT_GT(spheres->GetNumberOfCells(), 10 * 100);  // a smooth sphere each
+  double bounds[6];
+  spheres->GetBounds(bounds);
+  EXPECT_NEAR(bounds[1], 9 + 1.0, 0.02);  // the last marker's radius 1.0 reaches x = 10
+  EXPECT_NEAR(bounds[0], -0.1, 0.002);    // the first one's 0.1 reaches x = -0.1
+  EXPECT_FALSE(few->GetPickable());
+
+  while (markers.size() <= 200)
+    markers.push_back({{double(markers.size()), 0, 0}, {0.2, 0.4, 0.6}, "", 0.5, {}});
+  vtkSmartPointer<vtkActor> many = markerSpheres(markers);
+  auto* impostors = vtkPointGaussianMapper::SafeDownCast(many->GetMapper());
+  ASSERT_NE(impostors, nullptr);
+  auto* centers = vtkPolyData::SafeDownCast(impostors->GetInput());
+  ASSERT_NE(centers, nullptr);
+  EXPECT_EQ(centers->GetNumberOfPoints(), static_cast<vtkIdType>(markers.size()));
+  ASSERT_NE(impostors->GetScaleArray(), nullptr);
+  EXPECT_STREQ(impostors->GetScaleArray(), "radius");
+  EXPECT_FLOAT_EQ(impostors->GetTriangleScale(), 1.0f);
+  EXPECT_FALSE(impostors->GetEmissive());
+  EXPECT_FALSE(many->GetPickable());
+}
+
+TEST(ModelScene, BackFacesAreLeftOutOnlyWhereNoneCanBeSeen) {
+  auto model = std::make_shared<Model>(loadModel("example:bolted-plates"));
+  ModelScene scene(model);
+  auto culled = [&] { return scene.surfaceActor()->GetProperty()->GetBackfaceCulling() != 0; };
+  EXPECT_TRUE(culled());  // shaded closed solids
+  scene.setSurfaceDisplay(SurfaceDisplay::Transparent);
+  EXPECT_FALSE(culled());  // the far sides show through
+  scene.setSurfaceDisplay(SurfaceDisplay::Shaded);
+  EXPECT_TRUE(culled());
+  // A volume hidden: the surfaces it shares with its neighbours are seen from its side.
+  scene.setHiddenVolumes({model->volumes().back().id});
+  EXPECT_FALSE(culled());
+  scene.setHiddenVolumes({});
+  EXPECT_TRUE(culled());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <vtkGlyph3D.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -35,7 +36,44 @@ vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
   return actor;
 }
 
-/// One actor for all the markers: a unit sphere glyphed at each, scaled by its own radius.
+namespace {
+
+/// Above this many markers each is drawn as a shaded disc facing the camera (one triangle, a
+/// sphere impostor) instead of a 64-triangle sphere: on plate-holes-3000 the 6,000 loop spheres
+/// were 384,000 triangles, more than the model's surfaces, and software rendering pays per
+/// triangle. Below it, real spheres (few markers, each large on screen).
+constexpr size_t kImpostorMarkers = 200;
+
+/// The splat's fragment: a disc of the marker's radius, shaded as a sphere lit from the viewer.
+constexpr const char* kSphereImpostor =
+    "//VTK::Color::Impl\n"
+    "float dist = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+    "if (dist > 1.0) { discard; }\n"
+    "float shade = 0.35 + 0.65 * sqrt(1.0 - dist);\n"
+    "ambientColor *= shade;\n"
+    "diffuseColor *= shade;\n";
+
+vtkSmartPointer<vtkActor> markerImpostors(vtkPolyData* centers) {
+  auto mapper = vtkSmartPointer<vtkPointGaussianMapper>::New();
+  mapper->SetInputData(centers);
+  mapper->SetScaleArray("radius");
+  mapper->SetScaleFactor(1);
+  mapper->SetSplatShaderCode(kSphereImpostor);
+  mapper->SetTriangleScale(1);  // the disc of radius 1 fills the triangle's incircle
+  mapper->EmissiveOff();
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("colors");
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->PickableOff();
+  return actor;
+}
+
+}  // namespace
+
+/// One actor for all the markers, each scaled by its own radius.
 vtkSmartPointer<vtkActor> markerSpheres(const std::vector<SweepMarker>& markers) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto colors = colorArray();
@@ -52,14 +90,15 @@ vtkSmartPointer<vtkActor> markerSpheres(const std::vector<SweepMarker>& markers)
   auto centers = vtkSmartPointer<vtkPolyData>::New();
   centers->SetPoints(points);
   centers->GetPointData()->AddArray(colors);
+  if (markers.size() > kImpostorMarkers) {
+    centers->GetPointData()->AddArray(radii);
+    return markerImpostors(centers);
+  }
   centers->GetPointData()->SetScalars(radii);
   vtkNew<vtkSphereSource> sphere;
   sphere->SetRadius(1);
-  // Coarser where there are many: 6,000 loop markers of 476 triangles each were 3 million
-  // triangles, most of a frame on plate-holes-3000; each is a few pixels across there.
-  const bool many = markers.size() > 200;
-  sphere->SetThetaResolution(many ? 8 : 20);
-  sphere->SetPhiResolution(many ? 6 : 14);
+  sphere->SetThetaResolution(20);
+  sphere->SetPhiResolution(14);
   vtkNew<vtkGlyph3D> glyphs;
   glyphs->SetInputData(centers);
   glyphs->SetSourceConnection(sphere->GetOutputPort());

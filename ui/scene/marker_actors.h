@@ -20,8 +20,8 @@ namespace iastudio::ui {
 /// An unpickable actor drawing a copy of `source`'s output, coloured by its point scalars.
 [[nodiscard]] vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source);
 
-/// One actor for all the markers: a unit sphere glyphed at each, scaled by its own radius and
-/// coarser where there are many.
+/// One actor for all the markers, each scaled by its own radius: shaded spheres, or where there
+/// are many, sphere impostors (one camera-facing triangle each).
 [[nodiscard]] vtkSmartPointer<vtkActor> markerSpheres(const std::vector<SweepMarker>& markers);
 
 }  // namespace iastudio::ui

@@ -155,6 +155,7 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   surfaceActor_->GetProperty()->SetAmbient(0.15);
   surfaceActor_->GetProperty()->SetDiffuse(0.85);
   surfaceActor_->GetProperty()->SetSpecular(0.1);
+  applyCulling();
   curveActor_ = actorFor(curves_, true);
   curveActor_->GetProperty()->SetLineWidth(static_cast<float>(style_.curveWidth));
   curveActor_->GetProperty()->LightingOff();
@@ -193,7 +194,15 @@ void ModelScene::setHiddenVolumes(const std::set<Id>& volumes) {
   addColorArrays();
   vtkPolyDataMapper::SafeDownCast(surfaceActor_->GetMapper())->SetInputData(surfaces_);
   vtkPolyDataMapper::SafeDownCast(curveActor_->GetMapper())->SetInputData(curves_);
+  applyCulling();
   recolor();
+}
+
+void ModelScene::applyCulling() {
+  const bool sheets = std::any_of(model_->surfaces().begin(), model_->surfaces().end(),
+                                  [](const Surface& s) { return s.volumes.empty(); });
+  surfaceActor_->GetProperty()->SetBackfaceCulling(surfaceDisplay_ == SurfaceDisplay::Shaded &&
+                                                   hidden_.empty() && !sheets);
 }
 
 void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
@@ -201,6 +210,7 @@ void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
   surfaceActor_->SetVisibility(display != SurfaceDisplay::Wireframe);
   surfaceActor_->GetProperty()->SetOpacity(
       display == SurfaceDisplay::Transparent ? style_.transparentOpacity : 1.0);
+  applyCulling();
   // No depth peeling: with it on, VTK 9.1 on Mesa drew only the first of the 2D actors right
   // (the legend panel came out blank white, its swatches and text gone). Every see-through
   // surface has the same opacity, so blending them in any order looks alike.

@@ -99,6 +99,11 @@ class ModelScene {
   /// Each overlay prop shown when its layer is on and, while interacting on a large model, it
   /// is not one of the heavy ones.
   void applyVisibility();
+  /// Back faces of closed solids are never seen in an opaque view, so they are not drawn (as
+  /// OpenCASCADE's viewer does for solids; on plate-holes-3000 the surfaces drew in 0.11 s a
+  /// frame instead of 0.18 s). Drawn while see-through, while a volume is hidden (a surface
+  /// shared with it is then seen from its back) and when a surface bounds no volume.
+  void applyCulling();
 
   SceneStyle style_;
   vtkSmartPointer<vtkPolyData> surfaces_, curves_, vertices_;

@@ -2,6 +2,7 @@
 
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <IMeshTools_Parameters.hxx>
@@ -10,12 +11,23 @@
 #include <TopoDS_Compound.hxx>
 #include <utility>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "geometry_kernel.h"
 #include "iastudio/error.h"
 
 namespace iastudio {
 
 namespace {
+
+/// Models of more than this many faces are drawn with half the angular resolution: software
+/// rendering pays per triangle (plate-holes-3000, 3,006 faces: 516,012 triangles drew in 0.35 s
+/// a frame on llvmpipe, 264,012 in 0.23 s; BRepMesh took 6.5 s instead of 3.1 s and 120 MB
+/// more). A full circle then has 21 segments instead of 42; the curves keep their own finer
+/// polylines, so edges still read round.
+constexpr size_t kFineDisplayFaces = 1000;
 
 /// Planar faces get no interior nodes (flat shading needs none, and without them BRepMesh's
 /// Delaunay is not quadratic in the number of holes); curved faces keep them for smooth shading.
@@ -31,7 +43,7 @@ void meshFaces(const std::vector<TopoDS_Face>& faces, double deflection) {
   }
   IMeshTools_Parameters parameters;
   parameters.Deflection = deflection;
-  parameters.Angle = 0.3;
+  parameters.Angle = faces.size() > kFineDisplayFaces ? 0.6 : 0.3;
   parameters.InParallel = true;
   BRepMesh_IncrementalMesh curvedMesh(curved, parameters);
   parameters.InternalVerticesMode = false;
@@ -77,6 +89,14 @@ void makeDisplay(const GeometryKernel& kernel) {
     }
     display.meshes[f] = faceTriangles(kernel.faces[f], mesh, location);
   }
+  // The copies are all the views use. Dropping OpenCASCADE's own triangulations keeps every
+  // later geometric query (bounding boxes use triangles when a face has them) the same as in a
+  // model never drawn, and gives back their memory; BRepMesh's transient structures, spread
+  // over its worker threads' heaps, are handed back to the system as well.
+  for (const TopoDS_Face& face : kernel.faces) BRepTools::Clean(face);
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 const GeometryKernel::Display& madeDisplay(const GeometryKernel* kernel) {

@@ -160,6 +160,27 @@ INSTANTIATE_TEST_SUITE_P(AllExamples, ExampleTopology,
                            return name;
                          });
 
+TEST(DisplayMesh, ModelsOfThousandsOfSurfacesAreDrawnWithHalfTheSegmentsPerCircle) {
+  // 990 holes: 996 surfaces, full resolution; 1,000 holes: 1,006 surfaces, half (software
+  // rendering pays per triangle). Either way each hole wall is whole: its area within 2 %.
+  std::map<int, size_t> wallTriangles;
+  for (int holes : {990, 1000}) {
+    const Model model = buildExample("plate-holes-" + std::to_string(holes));
+    const Surface& wall = *std::find_if(model.surfaces().begin(), model.surfaces().end(),
+                                        [](const Surface& s) { return !s.planar; });
+    const TriangleMesh& mesh = model.displayMesh(wall.id);
+    wallTriangles[holes] = mesh.triangles.size();
+    double area = 0;
+    for (const auto& t : mesh.triangles)
+      area += 0.5 * norm(cross(mesh.points[t[1]] - mesh.points[t[0]],
+                               mesh.points[t[2]] - mesh.points[t[0]]));
+    EXPECT_NEAR(area, wall.area, 0.02 * wall.area) << holes << " holes";
+    EXPECT_TRUE(model.displayNotes().empty());
+  }
+  EXPECT_GE(wallTriangles[990], 60u);  // a smooth cylinder of about 42 segments
+  EXPECT_NEAR(static_cast<double>(wallTriangles[1000]), wallTriangles[990] / 2.0, 4.0);
+}
+
 TEST(Topology, ThroughHoleBlockSeamIsUsedTwiceInOneLoopAndCirclesHaveOneVertex) {
   const Model model = buildExample("through-hole-block");
   int seams = 0, circles = 0;
