@@ -262,11 +262,46 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
   ASSERT_TRUE(window_->selection().has_value());
   EXPECT_EQ(window_->selection()->kind, named->kind);
   EXPECT_EQ(window_->selection()->id, named->id);
+  // Under the list the explanation reads in full, each entity it names a link selecting it.
+  MessageDetail* detail = window_->messageDetail();
+  EXPECT_TRUE(detail->toPlainText().contains("curve 3 bounds [1, 1]"))
+      << detail->toPlainText().toStdString();
+  window_->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-infeasible.png");  // docs
+  ASSERT_GE(detail->links().size(), 2u);
+  EXPECT_EQ(detail->links().front().id, named->id);
+  for (const PickedEntity& e : detail->links()) {
+    emit detail->anchorClicked(QUrl(
+        QString("entity:%1/%2").arg(e.kind == EntityKind::Curve ? "curve" : "surface").arg(e.id)));
+    ASSERT_TRUE(window_->selection().has_value());
+    EXPECT_EQ(window_->selection()->kind, e.kind);
+    EXPECT_EQ(window_->selection()->id, e.id);
+  }
   // Undone, the model solves again and its intervals are fresh.
   window_->session()->undoStack()->undo();
   const ModelSolution& again = waitForSolution(*window_);
   ASSERT_FALSE(again.result.x.empty());
   EXPECT_FALSE(window_->view()->scene()->intervalsStale());
+}
+
+TEST(MessageDetail, EveryNamedEntityIsALinkAndTheRestIsEscapedText) {
+  std::vector<PickedEntity> linked;
+  const QString html = linkedEntitiesHtml(
+      "curve 3 + curve 12 <= 4\nsurface 7 of volume 1; curve 0, subcurve 5, "
+      "curve 99999999999",
+      &linked);
+  ASSERT_EQ(linked.size(), 4u);
+  EXPECT_EQ(linked[1].kind, EntityKind::Curve);
+  EXPECT_EQ(linked[1].id, 12);
+  EXPECT_EQ(linked[2].kind, EntityKind::Surface);
+  EXPECT_EQ(linked[3].kind, EntityKind::Volume);
+  EXPECT_TRUE(html.contains("<a href=\"entity:curve/12\">curve 12</a>")) << html.toStdString();
+  EXPECT_TRUE(html.contains("&lt;= 4<br>")) << html.toStdString();
+  EXPECT_FALSE(html.contains("entity:curve/0")) << html.toStdString();
+  EXPECT_FALSE(html.contains("99999999999\"")) << html.toStdString();
+  ASSERT_TRUE(entityOfLink(QUrl("entity:surface/7")).has_value());
+  EXPECT_EQ(entityOfLink(QUrl("entity:surface/7"))->id, 7);
+  EXPECT_FALSE(entityOfLink(QUrl("https://example.com/curve/3")).has_value());
+  EXPECT_FALSE(entityOfLink(QUrl("entity:curve/-2")).has_value());
 }
 
 TEST(MessagePanel, TheFirstNamedEntityOfAMessageIsFound) {

@@ -29,6 +29,7 @@
 #include <QTimer>
 #include <QTreeWidgetItem>
 #include <QUndoStack>
+#include <QUrl>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -42,6 +43,7 @@
 #include "iastudio/ratio.h"
 #include "image_compare.h"
 #include "main_window.h"
+#include "message_detail.h"
 #include "message_panel.h"
 #include "model_session.h"
 #include "model_tree.h"

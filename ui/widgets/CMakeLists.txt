@@ -20,6 +20,7 @@ add_library(iastudio_ui STATIC
   surface_panel.cpp
   curve_panel.cpp
   curve_table.cpp
+  message_detail.cpp
   message_panel.cpp
   constraints_panel.cpp
   vtk_surface_format.cpp

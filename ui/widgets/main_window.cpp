@@ -19,6 +19,7 @@
 #include "iastudio/curve_limits.h"
 #include "iastudio/model_io.h"
 #include "iastudio/project.h"
+#include "message_detail.h"
 #include "message_panel.h"
 #include "model_session.h"
 #include "model_tree.h"
@@ -101,14 +102,23 @@ void MainWindow::buildInspector() {
   addDockWidget(Qt::RightDockWidgetArea, dock);
 
   messages_ = new MessagePanel(this);
-  connect(messages_, &MessagePanel::entityActivated, this, [this](PickedEntity entity) {
+  messageDetail_ = new MessageDetail(this);
+  auto selectNamed = [this](PickedEntity entity) {
     if (!session_) return;
     const Model& m = session_->model();
     const size_t count = entity.kind == EntityKind::Curve     ? m.curves().size()
                          : entity.kind == EntityKind::Surface ? m.surfaces().size()
                                                               : m.volumes().size();
     if (entity.id >= 1 && static_cast<size_t>(entity.id) <= count) select(entity);
-  });
+  };
+  connect(messages_, &MessagePanel::entityActivated, this, selectNamed);
+  connect(messageDetail_, &MessageDetail::entityActivated, this, selectNamed);
+  connect(messages_, &MessagePanel::messageSelected, messageDetail_, &MessageDetail::showMessage);
+  auto* messageSplit = new QSplitter(Qt::Vertical, this);
+  messageSplit->addWidget(messages_);
+  messageSplit->addWidget(messageDetail_);
+  messageSplit->setStretchFactor(0, 1);
+  messageSplit->setStretchFactor(1, 1);
   // The bottom panels, tabbed together (the Constraints tab in front).
   auto bottomDock = [this](const QString& title, const char* name, QWidget* panel,
                            QDockWidget* tabWith) {
@@ -119,7 +129,8 @@ void MainWindow::buildInspector() {
     if (tabWith) tabifyDockWidget(tabWith, dock);
     return dock;
   };
-  QDockWidget* messagesDock = bottomDock(tr("Messages"), "messagesDock", messages_, nullptr);
+  QDockWidget* messagesDock = bottomDock(tr("Messages"), "messagesDock", messageSplit, nullptr);
+  messagesDock_ = messagesDock;
   constraints_ = new ConstraintsPanel(this);
   QDockWidget* constraintsDock =
       bottomDock(tr("Constraints"), "constraintsDock", constraints_, messagesDock);
@@ -236,7 +247,7 @@ void MainWindow::showSolution(const ModelSolution& solution) {
                                      ? QString()
                                      : ":\n" + QString::fromStdString(r.explanation).trimmed()));
     // Why there are no intervals is the first thing to read.
-    if (auto* dock = qobject_cast<QDockWidget*>(messages_->parentWidget())) dock->raise();
+    messagesDock_->raise();
   } else {
     lastGood_ = r.x;
     view_->setIntervals(&r.x);

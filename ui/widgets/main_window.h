@@ -34,6 +34,7 @@ class SurfacePanel;
 class CurvePanel;
 class CurveTable;
 class RatioHistogram;
+class MessageDetail;
 class MessagePanel;
 class ConstraintsPanel;
 class SolveRunner;
@@ -108,6 +109,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] SurfacePanel* surfacePanel() const { return surfacePanel_; }
   [[nodiscard]] CurvePanel* curvePanel() const { return curvePanel_; }
   [[nodiscard]] MessagePanel* messages() const { return messages_; }
+  [[nodiscard]] MessageDetail* messageDetail() const { return messageDetail_; }
   [[nodiscard]] ConstraintsPanel* constraintsPanel() const { return constraints_; }
   [[nodiscard]] CurveTable* curveTable() const { return curves_; }
   [[nodiscard]] RatioHistogram* histogram() const { return histogram_; }
@@ -162,6 +164,8 @@ class MainWindow : public QMainWindow {
   SurfacePanel* surfacePanel_ = nullptr;
   CurvePanel* curvePanel_ = nullptr;
   MessagePanel* messages_ = nullptr;
+  MessageDetail* messageDetail_ = nullptr;  // the current message in full, under the list
+  QDockWidget* messagesDock_ = nullptr;
   ConstraintsPanel* constraints_ = nullptr;
   CurveTable* curves_ = nullptr;
   void connectCurveTable();

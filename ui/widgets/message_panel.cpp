@@ -1,7 +1,8 @@
 #include "message_panel.h"
 
-#include <QRegularExpression>
 #include <QTime>
+
+#include "message_detail.h"
 
 namespace iastudio::ui {
 
@@ -17,6 +18,9 @@ MessagePanel::MessagePanel(QWidget* parent) : QListWidget(parent) {
     if (auto entity = firstNamedEntity(item->data(Qt::UserRole).toString()))
       emit entityActivated(*entity);
   });
+  connect(this, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
+    emit messageSelected(item ? item->data(Qt::UserRole).toString() : QString());
+  });
 }
 
 void MessagePanel::report(const QString& message, Severity severity) {
@@ -26,6 +30,7 @@ void MessagePanel::report(const QString& message, Severity severity) {
   if (severity == Severity::Error) item->setForeground(QColor(170, 20, 20));
   if (severity == Severity::Warning) item->setForeground(QColor(150, 90, 0));
   insertItem(0, item);
+  setCurrentItem(item);  // the detail view under the list shows the newest message
 }
 
 QString MessagePanel::latest() const {
@@ -37,14 +42,10 @@ MessagePanel::Severity MessagePanel::latestSeverity() const {
 }
 
 std::optional<PickedEntity> firstNamedEntity(const QString& message) {
-  static const QRegularExpression named(R"(\b(curve|surface|volume) (\d+)\b)");
-  const QRegularExpressionMatch m = named.match(message);
-  if (!m.hasMatch()) return std::nullopt;
-  const QString kind = m.captured(1);
-  const EntityKind k = kind == "curve"     ? EntityKind::Curve
-                       : kind == "surface" ? EntityKind::Surface
-                                           : EntityKind::Volume;
-  return PickedEntity{k, static_cast<Id>(m.captured(2).toLong())};
+  std::vector<PickedEntity> named;
+  (void)linkedEntitiesHtml(message, &named);
+  if (named.empty()) return std::nullopt;
+  return named.front();
 }
 
 }  // namespace iastudio::ui

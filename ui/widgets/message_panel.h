@@ -2,7 +2,8 @@
 // The GUI's message panel: refused edits, failed loads, infeasible solves (errors, red), things
 // left undone such as an unswept volume (warnings, amber) and notes (plain), newest first, with
 // the entity the engine named. Double-clicking a message selects the first entity it names
-// ("curve 12", "surface 4", "volume 1"). Non-modal, so an engineer keeps working while reading.
+// ("curve 12", "surface 4", "volume 1"); the current message is shown in full, every entity a
+// link, by the MessageDetail under it. Non-modal, so an engineer keeps working while reading.
 
 #include <QListWidget>
 #include <optional>
@@ -26,6 +27,8 @@ class MessagePanel : public QListWidget {
  signals:
   /// A message naming this entity was double-clicked.
   void entityActivated(iastudio::ui::PickedEntity entity);
+  /// The current message changed (a click, or a new message); empty when there is none.
+  void messageSelected(const QString& message);
 };
 
 /// The first "curve N", "surface N" or "volume N" in a message (a volume is picked as itself).
