@@ -11,6 +11,7 @@ add_executable(iastudio_engine_tests
   engine/common/ratio_test.cpp
   engine/common/sense_test.cpp
   engine/common/union_find_test.cpp
+  engine/geometry/display_mesh_test.cpp
   engine/geometry/merge_test.cpp
   engine/geometry/model_io_test.cpp
   engine/geometry/topology_test.cpp

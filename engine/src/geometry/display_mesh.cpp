@@ -1,6 +1,7 @@
 // Display triangles of a model's surfaces, made on first use (topology.h, Model::displayMesh).
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepMesh_Context.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
@@ -9,16 +10,59 @@
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
 #include <TopoDS_Compound.hxx>
+#include <cmath>
 #include <utility>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
 
+#include "display_mesh.h"
 #include "geometry_kernel.h"
 #include "iastudio/error.h"
 
 namespace iastudio {
+
+double triangulatedArea(const TopoDS_Face& face) {
+  TopLoc_Location location;
+  const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, location);
+  if (mesh.IsNull()) return -1;
+  double area = 0;
+  for (int i = 1; i <= mesh->NbTriangles(); ++i) {
+    int a = 0, b = 0, c = 0;
+    mesh->Triangle(i).Get(a, b, c);
+    const gp_Vec ab(mesh->Node(a), mesh->Node(b)), ac(mesh->Node(a), mesh->Node(c));
+    area += 0.5 * ab.Crossed(ac).Magnitude();
+  }
+  return area;
+}
+
+size_t meshPlanarFaces(const std::vector<TopoDS_Face>& planar,
+                       const std::vector<ExpectedArea>& expected,
+                       const IMeshTools_Parameters& parameters) {
+  BRep_Builder builder;
+  TopoDS_Compound all;
+  builder.MakeCompound(all);
+  for (const TopoDS_Face& face : planar) builder.Add(all, face);
+  Handle(BRepMesh_Context) unhealed = new BRepMesh_Context(parameters.MeshAlgo);
+  unhealed->SetModelHealer(Handle(IMeshTools_ModelAlgo)());
+  BRepMesh_IncrementalMesh mesher;
+  mesher.SetShape(all);
+  mesher.ChangeParameters() = parameters;
+  mesher.Perform(unhealed);
+  TopoDS_Compound retry;
+  builder.MakeCompound(retry);
+  size_t healed = 0;
+  for (size_t i = 0; i < planar.size(); ++i) {
+    const double area = triangulatedArea(planar[i]);
+    if (area >= 0 && std::abs(area - expected[i].area) <= expected[i].tolerance) continue;
+    BRepTools::Clean(planar[i]);
+    builder.Add(retry, planar[i]);
+    ++healed;
+  }
+  if (healed) BRepMesh_IncrementalMesh withHealer(retry, parameters);
+  return healed;
+}
 
 namespace {
 
@@ -32,14 +76,20 @@ constexpr size_t kFineDisplayFaces = 1000;
 /// Planar faces get no interior nodes (flat shading needs none, and without them BRepMesh's
 /// Delaunay is not quadratic in the number of holes); curved faces keep them for smooth shading.
 /// Faces are meshed in parallel: each face's triangles depend only on that face and its edges.
-void meshFaces(const std::vector<TopoDS_Face>& faces, double deflection) {
+void meshFaces(const std::vector<TopoDS_Face>& faces, const std::vector<ExpectedArea>& expected,
+               double deflection) {
   BRep_Builder builder;
-  TopoDS_Compound planar, curved;
-  builder.MakeCompound(planar);
+  TopoDS_Compound curved;
   builder.MakeCompound(curved);
-  for (const TopoDS_Face& face : faces) {
-    const bool isPlane = BRepAdaptor_Surface(face, false).GetType() == GeomAbs_Plane;
-    builder.Add(isPlane ? planar : curved, face);
+  std::vector<TopoDS_Face> planar;
+  std::vector<ExpectedArea> planarExpected;
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (BRepAdaptor_Surface(faces[f], false).GetType() == GeomAbs_Plane) {
+      planar.push_back(faces[f]);
+      planarExpected.push_back(expected[f]);
+    } else {
+      builder.Add(curved, faces[f]);
+    }
   }
   IMeshTools_Parameters parameters;
   parameters.Deflection = deflection;
@@ -49,7 +99,7 @@ void meshFaces(const std::vector<TopoDS_Face>& faces, double deflection) {
   parameters.InternalVerticesMode = false;
   parameters.MeshAlgo = IMeshTools_MeshAlgoType_Delabella;
   parameters.ControlSurfaceDeflection = false;
-  BRepMesh_IncrementalMesh planarMesh(planar, parameters);
+  (void)meshPlanarFaces(planar, planarExpected, parameters);
 }
 
 TriangleMesh faceTriangles(const TopoDS_Face& face, const Handle(Poly_Triangulation) & mesh,
@@ -70,11 +120,11 @@ TriangleMesh faceTriangles(const TopoDS_Face& face, const Handle(Poly_Triangulat
   return result;
 }
 
-void makeDisplay(const GeometryKernel& kernel) {
+void makeDisplay(const GeometryKernel& kernel, const std::vector<ExpectedArea>& expected) {
   GeometryKernel::Display& display = kernel.display;
   display.meshes.assign(kernel.faces.size(), {});
   try {
-    meshFaces(kernel.faces, kernel.displayDeflection);
+    meshFaces(kernel.faces, expected, kernel.displayDeflection);
   } catch (const Standard_Failure& failure) {
     display.notes.push_back(std::string("the display triangulation failed (") +
                             failure.GetMessageString() + "): surfaces without it are not drawn");
@@ -99,10 +149,20 @@ void makeDisplay(const GeometryKernel& kernel) {
 #endif
 }
 
-const GeometryKernel::Display& madeDisplay(const GeometryKernel* kernel) {
+const GeometryKernel::Display& madeDisplay(const Model& model) {
   static const GeometryKernel::Display none;
+  const GeometryKernel* kernel = model.kernel();
   if (!kernel) return none;
-  std::call_once(kernel->display.made, [kernel] { makeDisplay(*kernel); });
+  std::call_once(kernel->display.made, [&model, kernel] {
+    std::vector<ExpectedArea> expected;
+    for (const Surface& s : model.surfaces()) {
+      double boundary = 0;
+      for (Id loop : s.loops)
+        for (const CurveUse& use : model.loop(loop).uses) boundary += model.curve(use.curve).length;
+      expected.push_back({s.area, 2 * boundary * kernel->displayDeflection + 1e-6 * s.area});
+    }
+    makeDisplay(*kernel, expected);
+  });
   return kernel->display;
 }
 
@@ -111,15 +171,13 @@ const GeometryKernel::Display& madeDisplay(const GeometryKernel* kernel) {
 const TriangleMesh& Model::displayMesh(Id surfaceId) const {
   static const TriangleMesh empty;
   const Surface& s = surface(surfaceId);
-  const GeometryKernel::Display& display = madeDisplay(kernel_.get());
+  const GeometryKernel::Display& display = madeDisplay(*this);
   const size_t index = static_cast<size_t>(s.id - 1);
   return index < display.meshes.size() ? display.meshes[index] : empty;
 }
 
-void Model::prepareDisplay() const { (void)madeDisplay(kernel_.get()); }
+void Model::prepareDisplay() const { (void)madeDisplay(*this); }
 
-const std::vector<std::string>& Model::displayNotes() const {
-  return madeDisplay(kernel_.get()).notes;
-}
+const std::vector<std::string>& Model::displayNotes() const { return madeDisplay(*this).notes; }
 
 }  // namespace iastudio
