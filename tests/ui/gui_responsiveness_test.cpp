@@ -1,0 +1,80 @@
+// The window keeps handling events while a large model opens, solves and is edited: a 10 ms
+// timer measures the longest wait of the event loop (issue: the GUI never freezes).
+
+#include "gui_fixture.h"
+
+using namespace iastudio;
+using namespace iastudio::ui;
+
+namespace guitest {
+namespace {
+
+/// The longest time between two ticks of a 10 ms timer while it runs.
+class GapProbe {
+ public:
+  GapProbe() {
+    timer_.setInterval(10);
+    QObject::connect(&timer_, &QTimer::timeout, [this] {
+      const qint64 now = clock_.elapsed();
+      longest_ = std::max(longest_, now - last_);
+      last_ = now;
+    });
+  }
+  void start() {
+    clock_.start();
+    last_ = 0;
+    longest_ = 0;
+    timer_.start();
+  }
+  qint64 stop() {
+    timer_.stop();
+    longest_ = std::max(longest_, clock_.elapsed() - last_);
+    return longest_;
+  }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 last_ = 0, longest_ = 0;
+};
+
+/// Runs the event loop for `ms` (frames requested by the last change get drawn).
+void settle(int ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+}  // namespace
+
+TEST_F(GuiTest, AThousandHolePlateOpensSolvesAndTakesEditsWithoutFreezingTheWindow) {
+  GapProbe probe;
+  probe.start();
+  ASSERT_TRUE(window_->openModel("example:plate-holes-1000"));
+  const std::vector<long> x = waitForSolution(*window_).result.x;  // a copy: edits replace it
+  ASSERT_EQ(x.size(), 3012u);
+  settle(300);
+  const qint64 openGap = probe.stop();
+
+  // Goal edits as the curve table makes them; each is solved and drawn before the next.
+  std::vector<qint64> editGaps;
+  for (Id curve : {5, 1500, 3000}) {
+    Settings s = window_->session()->settings();
+    s.curves[curve].intervals = 2.0 * x[static_cast<size_t>(curve - 1)];
+    probe.start();
+    ASSERT_TRUE(window_->applySettings(QString("curve %1 goal").arg(curve), s));
+    EXPECT_EQ(waitForSolution(*window_).result.x.size(), 3012u);
+    settle(300);
+    editGaps.push_back(probe.stop());
+  }
+  std::cout << "longest wait of the event loop: open " << openGap << " ms, edits";
+  for (qint64 g : editGaps) std::cout << " " << g;
+  std::cout << " ms\n";
+  // Software rendering draws a frame of this model in about 0.15 s and the scene is built on
+  // the GUI thread (0.1 s); the load, the display triangles, the constraints and the solve run
+  // in the background. Generous for a loaded CI machine, far below the 12 s freeze of old.
+  EXPECT_LT(openGap, 2500) << "the event loop stalled while opening";
+  for (qint64 g : editGaps) EXPECT_LT(g, 1000) << "the event loop stalled on an edit";
+}
+
+}  // namespace guitest
