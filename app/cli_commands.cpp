@@ -159,7 +159,10 @@ Commands::Commands(CLI::App& app, int argc, char** argv) : app_(app), argc_(argc
   render_->add_flag("--merge", mergeFlag_, kMergeHelp);
   render_->add_option("--project", project_, "a project file (.iaproj): its model and settings");
   render_->add_option("--output,-o", output_, "PNG file to write")->required();
-  render_->add_option("--size", size_, "WIDTHxHEIGHT")->capture_default_str();
+  render_
+      ->add_option("--size", size_,
+                   "WIDTHxHEIGHT (beyond 960x720, text, lines and points scale with it)")
+      ->capture_default_str();
   render_->add_option("--view", view_, "iso, top, front or right")
       ->check(CLI::IsMember({"iso", "top", "front", "right"}))
       ->capture_default_str();

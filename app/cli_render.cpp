@@ -65,6 +65,8 @@ std::optional<ui::PickedEntity> parseHighlight(const std::string& text) {
 int Commands::runRender() {
   ui::RenderOptions options;
   std::tie(options.width, options.height) = parseSize(size_);
+  // Text, lines and points grow with pictures larger than a desktop view of 960x720.
+  options.pixelScale = ui::exportPixelScale(options.width, options.height, 960, 720);
   options.view = *ui::parseCameraView(view_);
   options.backend = ui::parseRenderBackend(backend_);
   options.highlight = parseHighlight(highlight_);

@@ -4,6 +4,7 @@
 
 #include "gui_fixture.h"
 #include "iastudio/curve_limits.h"
+#include "offscreen_render.h"
 #include "ratio_histogram.h"
 
 #include <map>
@@ -95,18 +96,22 @@ TEST_F(GuiTest, AnImageExportCanCarryTheHistogramInItsCornerAndLeavesTheRestAsTh
   const QImage plain(dir + "/gui-export-plain.png"), with(dir + "/gui-export-histogram.png");
   ASSERT_EQ(plain.size(), QSize(960, 720));
   ASSERT_EQ(with.size(), plain.size());
-  // The inset: at least 440x190 (a third of the width, a quarter of the height beyond), lower
-  // right, mostly new pixels;
-  // the picture elsewhere untouched.
+  // The inset: at least 440x190 (a third of the width, a quarter of the height beyond) at the
+  // view's scale, times the picture's scale against the view (its text reads as in the view),
+  // lower right, mostly new pixels; the picture elsewhere untouched.
+  const double scale =
+      exportPixelScale(960, 720, window_->view()->width(), window_->view()->height());
+  const int w = static_cast<int>(440 * scale), h = static_cast<int>(190 * scale);
   auto differing = [&](const QRect& r) {
     int n = 0;
     for (int y = r.top(); y <= r.bottom(); ++y)
       for (int x = r.left(); x <= r.right(); ++x) n += plain.pixel(x, y) != with.pixel(x, y);
     return n;
   };
-  const QRect inset(960 - 440 - 8, 720 - 190 - 8, 440, 190);
+  const QRect inset(960 - w - 8, 720 - h - 8, w, h);
   EXPECT_GT(differing(inset), inset.width() * inset.height() / 4);
-  EXPECT_EQ(differing(QRect(0, 0, 500, 500)), 0);
+  EXPECT_EQ(differing(QRect(0, 0, 960, 720 - h - 16)), 0);
+  EXPECT_EQ(differing(QRect(0, 0, 960 - w - 16, 720)), 0);
   // No intervals (an infeasible edit): the export is the plain view, no empty histogram.
   Settings s = window_->session()->settings();
   s.curves[3].hi = 1;

@@ -9,6 +9,8 @@
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 #include <cmath>
 #include <set>
@@ -20,6 +22,7 @@
 #include "legend_panel.h"
 #include "marker_actors.h"
 #include "model_scene.h"
+#include "offscreen_render.h"
 #include "scene_style.h"
 #include "sweep_overlay.h"
 
@@ -199,6 +202,36 @@ TEST(ModelScene, BackFacesAreLeftOutOnlyWhereNoneCanBeSeen) {
   EXPECT_FALSE(culled());
   scene.setHiddenVolumes({});
   EXPECT_TRUE(culled());
+}
+
+TEST(ModelScene, APictureLargerThanItsViewScalesItsTextLinesAndPoints) {
+  EXPECT_DOUBLE_EQ(exportPixelScale(1920, 1440, 960, 720), 2.0);
+  EXPECT_DOUBLE_EQ(exportPixelScale(3840, 1440, 960, 720), 2.0);  // the smaller ratio
+  EXPECT_DOUBLE_EQ(exportPixelScale(480, 360, 960, 720), 1.0);    // never below the view's
+  EXPECT_DOUBLE_EQ(exportPixelScale(1920, 1440, 0, 0), 1.0);      // no view: as drawn
+  auto model = std::make_shared<Model>(loadModel("example:cam-shaft"));
+  const SweepOverlay overlay = overlayOf(*model);
+  auto fontsOf = [&](double scale) {
+    SceneStyle style;
+    style.pixelScale = scale;
+    ModelScene scene(model, style);
+    vtkNew<vtkRenderer> renderer;
+    scene.addTo(renderer);
+    scene.setSweepOverlay(&overlay);
+    std::vector<int> fonts;
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+      if (auto* text = vtkTextActor::SafeDownCast(p))
+        fonts.push_back(text->GetTextProperty()->GetFontSize());
+    return std::make_pair(scene.curveActor()->GetProperty()->GetLineWidth(), fonts);
+  };
+  const auto [width1, fonts1] = fontsOf(1);
+  const auto [width2, fonts2] = fontsOf(2);
+  EXPECT_FLOAT_EQ(width2, 2 * width1);
+  ASSERT_FALSE(fonts1.empty());  // the legend's lines
+  ASSERT_EQ(fonts1.size(), fonts2.size());
+  for (size_t i = 0; i < fonts1.size(); ++i) EXPECT_EQ(fonts2[i], 2 * fonts1[i]);
 }
 
 }  // namespace

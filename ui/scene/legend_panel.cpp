@@ -15,6 +15,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace iastudio::ui {
 
@@ -41,8 +42,8 @@ std::array<unsigned char, 4> bytes(const Rgb& c, double alpha = 1) {
           static_cast<unsigned char>(c[2] * 255), static_cast<unsigned char>(alpha * 255)};
 }
 
-void styleText(vtkTextProperty* p) {
-  p->SetFontSize(kLegendFontSize);
+void styleText(vtkTextProperty* p, int fontSize) {
+  p->SetFontSize(fontSize);
   p->SetColor(0.08, 0.09, 0.12);
   p->SetVerticalJustificationToCentered();
   p->SetJustificationToLeft();
@@ -51,9 +52,13 @@ void styleText(vtkTextProperty* p) {
 }  // namespace
 
 std::vector<vtkSmartPointer<vtkProp>> legendPanel(
-    const std::vector<std::pair<std::string, Rgb>>& entries) {
+    const std::vector<std::pair<std::string, Rgb>>& entries, double scale) {
   std::vector<vtkSmartPointer<vtkProp>> props;
   if (entries.empty()) return props;
+  scale = std::max(scale, 0.25);
+  const int fontSize = static_cast<int>(std::lround(kLegendFontSize * scale));
+  const double margin = kMargin * scale, padding = kPadding * scale, swatch = kSwatch * scale;
+  const double lineHeight = kLegendLineHeight * scale;
   // The top-left corner of the viewport; everything else is a pixel offset from it.
   auto corner = vtkSmartPointer<vtkCoordinate>::New();
   corner->SetCoordinateSystemToNormalizedViewport();
@@ -61,36 +66,35 @@ std::vector<vtkSmartPointer<vtkProp>> legendPanel(
 
   int widest = 0;
   vtkNew<vtkTextProperty> measure;
-  styleText(measure);
+  styleText(measure, fontSize);
   vtkTextRenderer* metrics = vtkTextRenderer::GetInstance();
   for (const auto& [text, color] : entries) {
     int box[4] = {0, 0, 0, 0};
     if (metrics && metrics->GetBoundingBox(measure, text, box, kTextDpi))
       widest = std::max(widest, box[1] - box[0]);
     else
-      widest = std::max(widest, static_cast<int>(text.size()) * kLegendFontSize * 6 / 10);
+      widest = std::max(widest, static_cast<int>(text.size()) * fontSize * 6 / 10);
   }
-  const double textX = kMargin + kPadding + kSwatch + kSwatchGap;
+  const double textX = margin + padding + swatch + kSwatchGap * scale;
   // The measure runs without the window and comes out a little short of what is drawn (about
   // 8 % at 12 points): room for that.
-  const double right = textX + 1.1 * widest + kPadding;
-  const double bottom =
-      kMargin + 2 * kPadding + static_cast<double>(entries.size()) * kLegendLineHeight;
+  const double right = textX + 1.1 * widest + padding;
+  const double bottom = margin + 2 * padding + static_cast<double>(entries.size()) * lineHeight;
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colors->SetNumberOfComponents(4);
-  addRect(points, cells, colors, kMargin, kMargin, right, bottom, bytes({0.98, 0.98, 0.98}, 0.85));
+  addRect(points, cells, colors, margin, margin, right, bottom, bytes({0.98, 0.98, 0.98}, 0.85));
   for (size_t i = 0; i < entries.size(); ++i) {
-    const double middle = kMargin + kPadding + (static_cast<double>(i) + 0.5) * kLegendLineHeight;
-    const double x0 = kMargin + kPadding;
-    addRect(points, cells, colors, x0, middle - kSwatch / 2.0, x0 + kSwatch, middle + kSwatch / 2.0,
+    const double middle = margin + padding + (static_cast<double>(i) + 0.5) * lineHeight;
+    const double x0 = margin + padding;
+    addRect(points, cells, colors, x0, middle - swatch / 2.0, x0 + swatch, middle + swatch / 2.0,
             bytes(entries[i].second));
 
     auto text = vtkSmartPointer<vtkTextActor>::New();
     text->SetInput(entries[i].first.c_str());
-    styleText(text->GetTextProperty());
+    styleText(text->GetTextProperty(), fontSize);
     text->GetPositionCoordinate()->SetCoordinateSystemToViewport();
     text->GetPositionCoordinate()->SetReferenceCoordinate(corner);
     text->GetPositionCoordinate()->SetValue(textX, -middle);

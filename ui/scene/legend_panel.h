@@ -20,8 +20,9 @@ constexpr int kLegendLineHeight = 16;
 constexpr int kLegendFontSize = 12;
 
 /// The panel (one 2D actor for backdrop and swatches) and a text actor per entry, placed in
-/// pixels from the viewport's top-left corner so they keep their size and place on a resize.
+/// pixels from the viewport's top-left corner so they keep their size and place on a resize;
+/// every size times `scale` (SceneStyle::pixelScale).
 [[nodiscard]] std::vector<vtkSmartPointer<vtkProp>> legendPanel(
-    const std::vector<std::pair<std::string, Rgb>>& entries);
+    const std::vector<std::pair<std::string, Rgb>>& entries, double scale = 1.0);
 
 }  // namespace iastudio::ui

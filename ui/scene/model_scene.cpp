@@ -157,18 +157,18 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   surfaceActor_->GetProperty()->SetSpecular(0.1);
   applyCulling();
   curveActor_ = actorFor(curves_, true);
-  curveActor_->GetProperty()->SetLineWidth(static_cast<float>(style_.curveWidth));
+  curveActor_->GetProperty()->SetLineWidth(px(style_.curveWidth));
   curveActor_->GetProperty()->LightingOff();
   vertexActor_ = actorFor(vertices_, false);
   vertexActor_->GetProperty()->SetColor(style_.vertex.data());
-  vertexActor_->GetProperty()->SetPointSize(static_cast<float>(style_.vertexSize));
+  vertexActor_->GetProperty()->SetPointSize(px(style_.vertexSize));
   vertexActor_->GetProperty()->LightingOff();
   vertexActor_->PickableOff();
   // The highlighted curve is drawn again, wider, on top of the others.
   highlightCurve_ = vtkSmartPointer<vtkPolyData>::New();
   highlightActor_ = actorFor(highlightCurve_, false);
   highlightActor_->GetProperty()->SetColor(style_.highlight.data());
-  highlightActor_->GetProperty()->SetLineWidth(static_cast<float>(style_.highlightCurveWidth));
+  highlightActor_->GetProperty()->SetLineWidth(px(style_.highlightCurveWidth));
   highlightActor_->GetProperty()->LightingOff();
   highlightActor_->PickableOff();
   picker_ = vtkSmartPointer<vtkCellPicker>::New();
@@ -293,7 +293,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     verts->InsertNextCell(1, &id);
     colors->InsertNextTypedTuple(bytes(vertexTypeColor(g.type)).data());
     overlayProps_.push_back(label(vertexTypeLetter(g.type), g.position + 0.03 * diagonal * g.normal,
-                                  vertexTypeColor(g.type), 15));
+                                  vertexTypeColor(g.type), fontPx(15)));
   }
   auto glyphs = vtkSmartPointer<vtkPolyData>::New();
   glyphs->SetPoints(points);
@@ -301,7 +301,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   glyphs->GetPointData()->SetScalars(colors);
   auto glyphActor = actorFor(glyphs, false);
   glyphActor->GetMapper()->ScalarVisibilityOn();
-  glyphActor->GetProperty()->SetPointSize(13);
+  glyphActor->GetProperty()->SetPointSize(px(13));
   glyphActor->GetProperty()->RenderPointsAsSpheresOn();
   glyphActor->PickableOff();
   overlayProps_.push_back(glyphActor);
@@ -318,7 +318,8 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     const Rgb c = u.text.empty() ? style_.curve : labelColor(u.label);
     useColors->InsertNextTypedTuple(bytes(c).data());
     if (!u.text.empty())
-      overlayProps_.push_back(label(u.text, u.position + 0.035 * diagonal * u.normal, c, 17));
+      overlayProps_.push_back(
+          label(u.text, u.position + 0.035 * diagonal * u.normal, c, fontPx(17)));
   }
   auto marks = vtkSmartPointer<vtkPolyData>::New();
   marks->SetPoints(at);
@@ -369,14 +370,14 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
       const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
       verts->InsertNextCell(1, &id);
     }
-    if (labels) intervalProps_.push_back(label(std::to_string(k), c.midpoint, ink, 13));
+    if (labels) intervalProps_.push_back(label(std::to_string(k), c.midpoint, ink, fontPx(13)));
   }
   auto nodes = vtkSmartPointer<vtkPolyData>::New();
   nodes->SetPoints(points);
   nodes->SetVerts(verts);
   auto actor = actorFor(nodes, false);
   actor->GetProperty()->SetColor(ink[0], ink[1], ink[2]);
-  actor->GetProperty()->SetPointSize(4);
+  actor->GetProperty()->SetPointSize(px(4));
   actor->GetProperty()->LightingOff();
   actor->PickableOff();
   intervalProps_.push_back(actor);
@@ -391,8 +392,7 @@ void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
   if (renderer_ && ratioBar_) renderer_->RemoveViewProp(ratioBar_);
   ratioBar_ = nullptr;
   // Coloured curves are drawn wider so their colour reads against the surfaces.
-  curveActor_->GetProperty()->SetLineWidth(
-      static_cast<float>(on ? 2 * style_.curveWidth : style_.curveWidth));
+  curveActor_->GetProperty()->SetLineWidth(px(on ? 2 * style_.curveWidth : style_.curveWidth));
   if (on) {
     auto table = vtkSmartPointer<vtkLookupTable>::New();
     const int steps = 64;
@@ -415,7 +415,7 @@ void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
     bar->UnconstrainedFontSizeOn();  // the sizes below, not a share of the bar
     for (vtkTextProperty* text : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
       text->SetColor(0.1, 0.1, 0.1);
-      text->SetFontSize(14);
+      text->SetFontSize(fontPx(14));
       text->ShadowOff();
       text->ItalicOff();
       text->BoldOff();
@@ -448,7 +448,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   if (!overlay->subVertices.empty())
     add(SceneLayer::SweepMarkers, markerSpheres(overlay->subVertices));
   for (const SweepMarker& m : overlay->superVertices)
-    add(SceneLayer::SweepMarkers, label(m.label, m.labelAt, {0.1, 0.1, 0.1}, 15));
+    add(SceneLayer::SweepMarkers, label(m.label, m.labelAt, {0.1, 0.1, 0.1}, fontPx(15)));
   // Ties from each loop to its super-vertex, then the paths as tubes.
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
@@ -465,7 +465,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tieActor->GetProperty()->SetColor(0.2, 0.2, 0.2);
   const size_t tieCount = overlay->ties.size();
   tieActor->GetProperty()->SetOpacity(tieCount > 200 ? 0.12 : (tieCount > 24 ? 0.3 : 0.8));
-  tieActor->GetProperty()->SetLineWidth(tieCount > 24 ? 1 : 2);
+  tieActor->GetProperty()->SetLineWidth(px(tieCount > 24 ? 1 : 2));
   tieActor->GetProperty()->LightingOff();
   tieActor->PickableOff();
   add(SceneLayer::SweepMarkers, tieActor);
@@ -490,7 +490,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tubes->SetNumberOfSides(overlay->paths.size() > 200 ? 6 : 12);
   tubes->CappingOn();
   add(SceneLayer::SweepPaths, pointColoredActor(tubes));
-  for (auto& prop : legendPanel(overlay->legend)) add(SceneLayer::Legend, prop);
+  for (auto& prop : legendPanel(overlay->legend, style_.pixelScale)) add(SceneLayer::Legend, prop);
   applyVisibility();
   if (renderer_)
     for (const auto& [layer, prop] : sweepProps_) renderer_->AddViewProp(prop);

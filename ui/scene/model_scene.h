@@ -104,6 +104,11 @@ class ModelScene {
   /// frame instead of 0.18 s). Drawn while see-through, while a volume is hidden (a surface
   /// shared with it is then seen from its back) and when a surface bounds no volume.
   void applyCulling();
+  /// A size in pixels (line width, point size) at this scene's SceneStyle::pixelScale.
+  [[nodiscard]] float px(double size) const { return static_cast<float>(size * style_.pixelScale); }
+  [[nodiscard]] int fontPx(int size) const {
+    return static_cast<int>(size * style_.pixelScale + 0.5);
+  }
 
   SceneStyle style_;
   vtkSmartPointer<vtkPolyData> surfaces_, curves_, vertices_;

@@ -7,6 +7,7 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -72,7 +73,9 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   }
   window->SetMultiSamples(0);  // identical pixels on every backend run
   // The caller's model outlives this scene: shared without an owner.
-  ModelScene scene(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model));
+  SceneStyle style;
+  style.pixelScale = options.pixelScale;
+  ModelScene scene(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &model), style);
   scene.setHighlight(options.highlight);
   vtkNew<vtkRenderer> renderer;
   scene.addTo(renderer);
@@ -92,6 +95,12 @@ void renderModelToPng(const Model& model, const RenderOptions& options, const st
   writePng(window, output);
   window->RemoveRenderer(renderer);
   window->Finalize();
+}
+
+double exportPixelScale(int width, int height, int viewWidth, int viewHeight) {
+  if (viewWidth <= 0 || viewHeight <= 0) return 1.0;
+  return std::max(1.0, std::min(static_cast<double>(width) / viewWidth,
+                                static_cast<double>(height) / viewHeight));
 }
 
 }  // namespace iastudio::ui

@@ -28,9 +28,16 @@ struct RenderOptions {
   std::vector<long> intervals;            ///< solved intervals per curve (node marks, counts)
   std::vector<double> curveRatios;        ///< per curve: colour curves by f with a colour bar
   SurfaceDisplay surfaces = SurfaceDisplay::Shaded;
+  /// Fonts, lines and points times this (SceneStyle::pixelScale); see exportPixelScale.
+  double pixelScale = 1.0;
   /// Makes the OSMesa context; only processes linked with the OSMesa library can provide it.
   std::function<std::unique_ptr<HeadlessContext>(int width, int height)> osMesaContext;
 };
+
+/// The pixel scale that makes a picture of `width` x `height` read like a view of
+/// `viewWidth` x `viewHeight`: the smaller of the two ratios, never below 1 (a picture smaller
+/// than the view keeps the view's sizes).
+[[nodiscard]] double exportPixelScale(int width, int height, int viewWidth, int viewHeight);
 
 /// Renders and writes `output` (PNG). @throws std::runtime_error with the reason (no context,
 /// no display for glx, osmesa without a context factory, unwritable output).

@@ -49,6 +49,9 @@ struct SceneStyle {
   double highlightCurveWidth = 5.0;
   double vertexSize = 7.0;
   double transparentOpacity = 0.3;  ///< surfaces in SurfaceDisplay::Transparent
+  /// Fonts, line widths and point sizes are multiplied by this: an exported picture larger than
+  /// the view it comes from reads like the view, not like the same pixels on a bigger canvas.
+  double pixelScale = 1.0;
 };
 
 /// The plain colour of volume `id` in a model of several (muted tints, distinct from the sweep

@@ -108,6 +108,7 @@ bool MainWindow::exportImage(const QString& path, int width, int height, bool wi
   options.width = width;
   options.height = height;
   options.camera = view_->cameraState();
+  options.pixelScale = exportPixelScale(width, height, view_->width(), view_->height());
   // This process already talks to an X server for its windows; without one, Mesa's EGL.
   options.backend = qEnvironmentVariableIsSet("DISPLAY") ? RenderBackend::Glx : RenderBackend::Egl;
   const bool drawable = selection_ && (selection_->kind == EntityKind::Surface ||
@@ -142,13 +143,20 @@ bool MainWindow::insetHistogram(const QString& path, const std::vector<long>& in
   RatioHistogram histogram;
   histogram.show(&session_->system(), intervals);
   // No smaller than the docked widget is designed for (its labels need that width).
-  const int w = std::max(440, image.width() / 3), h = std::max(190, image.height() / 4);
+  // Drawn scaled as the rest of the picture (exportPixelScale): its text reads alike.
+  const double scale =
+      exportPixelScale(image.width(), image.height(), view_->width(), view_->height());
+  const int w = std::max(440, static_cast<int>(image.width() / 3 / scale)),
+            h = std::max(190, static_cast<int>(image.height() / 4 / scale));
   histogram.resize(w, h);
-  const QPoint at(image.width() - w - 8, image.height() - h - 8);
+  const QSize drawn(static_cast<int>(w * scale), static_cast<int>(h * scale));
+  const QPoint at(image.width() - drawn.width() - 8, image.height() - drawn.height() - 8);
   {
     QPainter painter(&image);
-    painter.fillRect(QRect(at, QSize(w, h)).adjusted(-4, -4, 4, 4), QColor(250, 250, 250));
-    histogram.render(&painter, at);
+    painter.fillRect(QRect(at, drawn).adjusted(-4, -4, 4, 4), QColor(250, 250, 250));
+    painter.translate(at);
+    painter.scale(scale, scale);
+    histogram.render(&painter);
   }
   // Written beside the file and renamed over it, as every export: never half an image.
   QSaveFile file(path);

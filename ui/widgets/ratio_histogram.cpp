@@ -1,10 +1,12 @@
 #include "ratio_histogram.h"
 
+#include <QFontMetrics>
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QToolTip>
 #include <algorithm>
+#include <utility>
 
 namespace iastudio::ui {
 
@@ -15,7 +17,9 @@ namespace {
 const QColor kCoarser(178, 24, 43);
 const QColor kFiner(33, 102, 172);
 
-constexpr int kLeft = 36, kRight = 8, kTop = 22, kBottom = 34;
+// The title line is kTitle high; below it room for the count over the tallest bar.
+constexpr int kTitle = 22, kCountRoom = 16;
+constexpr int kLeft = 36, kRight = 8, kTop = kTitle + kCountRoom, kBottom = 34;
 
 }  // namespace
 
@@ -79,14 +83,35 @@ void RatioHistogram::paintEvent(QPaintEvent*) {
     painter.drawText(rect(), Qt::AlignCenter, tr("no intervals yet"));
     return;
   }
-  painter.drawText(QRect(0, 2, width(), kTop - 4), Qt::AlignCenter,
-                   tr("%1 curves by f  (red: more intervals than the goal, blue: as many or fewer)")
-                       .arg(total_));
+  // The title, then the key of the two colours, each shortened (never clipped) to the width.
+  const QFontMetrics metrics(font());
+  const QRect line(6, 2, width() - 12, kTitle - 4);
+  const QString title =
+      metrics.elidedText(tr("%1 curves by f").arg(total_), Qt::ElideRight, line.width());
+  painter.drawText(line, Qt::AlignLeft | Qt::AlignVCenter, title);
+  int x = line.left() + metrics.horizontalAdvance(title) + 16;
+  const std::pair<QColor, QString> key[] = {{kCoarser, tr("more intervals than the goal")},
+                                            {kFiner, tr("as many or fewer")}};
+  for (const auto& [color, text] : key) {
+    const int room = line.right() - x - 14;
+    if (room < 3 * metrics.averageCharWidth()) break;
+    painter.fillRect(QRect(x, line.center().y() - 5, 10, 10), color);
+    const QString shown = metrics.elidedText(text, Qt::ElideRight, room);
+    painter.drawText(QRect(x + 14, line.top(), room, line.height()),
+                     Qt::AlignLeft | Qt::AlignVCenter, shown);
+    x += 14 + metrics.horizontalAdvance(shown) + 16;
+  }
   painter.drawLine(area.bottomLeft(), area.bottomRight());
   const double slot = static_cast<double>(area.width()) / static_cast<double>(bins_.size());
+  // Bin labels wider than their slot ("1.2-1.35" on a narrow histogram) are staggered over two
+  // lines so that neighbours never run together.
+  bool staggered = false;
+  for (int b = 0; b < binCount(); ++b)
+    staggered = staggered || metrics.horizontalAdvance(binLabel(b)) > slot - 4;
   for (int b = 0; b < binCount(); ++b) {
-    const QRect labelBox(area.left() + static_cast<int>(slot * b), area.bottom() + 4,
-                         static_cast<int>(slot), kBottom - 6);
+    const int row = staggered && b % 2 == 1 ? metrics.height() : 0;
+    const QRect labelBox(area.left() + static_cast<int>(slot * (b - 0.5)), area.bottom() + 4 + row,
+                         static_cast<int>(2 * slot), kBottom - 6 - row);
     painter.setPen(palette().text().color());
     painter.drawText(labelBox, Qt::AlignHCenter | Qt::AlignTop, binLabel(b));
     const QRect bar = barRect(b);
