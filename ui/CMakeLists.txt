@@ -3,7 +3,7 @@
 # Debian's VTK Qt modules are built against Qt5: never name them here (see platform notes).
 set(IASTUDIO_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
-  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType RenderingAnnotation
+  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType RenderingAnnotation RenderingLabel
   IOImage ImagingCore TestingRendering glew)
 find_package(VTK REQUIRED COMPONENTS ${IASTUDIO_VTK_COMPONENTS})
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

@@ -206,7 +206,9 @@ TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
 TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
   const ModelSolution& first = waitForSolution(*window_);
   ASSERT_EQ(first.result.status, SolveStatus::Optimal);
-  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);  // node marks and counts
+  // Node marks and a count for every curve.
+  EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 2u);
+  EXPECT_EQ(window_->view()->scene()->intervalLabelCount(), window_->model()->curves().size());
   for (const ConstraintRow& r : window_->session()->system().rows)
     EXPECT_TRUE(r.satisfiedBy(first.result.x)) << r.text;
   const long before = first.result.x[2];
@@ -245,7 +247,7 @@ TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
       << window_->messages()->latest().toStdString();
   EXPECT_FALSE(window_->view()->scene()->emphasizedCurves().empty());
   // The last good intervals stay on screen, grey, and the status bar says so.
-  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);
+  EXPECT_EQ(window_->view()->scene()->intervalLabelCount(), window_->model()->curves().size());
   EXPECT_TRUE(window_->view()->scene()->intervalsStale());
   EXPECT_TRUE(window_->statusBar()->currentMessage().contains("shown in grey"))
       << window_->statusBar()->currentMessage().toStdString();
@@ -435,7 +437,7 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   ASSERT_TRUE(indicator->cancelButton()->isVisible()) << "no Cancel while solving";
   EXPECT_TRUE(indicator->text().startsWith("solving... ")) << indicator->text().toStdString();
   // The intervals on screen answer the settings before the edit: grey while it solves.
-  EXPECT_GT(window_->view()->scene()->intervalPropCount(), 10u);
+  EXPECT_GT(window_->view()->scene()->intervalLabelCount(), 10u);
   EXPECT_TRUE(window_->view()->scene()->intervalsStale());
   window_->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-solving.png");  // for the docs
   QTest::mouseClick(indicator->cancelButton(), Qt::LeftButton);

@@ -126,6 +126,7 @@ TEST(ModelScene, ADragOnALargeModelLeavesOutMarkersAndNodeMarksAndLayersCanBeSwi
     scene.setSweepOverlay(&overlay);
     scene.setIntervals(&solution.result.x);
     const size_t all = visibleProps(renderer);
+    EXPECT_EQ(scene.intervalLabelCount(), model->curves().size());  // both under 4,000 curves
     scene.setInteracting(true);
     const bool large = model->curves().size() > ModelScene::kLightCurves;
     if (large) {

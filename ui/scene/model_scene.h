@@ -22,11 +22,16 @@ class vtkPolyData;
 class vtkRenderer;
 class vtkCellPicker;
 class vtkProp;
+class vtkPoints;
+class vtkStringArray;
+class vtkDoubleArray;
 
 namespace iastudio::ui {
 
 class ModelScene {
  public:
+  /// Models of up to this many curves show each curve's interval count beside it.
+  static constexpr size_t kLabelledCurves = 4000;
   /// The scene shares the (immutable) model: it stays valid while the scene lives, whatever
   /// the session does with its own.
   explicit ModelScene(std::shared_ptr<const Model> model, SceneStyle style = {});
@@ -54,6 +59,8 @@ class ModelScene {
   /// ones kept while the model is infeasible, or while a slow solve runs).
   void setIntervals(const std::vector<long>* intervals, bool stale = false);
   [[nodiscard]] size_t intervalPropCount() const { return intervalProps_.size(); }
+  /// Curves with an interval count to show (which of them are drawn depends on the view).
+  [[nodiscard]] size_t intervalLabelCount() const { return intervalLabels_; }
   [[nodiscard]] bool intervalsStale() const { return intervalsStale_ && !intervalProps_.empty(); }
   /// Volumes not drawn (their surfaces, and curves on no shown volume); empty shows all. For
   /// looking inside an assembly (a stud in its plates).
@@ -104,6 +111,9 @@ class ModelScene {
   /// frame instead of 0.18 s). Drawn while see-through, while a volume is hidden (a surface
   /// shared with it is then seen from its back) and when a surface bounds no volume.
   void applyCulling();
+  [[nodiscard]] vtkSmartPointer<vtkProp> countLabels(vtkPoints* anchors, vtkStringArray* texts,
+                                                     vtkDoubleArray* priorities,
+                                                     const Rgb& ink) const;
   /// A size in pixels (line width, point size) at this scene's SceneStyle::pixelScale.
   [[nodiscard]] float px(double size) const { return static_cast<float>(size * style_.pixelScale); }
   [[nodiscard]] int fontPx(int size) const {
@@ -121,6 +131,7 @@ class ModelScene {
   /// The sweep overlay's props, each with the layer View > Show switches it with.
   std::vector<std::pair<SceneLayer, vtkSmartPointer<vtkProp>>> sweepProps_;
   std::vector<vtkSmartPointer<vtkProp>> intervalProps_;
+  size_t intervalLabels_ = 0;
   std::shared_ptr<const Model> model_;  // the model the scene was built from
   std::map<Id, Rgb> surfaceColors_;     // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
