@@ -74,6 +74,12 @@ const ModelSolution& waitForSolution(MainWindow& window) {
   return *window.solution();
 }
 
+std::string comparisonDir() {
+  const std::string dir = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-comparisons";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 std::string systemText(const ConstraintSystem& s) {
   std::string text;
   for (const ConstraintRow& r : s.rows) text += r.text + "\n";

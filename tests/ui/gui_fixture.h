@@ -76,6 +76,9 @@ iastudio::Id camFlank(const iastudio::Model& model);
 void choose(QComboBox* box, const QString& text);
 /// Waits until the newest requested solve has been delivered.
 const iastudio::ModelSolution& waitForSolution(iastudio::ui::MainWindow& window);
+/// Where the GUI tests' image comparisons write their difference images: a folder of their own,
+/// so that a render test comparing against the same baseline at the same time is not raced.
+std::string comparisonDir();
 /// Everything the engine derived, as text: equal texts mean the same problem for the solver.
 std::string systemText(const iastudio::ConstraintSystem& s);
 

@@ -126,9 +126,8 @@ TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
       << window_->messages()->latest().toStdString();
   QImage image(QString::fromStdString(out));
   EXPECT_EQ(image.size(), QSize(480, 360));
-  const ImageComparison same =
-      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png", 0.15,
-                          IASTUDIO_TEST_OUTPUT_DIR);
+  const ImageComparison same = compareWithBaseline(
+      out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png", 0.15, comparisonDir());
   EXPECT_TRUE(same.passed) << same.message;
   // A selected surface (glyphs, labels) and a constraint row (thick curves) show in the export too.
   window_->select(PickedEntity{EntityKind::Surface, camFlank(*window_->model())});
@@ -136,7 +135,7 @@ TEST_F(GuiTest, ExportedImagesShowWhatTheViewShows) {
   ASSERT_TRUE(window_->exportImage(QString::fromStdString(selected), 480, 360));
   const ImageComparison differs =
       compareWithBaseline(selected, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png",
-                          0.15, IASTUDIO_TEST_OUTPUT_DIR);
+                          0.15, comparisonDir());
   EXPECT_FALSE(differs.passed) << differs.message;
   EXPECT_FALSE(window_->exportImage("/nonexistent-dir/x.png", 100, 100));
   EXPECT_TRUE(window_->messages()->latest().contains("cannot export the image"))

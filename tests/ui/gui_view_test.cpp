@@ -21,9 +21,8 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
   ASSERT_EQ(image.width(), 400);
   const std::string out = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-cam-shaft.png";
   ASSERT_TRUE(image.convertToFormat(QImage::Format_RGB888).save(QString::fromStdString(out)));
-  const ImageComparison result =
-      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15,
-                          IASTUDIO_TEST_OUTPUT_DIR);
+  const ImageComparison result = compareWithBaseline(
+      out, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15, comparisonDir());
   EXPECT_TRUE(result.passed) << result.message;
   // The same widget with a highlighted surface must not match: the comparison can fail.
   view.setHighlight(PickedEntity{EntityKind::Curve, 9});  // drawn thick and orange
@@ -31,9 +30,8 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
   ASSERT_TRUE(view.grabFramebuffer()
                   .convertToFormat(QImage::Format_RGB888)
                   .save(QString::fromStdString(changed)));
-  const ImageComparison differs =
-      compareWithBaseline(changed, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15,
-                          IASTUDIO_TEST_OUTPUT_DIR);
+  const ImageComparison differs = compareWithBaseline(
+      changed, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15, comparisonDir());
   EXPECT_FALSE(differs.passed) << differs.message;
 }
 
@@ -127,9 +125,8 @@ TEST_F(GuiTest, CurvesAreColouredByTheirRatioOnRequestAndTheExportShowsIt) {
   EXPECT_TRUE(window_->view()->scene()->coloredByRatio());
   const std::string out = std::string(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-colored-by-f.png";
   ASSERT_TRUE(window_->exportImage(QString::fromStdString(out), 480, 360));
-  const ImageComparison plain =
-      compareWithBaseline(out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png", 0.15,
-                          IASTUDIO_TEST_OUTPUT_DIR);
+  const ImageComparison plain = compareWithBaseline(
+      out, std::string(IASTUDIO_BASELINE_DIR) + "/cam-shaft-solved.png", 0.15, comparisonDir());
   EXPECT_FALSE(plain.passed) << "the export does not show the colours";
   // A new solution keeps the colouring; unchecking restores the plain colours.
   Settings s = window_->session()->settings();

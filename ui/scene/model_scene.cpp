@@ -1,22 +1,18 @@
 #include "model_scene.h"
 
 #include <vtkActor.h>
-#include <vtkActor2D.h>
 #include <vtkAlgorithm.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
 #include <vtkConeSource.h>
-#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkIntArray.h>
-#include <vtkLabelPlacementMapper.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
 #include <vtkPointData.h>
-#include <vtkPointSetToLabelHierarchy.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -25,7 +21,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkStringArray.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
@@ -33,6 +28,7 @@
 
 #include <algorithm>
 
+#include "count_labels.h"
 #include "legend_panel.h"
 #include "marker_actors.h"
 
@@ -282,42 +278,6 @@ vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, Vec3 at,
 
 }  // namespace
 
-/// The interval counts: one 2D actor drawn over the scene, so a count is never half inside a
-/// surface; a count whose curve is hidden (the depth buffer at its anchor) is left out, and
-/// where counts would overlap on screen only the longer curve's is drawn, so a plate of
-/// thousands of holes shows as many as are legible instead of a solid blot.
-vtkSmartPointer<vtkProp> ModelScene::countLabels(vtkPoints* anchors, vtkStringArray* texts,
-                                                 vtkDoubleArray* priorities, const Rgb& ink) const {
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(anchors);
-  data->GetPointData()->AddArray(texts);
-  data->GetPointData()->AddArray(priorities);
-  vtkNew<vtkTextProperty> text;
-  text->SetColor(ink.data());
-  text->SetFontSize(fontPx(13));
-  text->BoldOn();
-  text->SetBackgroundColor(1, 1, 1);
-  text->SetBackgroundOpacity(0.75);
-  vtkNew<vtkPointSetToLabelHierarchy> hierarchy;
-  hierarchy->SetInputData(data);
-  hierarchy->SetLabelArrayName("count");
-  hierarchy->SetPriorityArrayName("priority");
-  hierarchy->SetTextProperty(text);
-  auto mapper = vtkSmartPointer<vtkLabelPlacementMapper>::New();
-  mapper->SetInputConnection(hierarchy->GetOutputPort());
-  mapper->UseDepthBufferOn();
-  mapper->PlaceAllLabelsOff();
-  // The mapper's own backdrop shape is drawn over the text on VTK 9.1's OpenGL2: the text's
-  // own backdrop instead.
-  mapper->SetShapeToNone();
-  auto actor = vtkSmartPointer<vtkActor2D>::New();
-  actor->SetMapper(mapper);
-  actor->PickableOff();
-  return actor;
-}
-
-namespace {}  // namespace
-
 void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   if (renderer_)
     for (const auto& prop : overlayProps_) renderer_->RemoveViewProp(prop);
@@ -394,11 +354,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
-  auto anchors = vtkSmartPointer<vtkPoints>::New();
-  auto texts = vtkSmartPointer<vtkStringArray>::New();
-  texts->SetName("count");
-  auto priorities = vtkSmartPointer<vtkDoubleArray>::New();
-  priorities->SetName("priority");
+  CountLabels counts;
   for (const Curve& c : model_->curves()) {
     const long k = intervalOf(*intervals, c.id);
     if (k < 1 || c.polyline.size() < 2) continue;
@@ -416,9 +372,9 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
       const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
       verts->InsertNextCell(1, &id);
     }
-    anchors->InsertNextPoint(c.midpoint.x, c.midpoint.y, c.midpoint.z);
-    texts->InsertNextValue(std::to_string(k));
-    priorities->InsertNextValue(c.length);  // where counts crowd, the longer curve's shows
+    counts.anchors.push_back(c.midpoint);
+    counts.texts.push_back(std::to_string(k));
+    counts.priorities.push_back(c.length);  // where counts crowd, the longer curve's shows
   }
   auto nodes = vtkSmartPointer<vtkPolyData>::New();
   nodes->SetPoints(points);
@@ -432,10 +388,8 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   // Placing the counts costs each frame about 0.1 s per 9,000 curves on software rendering
   // (plate-holes-3000: an edit's frame 0.29 -> 0.39 s); beyond this many curves the counts are
   // read in the curve table and the hover text instead.
-  intervalLabels_ = model_->curves().size() <= kLabelledCurves
-                        ? static_cast<size_t>(anchors->GetNumberOfPoints())
-                        : 0;
-  if (intervalLabels_ > 0) intervalProps_.push_back(countLabels(anchors, texts, priorities, ink));
+  intervalLabels_ = model_->curves().size() <= kLabelledCurves ? counts.anchors.size() : 0;
+  if (intervalLabels_ > 0) intervalProps_.push_back(countLabelActor(counts, ink, fontPx(13)));
   applyVisibility();
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->AddViewProp(prop);

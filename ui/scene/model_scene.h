@@ -22,9 +22,6 @@ class vtkPolyData;
 class vtkRenderer;
 class vtkCellPicker;
 class vtkProp;
-class vtkPoints;
-class vtkStringArray;
-class vtkDoubleArray;
 
 namespace iastudio::ui {
 
@@ -111,9 +108,6 @@ class ModelScene {
   /// frame instead of 0.18 s). Drawn while see-through, while a volume is hidden (a surface
   /// shared with it is then seen from its back) and when a surface bounds no volume.
   void applyCulling();
-  [[nodiscard]] vtkSmartPointer<vtkProp> countLabels(vtkPoints* anchors, vtkStringArray* texts,
-                                                     vtkDoubleArray* priorities,
-                                                     const Rgb& ink) const;
   /// A size in pixels (line width, point size) at this scene's SceneStyle::pixelScale.
   [[nodiscard]] float px(double size) const { return static_cast<float>(size * style_.pixelScale); }
   [[nodiscard]] int fontPx(int size) const {
