@@ -22,6 +22,22 @@ vtkSmartPointer<vtkUnsignedCharArray> colorArray() {
   return colors;
 }
 
+std::array<unsigned char, 3> colorBytes(const Rgb& c, double scale) {
+  return {static_cast<unsigned char>(c[0] * scale), static_cast<unsigned char>(c[1] * scale),
+          static_cast<unsigned char>(c[2] * scale)};
+}
+
+namespace {
+
+vtkSmartPointer<vtkActor> unpickableActor(vtkMapper* mapper) {
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->PickableOff();
+  return actor;
+}
+
+}  // namespace
+
 vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
   source->Update();
   auto data = vtkSmartPointer<vtkPolyData>::New();
@@ -30,10 +46,7 @@ vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source) {
   mapper->SetInputData(data);
   mapper->SetScalarModeToUsePointData();
   mapper->SetColorModeToDirectScalars();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->PickableOff();
-  return actor;
+  return unpickableActor(mapper);
 }
 
 namespace {
@@ -65,10 +78,7 @@ vtkSmartPointer<vtkActor> markerImpostors(vtkPolyData* centers) {
   mapper->SelectColorArray("colors");
   mapper->SetColorModeToDirectScalars();
   mapper->ScalarVisibilityOn();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->PickableOff();
-  return actor;
+  return unpickableActor(mapper);
 }
 
 }  // namespace
@@ -81,10 +91,7 @@ vtkSmartPointer<vtkActor> markerSpheres(const std::vector<SweepMarker>& markers)
   radii->SetName("radius");
   for (const SweepMarker& m : markers) {
     points->InsertNextPoint(m.position.x, m.position.y, m.position.z);
-    const unsigned char rgb[3] = {static_cast<unsigned char>(m.color[0] * 200),
-                                  static_cast<unsigned char>(m.color[1] * 200),
-                                  static_cast<unsigned char>(m.color[2] * 200)};
-    colors->InsertNextTypedTuple(rgb);
+    colors->InsertNextTypedTuple(colorBytes(m.color, 200).data());
     radii->InsertNextValue(static_cast<float>(m.radius));
   }
   auto centers = vtkSmartPointer<vtkPolyData>::New();

@@ -4,6 +4,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <vector>
 
 #include "sweep_overlay.h"
@@ -16,6 +17,9 @@ namespace iastudio::ui {
 
 /// An empty RGB byte array named "colors", for point or cell colours.
 [[nodiscard]] vtkSmartPointer<vtkUnsignedCharArray> colorArray();
+
+/// A colour as the bytes of colorArray(); `scale` 255 is the colour itself, less darkens it.
+[[nodiscard]] std::array<unsigned char, 3> colorBytes(const Rgb& c, double scale = 255);
 
 /// An unpickable actor drawing a copy of `source`'s output, coloured by its point scalars.
 [[nodiscard]] vtkSmartPointer<vtkActor> pointColoredActor(vtkAlgorithm* source);

@@ -44,13 +44,8 @@ vtkSmartPointer<vtkIntArray> idArray() {
   return ids;
 }
 
-std::array<unsigned char, 3> bytes(const Rgb& c, double scale = 255) {
-  return {static_cast<unsigned char>(c[0] * scale), static_cast<unsigned char>(c[1] * scale),
-          static_cast<unsigned char>(c[2] * scale)};
-}
-
 void setColor(vtkUnsignedCharArray* colors, vtkIdType i, const Rgb& c) {
-  colors->SetTypedTuple(i, bytes(c).data());
+  colors->SetTypedTuple(i, colorBytes(c).data());
 }
 
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, bool scalars) {
@@ -152,6 +147,8 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   if (m.volumes().size() > 1)  // one volume shares nothing: no per-curve work for a plate
     for (const Curve& c : m.curves())
       if (curveVolumes(m, c).size() > 1) sharedCurves_.insert(c.id);
+  sheets_ = std::any_of(m.surfaces().begin(), m.surfaces().end(),
+                        [](const Surface& s) { return s.volumes.empty(); });
   surfaceActor_ = actorFor(surfaces_, true);
   surfaceActor_->GetProperty()->SetAmbient(0.15);
   surfaceActor_->GetProperty()->SetDiffuse(0.85);
@@ -200,10 +197,8 @@ void ModelScene::setHiddenVolumes(const std::set<Id>& volumes) {
 }
 
 void ModelScene::applyCulling() {
-  const bool sheets = std::any_of(model_->surfaces().begin(), model_->surfaces().end(),
-                                  [](const Surface& s) { return s.volumes.empty(); });
   surfaceActor_->GetProperty()->SetBackfaceCulling(surfaceDisplay_ == SurfaceDisplay::Shaded &&
-                                                   hidden_.empty() && !sheets);
+                                                   hidden_.empty() && !sheets_);
 }
 
 void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
@@ -292,7 +287,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   for (const VertexGlyph& g : overlay->vertices) {
     const vtkIdType id = points->InsertNextPoint(g.position.x, g.position.y, g.position.z);
     verts->InsertNextCell(1, &id);
-    colors->InsertNextTypedTuple(bytes(vertexTypeColor(g.type)).data());
+    colors->InsertNextTypedTuple(colorBytes(vertexTypeColor(g.type)).data());
     overlayProps_.push_back(label(vertexTypeLetter(g.type), g.position + 0.03 * diagonal * g.normal,
                                   vertexTypeColor(g.type), fontPx(15)));
   }
@@ -317,7 +312,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     at->InsertNextPoint(u.position.x, u.position.y, u.position.z);
     directions->InsertNextTuple3(u.direction.x, u.direction.y, u.direction.z);
     const Rgb c = u.text.empty() ? style_.curve : labelColor(u.label);
-    useColors->InsertNextTypedTuple(bytes(c).data());
+    useColors->InsertNextTypedTuple(colorBytes(c).data());
     if (!u.text.empty())
       overlayProps_.push_back(
           label(u.text, u.position + 0.035 * diagonal * u.normal, c, fontPx(17)));
@@ -486,7 +481,7 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
     for (const Vec3& v : overlay->paths[p]) {
       pathLines->InsertCellPoint(pathPoints->InsertNextPoint(v.x, v.y, v.z));
       const Rgb& c = overlay->pathColors[p];
-      pathColors->InsertNextTypedTuple(bytes(c, 230).data());
+      pathColors->InsertNextTypedTuple(colorBytes(c, 230).data());
     }
   }
   auto pathData = vtkSmartPointer<vtkPolyData>::New();

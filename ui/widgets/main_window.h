@@ -124,8 +124,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] PropertiesPanel* properties() const { return properties_; }
 
  private:
-  /// Paints the quality histogram of `intervals` into the image at `path` (lower right).
-  bool insetHistogram(const QString& path, const std::vector<long>& intervals);
+  /// Paints the quality histogram of `intervals` into the image at `path` (lower right), its
+  /// sizes times `scale` (the picture's RenderOptions::pixelScale).
+  bool insetHistogram(const QString& path, const std::vector<long>& intervals, double scale);
   void closeEvent(QCloseEvent* event) override;
   void buildMenus();
   void adopt(std::unique_ptr<ModelSession> session, const QString& projectPath);

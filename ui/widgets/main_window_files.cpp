@@ -127,13 +127,15 @@ bool MainWindow::exportImage(const QString& path, int width, int height, bool wi
     messages_->report(tr("cannot export the image: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
-  if (withHistogram && !options.intervals.empty() && !insetHistogram(path, options.intervals))
+  if (withHistogram && !options.intervals.empty() &&
+      !insetHistogram(path, options.intervals, options.pixelScale))
     return false;
   statusBar()->showMessage(tr("wrote %1 (%2x%3)").arg(path).arg(width).arg(height));
   return true;
 }
 
-bool MainWindow::insetHistogram(const QString& path, const std::vector<long>& intervals) {
+bool MainWindow::insetHistogram(const QString& path, const std::vector<long>& intervals,
+                                double scale) {
   QImage image(path);
   if (image.isNull()) {
     messages_->report(tr("cannot export the image: %1 could not be read back").arg(path));
@@ -142,10 +144,8 @@ bool MainWindow::insetHistogram(const QString& path, const std::vector<long>& in
   // A histogram of its own at the inset's size (the docked one keeps its size), on a white card.
   RatioHistogram histogram;
   histogram.show(&session_->system(), intervals);
-  // No smaller than the docked widget is designed for (its labels need that width).
-  // Drawn scaled as the rest of the picture (exportPixelScale): its text reads alike.
-  const double scale =
-      exportPixelScale(image.width(), image.height(), view_->width(), view_->height());
+  // No smaller than the docked widget is designed for (its labels need that width), drawn at
+  // the picture's pixel scale so that its text reads as the rest of the picture's.
   const int w = std::max(440, static_cast<int>(image.width() / 3 / scale)),
             h = std::max(190, static_cast<int>(image.height() / 4 / scale));
   histogram.resize(w, h);
