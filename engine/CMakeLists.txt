@@ -19,6 +19,7 @@ add_library(iastudio_engine STATIC
   src/geometry/model_builder.cpp
   src/geometry/merge.cpp
   src/geometry/model_io.cpp
+  src/geometry/step_healing.cpp
   src/surface/scheme.cpp
   src/surface/scheme_rows.cpp
   src/surface/submap_overlap.cpp

@@ -38,6 +38,7 @@
 #include <sstream>
 
 #include "geometry/geometry_kernel.h"
+#include "geometry/step_healing.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_io.h"
@@ -171,6 +172,7 @@ class KernelSignals {
 };
 
 TopoDS_Shape readStep(const std::string& path, const std::string& kernelPath) {
+  installLoopAwareHealing();
   STEPControl_Reader reader;
   if (reader.ReadFile(kernelPath.c_str()) != IFSelect_RetDone)
     throw ImportError(path, "the STEP reader could not parse the file");

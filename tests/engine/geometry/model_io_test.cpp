@@ -10,6 +10,7 @@
 #include <gp_Pln.hxx>
 
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -120,6 +121,19 @@ TEST(Import, StepRoundTripKeepsIdsGeometryAndOrientation) {
     EXPECT_EQ(read.source(), file.string());
     expectSameModel(built, read);
   }
+}
+
+TEST(Import, AFaceOfManyLoopsIsReadWhole) {
+  // 251 loops on each cap: past kManyLoops the reader's pairwise wire-intersection checks are
+  // off (step_healing.h); every curve, surface and orientation still comes through.
+  const fs::path dir = tempDir();
+  const Model built = buildExample("plate-holes-250");
+  writeStep(built, (dir / "plate-holes-250.step").string());
+  const Model read = importModel((dir / "plate-holes-250.step").string());
+  expectSameModel(built, read);
+  const auto caps = std::count_if(read.surfaces().begin(), read.surfaces().end(),
+                                  [](const Surface& s) { return s.loops.size() == 251; });
+  EXPECT_EQ(caps, 2);
 }
 
 TEST(Import, GzippedStepAndBrepReadTheSame) {
