@@ -44,6 +44,14 @@ const char* staticValue(const char* name) {
 // Whether the shape being healed has a face of many loops (the reader heals on one thread).
 thread_local bool manyLoops = false;
 
+/// Sets manyLoops for one healing, and clears it however the healing ends.
+struct LoopsFlag {
+  explicit LoopsFlag(bool on) { manyLoops = on; }
+  ~LoopsFlag() { manyLoops = false; }
+  LoopsFlag(const LoopsFlag&) = delete;
+  LoopsFlag& operator=(const LoopsFlag&) = delete;
+};
+
 /// The ShapeFix_Shape the reader's default healing uses when its resource file is not found
 /// (Debian's OpenCASCADE sets no CSF_STEPDefaults): the two wire checks off for such a shape.
 class LoopAwareTools : public ShapeAlgo_ToolContainer {
@@ -62,10 +70,11 @@ class LoopAwareHealing : public XSAlgo_AlgoContainer {
  public:
   TopoDS_Shape ProcessShape(const TopoDS_Shape& shape, const Standard_Real precision,
                             const Standard_Real maxTolerance, const Standard_CString resourceFile,
-                            const Standard_CString sequence, Handle(Standard_Transient)& info,
+                            const Standard_CString sequence,
+                            opencascade::handle<Standard_Transient>& info,
                             const Message_ProgressRange& progress,
                             const Standard_Boolean nonManifold) const override {
-    manyLoops = !shape.IsNull() && hasFaceWithManyLoops(shape);
+    const LoopsFlag flag(!shape.IsNull() && hasFaceWithManyLoops(shape));
     if (!shape.IsNull() && Handle(ShapeProcess_ShapeContext)::DownCast(info).IsNull()) {
       // The context the base would make (it keeps one it is given). When the resource file is
       // found its sequence heals instead, read from the process's cached copy of the file: each
@@ -76,15 +85,13 @@ class LoopAwareHealing : public XSAlgo_AlgoContainer {
       setWireChecks(context->ResourceManager(), staticValue(sequence), !manyLoops);
       info = context;
     }
-    TopoDS_Shape healed = XSAlgo_AlgoContainer::ProcessShape(
-        shape, precision, maxTolerance, resourceFile, sequence, info, progress, nonManifold);
-    manyLoops = false;
-    return healed;
+    return XSAlgo_AlgoContainer::ProcessShape(shape, precision, maxTolerance, resourceFile,
+                                              sequence, info, progress, nonManifold);
   }
 
  private:
-  void setWireChecks(const Handle(Resource_Manager)& resources, const std::string& sequence,
-                     bool on) const {
+  void setWireChecks(const opencascade::handle<Resource_Manager>& resources,
+                     const std::string& sequence, bool on) const {
     if (resources.IsNull()) return;
     for (const char* mode :
          {".FixShape.FixSelfIntersectionMode", ".FixShape.FixIntersectingWiresMode"}) {
