@@ -436,7 +436,11 @@ TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
   }
   ASSERT_TRUE(indicator->cancelButton()->isVisible()) << "no Cancel while solving";
   EXPECT_TRUE(indicator->text().startsWith("solving... ")) << indicator->text().toStdString();
-  // The intervals on screen answer the settings before the edit: grey while it solves.
+  // The intervals on screen answer the settings before the edit: grey while it solves (its
+  // timer and the Cancel button's are 0.2 s each: on a loaded machine either fires first).
+  for (const qint64 shown = clock.elapsed();
+       !window_->view()->scene()->intervalsStale() && clock.elapsed() - shown < 2000;)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
   EXPECT_GT(window_->view()->scene()->intervalLabelCount(), 10u);
   EXPECT_TRUE(window_->view()->scene()->intervalsStale());
   window_->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) + "/gui-solving.png");  // for the docs

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <set>
 
+#include "count_labels.h"
 #include "iastudio/constraint_system.h"
 #include "iastudio/model_io.h"
 #include "iastudio/model_solve.h"
@@ -70,6 +71,30 @@ TEST(SweepOverlay, LabelsSitOffTheirSurfaceOnTheSideAwayFromTheSolid) {
     const bool outside = m.labelAt.z > box.max.z || m.labelAt.z < box.min.z;
     EXPECT_TRUE(outside) << m.label << " at z " << m.labelAt.z;
   }
+}
+
+TEST(CountLabels, EachCountSitsOutsideTheSolidBesideItsCurveAndClearOfTheLoopMarkers) {
+  // A count at its curve's midpoint was dropped by the depth test wherever the sweep overlay
+  // drew: a loop's marker sphere sat there, and a path tube runs along the curve itself.
+  const Model model = loadModel("example:through-hole-block");
+  const double diagonal = model.boundingBox().diagonal();
+  const double lift = 0.02 * diagonal;
+  const std::vector<Vec3> anchors = countAnchors(model, lift);
+  ASSERT_EQ(anchors.size(), model.curves().size());
+  for (const Curve& c : model.curves()) {
+    const Vec3& a = anchors[static_cast<size_t>(c.id - 1)];
+    EXPECT_NEAR(norm(a - c.midpoint), lift, 1e-9 * diagonal) << "curve " << c.id;
+    // On the outer side of every surface at the curve (a rim's count above the cap and over
+    // the hole, the hole's seam's in the hole), never in the material.
+    for (Id s : model.surfacesOfCurve(c.id))
+      EXPECT_GT(dot(a - c.midpoint, model.surfaceNormalAt(s, c.midpoint)), 0)
+          << "curve " << c.id << "'s count inside the solid at surface " << s;
+  }
+  const SweepOverlay o = overlayOf(model);
+  ASSERT_FALSE(o.subVertices.empty());
+  for (const SweepMarker& m : o.subVertices)
+    for (const Vec3& a : anchors)
+      EXPECT_GT(norm(a - m.position), m.radius) << "a count inside a loop marker";
 }
 
 TEST(LinkingSetColors, NoTwoOfThreeThousandAlikeAndNoneNearSourceTargetOrSelection) {

@@ -11,7 +11,28 @@
 #include <vtkStringArray.h>
 #include <vtkTextProperty.h>
 
+#include "iastudio/error.h"
+
 namespace iastudio::ui {
+
+std::vector<Vec3> countAnchors(const Model& model, double lift) {
+  std::vector<Vec3> anchors;
+  anchors.reserve(model.curves().size());
+  for (const Curve& c : model.curves()) {
+    const Vec3 at = c.midpoint;
+    Vec3 out{0, 0, 0};
+    for (Id s : model.surfacesOfCurve(c.id)) {
+      try {
+        out = out + model.surfaceNormalAt(s, at);
+      } catch (const Error&) {
+        // A surface the kernel cannot evaluate there adds nothing to the direction.
+      }
+    }
+    // Between two volumes of an assembly the normals cancel: the count stays on the curve.
+    anchors.push_back(norm(out) > 1e-6 ? at + lift * normalized(out) : at);
+  }
+  return anchors;
+}
 
 vtkSmartPointer<vtkProp> countLabelActor(const CountLabels& labels, const Rgb& ink, int fontSize) {
   auto points = vtkSmartPointer<vtkPoints>::New();

@@ -22,6 +22,15 @@ struct CountLabels {
   std::vector<double> priorities;  ///< where texts crowd, the higher one is drawn
 };
 
+/// Where each curve's count goes (by curve id - 1): its midpoint lifted by `lift` off the model
+/// along the outward bisector of its surfaces (between two volumes of an assembly, where the
+/// normals cancel, on the curve). On the curve itself the count was dropped by the depth test
+/// wherever the sweep overlay draws a path tube along the curve, and on curved faces it fought
+/// the surfaces beside it; loop markers sit a quarter along their first curve
+/// (sweep_overlay.h), clear of it. Cam-shaft with its sweep showed 6 of its 11 visible counts
+/// before, all 11 now.
+[[nodiscard]] std::vector<Vec3> countAnchors(const Model& model, double lift);
+
 /// One unpickable 2D actor drawing every label in `ink` at `fontSize` pixels on a pale backdrop.
 [[nodiscard]] vtkSmartPointer<vtkProp> countLabelActor(const CountLabels& labels, const Rgb& ink,
                                                        int fontSize);

@@ -347,6 +347,12 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   intervalProps_.clear();
   intervalLabels_ = 0;
   if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
+  // Count anchors are made once per scene (a normal evaluation per surface of each curve), and
+  // only where counts are shown: placing them costs each frame about 0.1 s per 9,000 curves on
+  // software rendering (plate-holes-3000: an edit's frame 0.29 -> 0.39 s), so beyond
+  // kLabelledCurves the counts are read in the curve table and the hover text instead.
+  if (countAnchors_.empty() && model_->curves().size() <= kLabelledCurves)
+    countAnchors_ = countAnchors(*model_, 0.02 * std::max(1e-9, surfaces_->GetLength()));
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
   CountLabels counts;
@@ -367,7 +373,8 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
       const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
       verts->InsertNextCell(1, &id);
     }
-    counts.anchors.push_back(c.midpoint);
+    if (countAnchors_.empty()) continue;
+    counts.anchors.push_back(countAnchors_[static_cast<size_t>(c.id - 1)]);
     counts.texts.push_back(std::to_string(k));
     counts.priorities.push_back(c.length);  // where counts crowd, the longer curve's shows
   }
@@ -380,10 +387,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   actor->GetProperty()->LightingOff();
   actor->PickableOff();
   intervalProps_.push_back(actor);
-  // Placing the counts costs each frame about 0.1 s per 9,000 curves on software rendering
-  // (plate-holes-3000: an edit's frame 0.29 -> 0.39 s); beyond this many curves the counts are
-  // read in the curve table and the hover text instead.
-  intervalLabels_ = model_->curves().size() <= kLabelledCurves ? counts.anchors.size() : 0;
+  intervalLabels_ = counts.anchors.size();
   if (intervalLabels_ > 0) intervalProps_.push_back(countLabelActor(counts, ink, fontPx(13)));
   applyVisibility();
   if (renderer_)

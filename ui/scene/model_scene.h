@@ -126,6 +126,7 @@ class ModelScene {
   std::vector<std::pair<SceneLayer, vtkSmartPointer<vtkProp>>> sweepProps_;
   std::vector<vtkSmartPointer<vtkProp>> intervalProps_;
   size_t intervalLabels_ = 0;
+  std::vector<Vec3> countAnchors_;      // by curve id - 1 (count_labels.h); made on first counts
   std::shared_ptr<const Model> model_;  // the model the scene was built from
   std::map<Id, Rgb> surfaceColors_;     // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;

@@ -17,6 +17,22 @@ double loopExtent(const Model& model, const std::vector<Id>& curves) {
   return box.diagonal();
 }
 
+/// The point a quarter of the arc length along a loop's first curve (its given position when
+/// the curve has no polyline).
+Vec3 quarterAlong(const Model& model, const SubVertex& sub) {
+  if (sub.curves.empty()) return sub.position;
+  const std::vector<Vec3>& line = model.curve(sub.curves.front()).polyline;
+  double total = 0;
+  for (size_t i = 1; i < line.size(); ++i) total += norm(line[i] - line[i - 1]);
+  double left = 0.25 * total;
+  for (size_t i = 1; i < line.size(); ++i) {
+    const double span = norm(line[i] - line[i - 1]);
+    if (span > 0 && span >= left) return line[i - 1] + (left / span) * (line[i] - line[i - 1]);
+    left -= span;
+  }
+  return sub.position;
+}
+
 }  // namespace
 
 Rgb linkingSetColor(int index) {
@@ -112,7 +128,9 @@ SweepOverlay makeSweepOverlay(const Model& model, const std::vector<VolumeSweep>
         const double extent = extents[i];
         const double r = extent > 0 ? std::min(subRadius, 0.12 * extent) : subRadius;
         smallestSub = std::min(smallestSub, r);
-        const Vec3 loopAt = sub.position + std::min(lift, r) * normal;
+        // A quarter of the way along the loop's first curve: its midpoint carries the curve's
+        // interval count (count_labels.h), which a marker there hid.
+        const Vec3 loopAt = quarterAlong(model, sub) + std::min(lift, r) * normal;
         o.subVertices.push_back({loopAt, c, "", r, loopAt});
         o.ties.push_back({loopAt, at});
       }

@@ -26,7 +26,7 @@ struct SweepMarker {
 struct SweepOverlay {
   std::map<Id, Rgb> surfaceColors;  ///< every surface of the swept volumes
   std::vector<SweepMarker> superVertices;
-  std::vector<SweepMarker> subVertices;
+  std::vector<SweepMarker> subVertices;     ///< one per loop, a quarter along its first curve
   std::vector<std::pair<Vec3, Vec3>> ties;  ///< sub-vertex -> its super-vertex
   std::vector<std::vector<Vec3>> paths;     ///< polylines along the paths' curves
   std::vector<Rgb> pathColors;
