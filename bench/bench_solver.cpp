@@ -1,7 +1,8 @@
 // The solver against the anchor (Sandia's IIA), side by side on three sets, and a Markdown table:
 //   cubit      Cubit's own problems (bench/problems/cubit);
 //   perturbed  the same with goals from a seeded random length and size (problem_generators.h);
-//   mixed      generated assemblies of swept, mapped and paved blocks (problem_generators.h).
+//   mixed      generated assemblies of swept, mapped and paved blocks (problem_generators.h);
+//   random     random sparse rows of every sense with a planted point (problem_generators.h).
 // For each problem: our status, largest ratio, the sorted ratio vector against IIA's (first
 // differing rank), violations by the independent check (ours and IIA's), median seconds of
 // `--runs` runs each, and IIA's median over ours. IIA runs as its own program (--iia PATH, the
@@ -9,7 +10,7 @@
 // --cover-columns (so a variable in no row is not dropped); its vector is read back and judged
 // by the same check. Without --iia only our side is measured.
 //
-//   iastudio-bench-solver [--set all|cubit|perturbed|mixed] [--runs 3] [--time-limit 60]
+//   iastudio-bench-solver [--set all|cubit|perturbed|mixed|random] [--runs 3] [--time-limit 60]
 //       [--iia PATH] [--only NAME] [--write DIR] [--output results.md]
 
 #include <CLI/CLI.hpp>
@@ -68,6 +69,18 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems) {
       bench::GeneratedProblem g = bench::assemblyProblem(shape);
       out.push_back({"mixed", g.problem.name, std::move(g.problem)});
     }
+  }
+  if (set == "all" || set == "random") {
+    // Unit coefficients (IIA's kind) close together and anywhere, then general ones.
+    uint32_t seed = 31;
+    for (const auto& [unit, local] : {std::pair{true, true}, {true, false}, {false, true}})
+      for (int n : {30, 100, 300, 1000}) {
+        bench::RandomShape shape;
+        shape.variables = n, shape.unitCoefficients = unit, shape.local = local;
+        shape.seed = seed++;
+        bench::GeneratedProblem g = bench::randomProblem(shape);
+        out.push_back({"random", g.problem.name, std::move(g.problem)});
+      }
   }
   return out;
 }
@@ -173,8 +186,8 @@ int main(int argc, char** argv) {
   int runs = 3;
   double limit = 60;
   std::string problems = IASTUDIO_BENCH_PROBLEMS_DIR;
-  app.add_option("--set", set, "all, cubit, perturbed or mixed")
-      ->check(CLI::IsMember({"all", "cubit", "perturbed", "mixed"}));
+  app.add_option("--set", set, "all, cubit, perturbed, mixed or random")
+      ->check(CLI::IsMember({"all", "cubit", "perturbed", "mixed", "random"}));
   app.add_option("--runs", runs, "runs per problem and solver (median)")->check(CLI::Range(1, 99));
   app.add_option("--time-limit", limit, "our time limit per solve, seconds")
       ->check(CLI::PositiveNumber);

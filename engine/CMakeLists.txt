@@ -54,6 +54,7 @@ add_library(iastudio_engine STATIC
   src/solve/ilp.cpp
   src/solve/infeasibility.cpp
   src/solve/level_bound.cpp
+  src/solve/level_search.cpp
   src/solve/lexicographic_search.cpp
   src/solve/lp_feasibility.cpp
   src/solve/model_problem.cpp

@@ -345,6 +345,72 @@ class Assembly {
 
 GeneratedProblem assemblyProblem(const AssemblyShape& shape) { return Assembly(shape).build(); }
 
+GeneratedProblem randomProblem(const RandomShape& shape) {
+  std::mt19937 rng(shape.seed);
+  auto uniform = [&](long a, long b) { return std::uniform_int_distribution<long>(a, b)(rng); };
+  std::uniform_real_distribution<double> chance(0, 1);
+  std::normal_distribution<double> noise(0, 0.5);
+  const int n = std::max(2, shape.variables);
+  GeneratedProblem out;
+  Problem& p = out.problem;
+  p.name = std::string("random-") + (shape.unitCoefficients ? "unit-" : "general-") +
+           (shape.local ? "local-" : "anywhere-") + std::to_string(n) + "-" +
+           std::to_string(shape.seed);
+  for (int j = 0; j < n; ++j) {
+    const long planted = uniform(1, 30);
+    out.planted.push_back(planted);
+    ProblemVariable v;
+    v.lo = 1;
+    if (chance(rng) < 0.9)
+      v.goal = std::max(0.5, static_cast<double>(planted) * std::exp(noise(rng)));
+    const double u = chance(rng);
+    if (u < 0.03)
+      v.lo = v.hi = planted;
+    else if (u < 0.10)
+      v.hi = planted + uniform(0, 3);
+    else if (u < 0.13)
+      v.lo = std::max(1L, planted - uniform(0, 2));
+    v.name = "x" + std::to_string(j);
+    p.variables.push_back(v);
+  }
+  const std::vector<long> general = {1, 1, 1, -1, -1, 2, -2, 3};
+  const int rows = static_cast<int>(0.6 * n);
+  for (int r = 0; r < rows; ++r) {
+    std::set<int> columns;
+    const long start = uniform(0, n - 1);
+    for (long k = uniform(2, 6); k > 0; --k)
+      columns.insert(static_cast<int>(shape.local ? std::clamp(start + uniform(-8, 8), 0L, n - 1L)
+                                                  : uniform(0, n - 1)));
+    if (columns.size() < 2) continue;
+    const long pick = uniform(0, 10);
+    const Sense sense = pick < 5   ? Sense::Equal
+                        : pick < 7 ? Sense::LessEqual
+                        : pick < 9 ? Sense::GreaterEqual
+                                   : Sense::Even;
+    ProblemRow row;
+    long sum = 0;
+    for (int j : columns) {
+      const long a = sense == Sense::Even || shape.unitCoefficients
+                         ? (sense == Sense::Even || uniform(0, 1) ? 1 : -1)
+                         : general[static_cast<size_t>(uniform(0, 7))];
+      row.terms.push_back({j, a});
+      sum += a * out.planted[static_cast<size_t>(j)];
+    }
+    row.sense = sense;
+    if (sense == Sense::Even) {
+      row.rhs = sum % 2;  // sum - rhs even, and at least 4 when the planted sum is
+      if (sum - row.rhs < 4) continue;
+    } else {
+      row.rhs = sense == Sense::Equal       ? sum
+                : sense == Sense::LessEqual ? sum + uniform(0, 3)
+                                            : sum - uniform(0, 3);
+    }
+    row.name = "row " + std::to_string(p.rows.size());
+    p.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
 Problem assemblyProblem(int blocksPerLayer, int layers, uint32_t seed) {
   AssemblyShape shape;
   shape.blocksPerLayer = blocksPerLayer, shape.layers = layers, shape.seed = seed;

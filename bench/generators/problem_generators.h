@@ -39,6 +39,22 @@ struct GeneratedProblem {
 };
 
 [[nodiscard]] GeneratedProblem assemblyProblem(const AssemblyShape& shape);
+
+/// Random sparse rows with no model behind them, for what no generator of ours shapes: 0.6 rows
+/// per variable over 2 to 6 variables each, close in numbering (`local`: within 8 columns, as a
+/// model numbers neighbouring curves) or anywhere; senses =, <=, >= and even (5 : 2 : 2 : 2);
+/// coefficients +-1, or with `unitCoefficients` off also +-2 and 3 (even rows keep 1s); every
+/// row kept by a planted point in [1, 30] (an inequality with a slack of 0 to 3); 3 % of the
+/// variables fixed there, 7 % with an upper bound above it, 3 % a lower bound below it, 10 %
+/// without a goal; goals the planted values times log-normal noise (spread e^0.5).
+struct RandomShape {
+  int variables = 100;
+  bool local = true;
+  bool unitCoefficients = true;
+  uint32_t seed = 1;
+};
+
+[[nodiscard]] GeneratedProblem randomProblem(const RandomShape& shape);
 /// The problem of an assembly with the default fractions (paved, holes, fixed, bounded).
 [[nodiscard]] Problem assemblyProblem(int blocksPerLayer, int layers, uint32_t seed);
 

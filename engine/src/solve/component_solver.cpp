@@ -13,6 +13,7 @@
 #include "solve/feasibility_jump.h"
 #include "solve/goal_ratios.h"
 #include "solve/level_bound.h"
+#include "solve/level_search.h"
 #include "solve/lexicographic_search.h"
 #include "solve/lp_feasibility.h"
 #include "solve/neighbourhood_search.h"
@@ -54,6 +55,11 @@ constexpr long kEarlyProofNodes = 5000;
 // the improved point a proof is cheap (268 variables: 18 ms) where it was not from the first.
 constexpr size_t kProofVariables = 300;
 constexpr long kProofNodes = 20000;
+// Parts up to this size settle their ratio vector level by level after the bisection
+// (level_search.h), before any neighbourhood; not the paved parts the T-join started, whose
+// neighbourhoods reach the same vectors 2-9x sooner (perturbed pave1 AA-CC: 0.15-0.36 s
+// against 0.95-3.4 s).
+constexpr size_t kLevelSearchVariables = 10000;
 // Of those, how many times at most the neighbourhood search stops for a proof when it stalls.
 constexpr int kStallProofs = 4;
 // The dive's budget of nodes, per variable.
@@ -125,7 +131,8 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // first among large ones must not be left unproved because its share was that small.
   const bool small = p.vars.size() <= kExactVariables;
   Trace trace(p);
-  if (options.parityJoin && parityJoinApplies(p)) {
+  const bool paved = options.parityJoin && parityJoinApplies(p);
+  if (paved) {
     ParityJoinResult joined = solveParityJoin(p, limits);
     trace.step("parity join", joined.x.empty() ? 0 : largestRatio(p, joined.x));
     if (joined.status == ParityJoinStatus::Optimal) {
@@ -274,6 +281,15 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (bound.value >= largest * (1 - 1e-9)) bound.firstLevelProved = true, bound.value = largest;
   }
   trace.step("capped-dive bisection", largest);
+  if (p.vars.size() <= kLevelSearchVariables && !paved && (small || !limits.stop())) {
+    LevelSearchLimits levels;
+    levels.limits = limits;
+    const SearchResult r = levelSearch(p, *point, levels);
+    if (r.best) point = r.best;
+    trace.step("level search", largestRatio(p, *point));
+    if (r.status == SearchStatus::Optimal)
+      return optimal(p, std::move(*point), method + " + level search");
+  }
   if (p.vars.size() <= kEarlyProofVariables && (small || !limits.stop())) {
     SearchLimits proof = limits;
     // Small parts keep the exact search's full budget: it is their proof.

@@ -7,6 +7,7 @@
 #include <functional>
 #include <random>
 
+#include "generators/problem_generators.h"
 #include "iastudio/constraint_system.h"
 #include "iastudio/examples.h"
 #include "iastudio/model_problem.h"
@@ -291,4 +292,26 @@ TEST(Solver, AgreesWithBruteForceOn500RandomMixedProblems) {
   EXPECT_GT(evenRows, 200);
   std::cout << feasible << " feasible, " << infeasible << " infeasible, " << fixedSeen
             << " fixed variables, " << evenRows << " even rows\n";
+}
+
+TEST(Solver, ProvesTheOptimumOfRandomSparseRowsNoWorseThanTheirPlantedPoint) {
+  // Rows of every sense with no model behind them (bench --set random), 60 variables, unit and
+  // general coefficients: each answer checked, no worse than the planted point, and proved. The
+  // branch and bound alone proved 3 of these 8 in 2 s each; the level method proves all.
+  int proved = 0;
+  for (uint32_t seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    bench::RandomShape shape;
+    shape.variables = 60, shape.seed = seed, shape.unitCoefficients = seed % 2 == 0;
+    const bench::GeneratedProblem g = bench::randomProblem(shape);
+    ASSERT_TRUE(checkSolution(g.problem, g.planted).none());
+    SolveOptions o;
+    o.timeLimitSeconds = 30;
+    const SolveResult r = solveProblem(g.problem, o);
+    ASSERT_FALSE(r.x.empty());
+    EXPECT_TRUE(checkSolution(g.problem, r.x).none());
+    EXPECT_LE(compareRatioVectors(r.ratios, ratioVector(g.problem, g.planted)), 0);
+    proved += r.status == SolveStatus::Optimal;
+  }
+  EXPECT_EQ(proved, 8);
 }

@@ -1,0 +1,37 @@
+#pragma once
+// Private: Mitchell's level method made exact on the integers, for small and middle-sized parts.
+//
+// Each goal member of each variable is one entry of the ratio vector. Level by level, from the
+// top: with every unsettled entry capped at t (the largest unsettled ratio of the point), a
+// complete dive (feasibility_dive.h) on the capped box either finds a point whose unsettled
+// entries are all below t (the point is better: take it, and bisect between the proved floor
+// and t) or proves that none exists, so t is the level. Then each entry at t is tried alone
+// below t: those that cannot go below are forced, and in every point as good as this one they
+// sit at t. When the others can all go below t together, the level is settled exactly: forced
+// entries keep "at most t", the rest "below t" for every later level, and the next level starts.
+// When they cannot (two entries of which either, but not both, can leave t: which one stays is
+// a choice later levels decide), the lexicographic branch and bound finishes the search inside
+// the levels settled so far, where its bound is far tighter than on the whole problem.
+//
+// Every capped box is a finite domain per entry, which is what makes propagation strong there;
+// the branch and bound's bound (each variable's best ratio alone) is weak on rows that couple
+// goals against each other, where it proved nothing on 24 variables in 200,000 nodes.
+
+#include "solve/lexicographic_search.h"
+#include "solve/search_limits.h"
+#include "solve/search_problem.h"
+
+namespace iastudio {
+
+struct LevelSearchLimits {
+  SearchLimits limits;         ///< the whole search's deadline and interrupt
+  long nodesPerCheck = 20000;  ///< each capped box's dive; beyond it the search stops unproved
+  long fallbackNodes = 20000;  ///< the branch and bound when a level cannot be settled
+};
+
+/// From `start` (a point of `problem`), the lexicographic optimum: Optimal with the optimum,
+/// or Stopped with the best point found (never worse than `start`). `nodes` counts dive nodes.
+[[nodiscard]] SearchResult levelSearch(const SearchProblem& problem, const std::vector<long>& start,
+                                       const LevelSearchLimits& limits);
+
+}  // namespace iastudio
