@@ -296,8 +296,8 @@ TEST(Solver, AgreesWithBruteForceOn500RandomMixedProblems) {
 
 TEST(Solver, ProvesTheOptimumOfRandomSparseRowsNoWorseThanTheirPlantedPoint) {
   // Rows of every sense with no model behind them (bench --set random), 60 variables, unit and
-  // general coefficients: each answer checked, no worse than the planted point, and proved. The
-  // branch and bound alone proved 3 of these 8 in 2 s each; the level method proves all.
+  // general coefficients: each answer checked, no worse than the planted point, and proved (the
+  // level method's work: before it, 11 of bench --set random's 12 were left unproved).
   int proved = 0;
   for (uint32_t seed = 1; seed <= 8; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
