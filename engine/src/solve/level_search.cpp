@@ -53,6 +53,8 @@ class LevelSearch {
       }
     }
     least_.assign(entries_.size(), 0);
+    forced_.assign(entries_.size(), 0);
+    witnessed_.assign(entries_.size(), 0);
     prop_.queueAll();
     (void)prop_.propagate();
   }
@@ -96,7 +98,7 @@ class LevelSearch {
             bisect = false;
             continue;
           }
-          return fallback(open, t, out);
+          return fallback(out);
         }
         floor = std::max(floor, cap);
         if (cap == strict) break;
@@ -108,33 +110,38 @@ class LevelSearch {
         if (compareRatios(ratio(e, x_), t) == 0) at.push_back(e);
       for (int e : at)
         if (compareRatios(leastRatio(e), t) < 0) trying.push_back(e);
-      std::vector<char> forced(entries_.size(), 0);
+      // Flags per entry, kept between levels and reset for the entries at t only: a level
+      // costs what its open entries do, not what the whole vector does.
+      std::vector<char>& forced = forced_;
+      std::vector<char>& witnessed = witnessed_;
       for (int e : at) forced[static_cast<size_t>(e)] = 1;
       if (!trying.empty()) {
-        std::vector<char> witnessed(entries_.size(), 0);
         size_t freed = 0;
         for (int e : trying) {
           if (witnessed[static_cast<size_t>(e)]) continue;
           const std::vector<long> keep = x_;
           const Check c = check(domain_, {{e, below(t)}});
-          if (c == Check::Unknown) return fallback(open, t, out);
+          if (c == Check::Unknown) return fallback(out);
           if (c == Check::None) continue;
           for (int o : trying)
             if (compareRatios(ratio(o, x_), t) < 0) witnessed[static_cast<size_t>(o)] = 1;
           x_ = keep;  // a witness only: not necessarily better
         }
         for (int e : trying)
-          if (witnessed[static_cast<size_t>(e)]) forced[static_cast<size_t>(e)] = 0, ++freed;
+          if (witnessed[static_cast<size_t>(e)]) {
+            forced[static_cast<size_t>(e)] = 0, ++freed;
+            witnessed[static_cast<size_t>(e)] = 0;
+          }
         if (freed > 0) {
           // Every entry that is not forced below t at once?
           std::vector<std::pair<int, double>> caps;
           for (int e : open)
             if (!forced[static_cast<size_t>(e)]) caps.push_back({e, below(t)});
           const Check c = check(domain_, caps);
-          if (c != Check::Found) return fallback(open, t, out);
+          if (c != Check::Found) return fallback(out);
         }
         // A forced entry always exists when the level is proved; none would mean no progress.
-        if (freed == at.size()) return fallback(open, t, out);
+        if (freed == at.size()) return fallback(out);
       }
       // The forced entries stay at t for good; every other open entry is below t in the point,
       // and every later level caps it lower still.
@@ -144,6 +151,7 @@ class LevelSearch {
           settle(e, t);
         else
           still.push_back(e);
+      for (int e : at) forced[static_cast<size_t>(e)] = 0;
       open = std::move(still);
     }
     out.status = SearchStatus::Optimal;
@@ -272,11 +280,10 @@ class LevelSearch {
     return Check::Unknown;
   }
 
-  /// The branch and bound inside the settled levels, with the open entries at or under t: every
-  /// point as good as the current one lies there.
-  SearchResult fallback(const std::vector<int>& open, double t, SearchResult& out) {
+  /// The branch and bound inside the settled domains, where narrow() already keeps the open
+  /// entries at or under the current level: every point as good as the current one lies there.
+  SearchResult fallback(SearchResult& out) {
     SearchProblem q = p_;
-    for (int e : open) intersect(domain_, e, t);
     for (size_t k = 0; k < q.vars.size(); ++k)
       q.vars[k].lo = domain_[k].first, q.vars[k].hi = domain_[k].second;
     SearchLimits limits = limits_.limits;
@@ -307,6 +314,7 @@ class LevelSearch {
   std::vector<std::vector<int>> entriesOf_;    ///< per variable: its entries
   std::vector<double> least_;                  ///< per entry: leastRatio, 0 when not known
   std::vector<int> changed_;                   ///< narrow()'s scratch
+  std::vector<char> forced_, witnessed_;       ///< per entry: run()'s flags, all 0 between levels
   std::vector<std::pair<long, long>> domain_;  ///< per variable: its bounds and settled caps
   long nodes_ = 0;
 };
