@@ -88,7 +88,11 @@ class LevelSearch {
             bisect && !std::isinf(t) && t > floor * kBisectAbove ? std::sqrt(floor * t) : strict;
         const Check c = check(under(open, cap), {});
         if (c == Check::Found) {
-          t = top(open);
+          // A point under the cap lowers t, unless ratios beyond what a domain bound can hold
+          // (goals near 2^50) blur the cap: then stop rather than go round.
+          const double lowered = top(open);
+          if (compareRatios(lowered, t) >= 0 || limits_.limits.stop()) return finish(out);
+          t = lowered;
           narrow(open, t);
           continue;
         }
