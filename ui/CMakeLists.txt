@@ -13,6 +13,9 @@ list(TRANSFORM IASTUDIO_VTK_COMPONENTS PREPEND "VTK::" OUTPUT_VARIABLE IASTUDIO_
 add_library(iastudio_scene STATIC
   scene/camera_view.cpp
   scene/count_labels.cpp
+  scene/label_layer.cpp
+  scene/polyline_point.cpp
+  scene/screen_occupancy.cpp
   scene/model_scene.cpp
   scene/headless_render_window.cpp
   scene/egl_context.cpp

@@ -13,7 +13,9 @@ TEST_F(GuiTest, SelectedSurfaceShowsSchemeVertexTypesLabelsAndRows) {
   const Id flank = camFlank(*window_->model());
   ASSERT_NE(flank, 0);
   window_->select(PickedEntity{EntityKind::Surface, flank});
-  EXPECT_GT(window_->view()->scene()->overlayPropCount(), 4u);  // glyphs, arrows, labels
+  EXPECT_EQ(window_->view()->scene()->overlayPropCount(), 2u);  // glyphs, arrows
+  EXPECT_GT(window_->view()->scene()->labels().count(iastudio::ui::LabelGroup::SurfaceOverlay),
+            2u);  // letters and i-j labels
   SurfacePanel* panel = window_->surfacePanel();
   EXPECT_TRUE(panel->isVisible());
   EXPECT_EQ(panel->schemeBox()->currentText(), "automatic (map)");
@@ -119,8 +121,9 @@ TEST_F(GuiTest, SweepShowsLinkingSetsPathsAndRowsAndARowHighlightsItsCurves) {
   const ConstraintSystem& system = window_->session()->system();
   ASSERT_EQ(system.sweeps.size(), 1u);
   EXPECT_EQ(system.sweeps[0].linkingSets.size(), 3u);
-  EXPECT_GT(window_->view()->scene()->sweepPropCount(),
-            5u);  // spheres, ties, tubes, labels, legend
+  EXPECT_GE(window_->view()->scene()->sweepPropCount(), 5u);  // spheres, ties, tubes, legend
+  EXPECT_EQ(window_->view()->scene()->labels().count(iastudio::ui::LabelGroup::SweepMarkers),
+            3u);  // "source 1", "source 2" (the boss top), "target 3"
   ConstraintsPanel* panel = window_->constraintsPanel();
   EXPECT_EQ(panel->table()->rowCount(), static_cast<int>(system.rows.size()));
   EXPECT_TRUE(panel->summary()->text().contains("independent"));
@@ -206,8 +209,8 @@ TEST_F(GuiTest, SettingsFilesAreSharedWithTheCli) {
 TEST_F(GuiTest, IntervalsFollowEditsLiveAndAnInfeasibleEditIsExplained) {
   const ModelSolution& first = waitForSolution(*window_);
   ASSERT_EQ(first.result.status, SolveStatus::Optimal);
-  // Node marks and a count for every curve.
-  EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 2u);
+  // Node marks and a count for every curve (the counts in the scene's label layer).
+  EXPECT_EQ(window_->view()->scene()->intervalPropCount(), 1u);
   EXPECT_EQ(window_->view()->scene()->intervalLabelCount(), window_->model()->curves().size());
   for (const ConstraintRow& r : window_->session()->system().rows)
     EXPECT_TRUE(r.satisfiedBy(first.result.x)) << r.text;

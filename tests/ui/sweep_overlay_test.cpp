@@ -24,6 +24,7 @@
 #include "marker_actors.h"
 #include "model_scene.h"
 #include "offscreen_render.h"
+#include "polyline_point.h"
 #include "scene_style.h"
 #include "sweep_overlay.h"
 
@@ -79,22 +80,29 @@ TEST(CountLabels, EachCountSitsOutsideTheSolidBesideItsCurveAndClearOfTheLoopMar
   const Model model = loadModel("example:through-hole-block");
   const double diagonal = model.boundingBox().diagonal();
   const double lift = 0.02 * diagonal;
-  const std::vector<Vec3> anchors = countAnchors(model, lift);
+  const std::vector<std::vector<Vec3>> anchors = countAnchors(model, lift);
   ASSERT_EQ(anchors.size(), model.curves().size());
   for (const Curve& c : model.curves()) {
-    const Vec3& a = anchors[static_cast<size_t>(c.id - 1)];
-    EXPECT_NEAR(norm(a - c.midpoint), lift, 1e-9 * diagonal) << "curve " << c.id;
-    // On the outer side of every surface at the curve (a rim's count above the cap and over
-    // the hole, the hole's seam's in the hole), never in the material.
-    for (Id s : model.surfacesOfCurve(c.id))
-      EXPECT_GT(dot(a - c.midpoint, model.surfaceNormalAt(s, c.midpoint)), 0)
-          << "curve " << c.id << "'s count inside the solid at surface " << s;
+    const std::vector<Vec3>& places = anchors[static_cast<size_t>(c.id - 1)];
+    // The midpoint first, then a quarter and three quarters along the curve.
+    ASSERT_EQ(places.size(), 3u) << "curve " << c.id;
+    const Vec3 on[3] = {c.midpoint, pointAlong(c.polyline, 0.25, c.midpoint),
+                        pointAlong(c.polyline, 0.75, c.midpoint)};
+    for (size_t i = 0; i < 3; ++i) {
+      EXPECT_NEAR(norm(places[i] - on[i]), lift, 1e-9 * diagonal) << "curve " << c.id;
+      // On the outer side of every surface at the curve (a rim's count above the cap and over
+      // the hole, the hole's seam's in the hole), never in the material.
+      for (Id s : model.surfacesOfCurve(c.id))
+        EXPECT_GT(dot(places[i] - on[i], model.surfaceNormalAt(s, on[i])), 0)
+            << "curve " << c.id << "'s count inside the solid at surface " << s;
+    }
   }
   const SweepOverlay o = overlayOf(model);
   ASSERT_FALSE(o.subVertices.empty());
   for (const SweepMarker& m : o.subVertices)
-    for (const Vec3& a : anchors)
-      EXPECT_GT(norm(a - m.position), m.radius) << "a count inside a loop marker";
+    for (const std::vector<Vec3>& places : anchors)
+      for (const Vec3& a : places)
+        EXPECT_GT(norm(a - m.position), m.radius) << "a count inside a loop marker";
 }
 
 TEST(LinkingSetColors, NoTwoOfThreeThousandAlikeAndNoneNearSourceTargetOrSelection) {

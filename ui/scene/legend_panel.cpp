@@ -49,37 +49,57 @@ void styleText(vtkTextProperty* p, int fontSize) {
   p->SetJustificationToLeft();
 }
 
-}  // namespace
+/// The panel's layout in pixels from the viewport's top-left corner.
+struct Layout {
+  int fontSize;
+  double margin, padding, swatch, lineHeight, textX, right, bottom;
+};
 
-std::vector<vtkSmartPointer<vtkProp>> legendPanel(
-    const std::vector<std::pair<std::string, Rgb>>& entries, double scale) {
-  std::vector<vtkSmartPointer<vtkProp>> props;
-  if (entries.empty()) return props;
+Layout layoutOf(const std::vector<std::pair<std::string, Rgb>>& entries, double scale) {
   scale = std::max(scale, 0.25);
-  const int fontSize = static_cast<int>(std::lround(kLegendFontSize * scale));
-  const double margin = kMargin * scale, padding = kPadding * scale, swatch = kSwatch * scale;
-  const double lineHeight = kLegendLineHeight * scale;
-  // The top-left corner of the viewport; everything else is a pixel offset from it.
-  auto corner = vtkSmartPointer<vtkCoordinate>::New();
-  corner->SetCoordinateSystemToNormalizedViewport();
-  corner->SetValue(0, 1);
-
+  Layout l;
+  l.fontSize = static_cast<int>(std::lround(kLegendFontSize * scale));
+  l.margin = kMargin * scale, l.padding = kPadding * scale, l.swatch = kSwatch * scale;
+  l.lineHeight = kLegendLineHeight * scale;
   int widest = 0;
   vtkNew<vtkTextProperty> measure;
-  styleText(measure, fontSize);
+  styleText(measure, l.fontSize);
   vtkTextRenderer* metrics = vtkTextRenderer::GetInstance();
   for (const auto& [text, color] : entries) {
     int box[4] = {0, 0, 0, 0};
     if (metrics && metrics->GetBoundingBox(measure, text, box, kTextDpi))
       widest = std::max(widest, box[1] - box[0]);
     else
-      widest = std::max(widest, static_cast<int>(text.size()) * fontSize * 6 / 10);
+      widest = std::max(widest, static_cast<int>(text.size()) * l.fontSize * 6 / 10);
   }
-  const double textX = margin + padding + swatch + kSwatchGap * scale;
+  l.textX = l.margin + l.padding + l.swatch + kSwatchGap * scale;
   // The measure runs without the window and comes out a little short of what is drawn (about
   // 8 % at 12 points): room for that.
-  const double right = textX + 1.1 * widest + padding;
-  const double bottom = margin + 2 * padding + static_cast<double>(entries.size()) * lineHeight;
+  l.right = l.textX + 1.1 * widest + l.padding;
+  l.bottom = l.margin + 2 * l.padding + static_cast<double>(entries.size()) * l.lineHeight;
+  return l;
+}
+
+}  // namespace
+
+LegendExtent legendExtent(const std::vector<std::pair<std::string, Rgb>>& entries, double scale) {
+  if (entries.empty()) return {};
+  const Layout l = layoutOf(entries, scale);
+  return {l.right, l.bottom};
+}
+
+std::vector<vtkSmartPointer<vtkProp>> legendPanel(
+    const std::vector<std::pair<std::string, Rgb>>& entries, double scale) {
+  std::vector<vtkSmartPointer<vtkProp>> props;
+  if (entries.empty()) return props;
+  const Layout l = layoutOf(entries, scale);
+  const int fontSize = l.fontSize;
+  const double margin = l.margin, padding = l.padding, swatch = l.swatch;
+  const double lineHeight = l.lineHeight, textX = l.textX, right = l.right, bottom = l.bottom;
+  // The top-left corner of the viewport; everything else is a pixel offset from it.
+  auto corner = vtkSmartPointer<vtkCoordinate>::New();
+  corner->SetCoordinateSystemToNormalizedViewport();
+  corner->SetValue(0, 1);
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();

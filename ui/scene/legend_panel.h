@@ -19,6 +19,14 @@ namespace iastudio::ui {
 constexpr int kLegendLineHeight = 16;
 constexpr int kLegendFontSize = 12;
 
+/// The panel's extent in pixels right of and below the viewport's top-left corner (what labels
+/// must leave free).
+struct LegendExtent {
+  double right = 0, bottom = 0;
+};
+[[nodiscard]] LegendExtent legendExtent(const std::vector<std::pair<std::string, Rgb>>& entries,
+                                        double scale = 1.0);
+
 /// The panel (one 2D actor for backdrop and swatches) and a text actor per entry, placed in
 /// pixels from the viewport's top-left corner so they keep their size and place on a resize;
 /// every size times `scale` (SceneStyle::pixelScale).

@@ -2,7 +2,6 @@
 
 #include <vtkActor.h>
 #include <vtkAlgorithm.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
@@ -29,6 +28,7 @@
 #include <algorithm>
 
 #include "count_labels.h"
+#include "label_layer.h"
 #include "legend_panel.h"
 #include "marker_actors.h"
 
@@ -171,6 +171,9 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   highlightActor_->PickableOff();
   picker_ = vtkSmartPointer<vtkCellPicker>::New();
   picker_->SetTolerance(0.004);
+  // Counts sit 2 % of the diagonal off their surfaces (count_labels.h); those on a curve between
+  // two volumes sit on it.
+  labels_->setDepthTolerance(0.01 * std::max(1e-9, surfaces_->GetLength()));
   recolor();
 }
 
@@ -238,6 +241,11 @@ void ModelScene::applyVisibility() {
     p->SetVisibility(layerVisible(SceneLayer::Intervals) && !light);
   for (const auto& [layer, p] : sweepProps_)
     p->SetVisibility(layerVisible(layer) && (layer != SceneLayer::SweepMarkers || !light));
+  labels_->setGroupVisible(LabelGroup::Counts, layerVisible(SceneLayer::Intervals) && !light);
+  labels_->setGroupVisible(LabelGroup::SweepMarkers,
+                           layerVisible(SceneLayer::SweepMarkers) && !light);
+  labels_->reserve(ReservedFor::Legend,
+                   layerVisible(SceneLayer::Legend) ? legendArea_ : std::nullopt);
 }
 
 void ModelScene::addTo(vtkRenderer* renderer) {
@@ -249,35 +257,17 @@ void ModelScene::addTo(vtkRenderer* renderer) {
   renderer->AddActor(curveActor_);
   renderer->AddActor(vertexActor_);
   renderer->AddActor(highlightActor_);
+  renderer->AddViewProp(labels_->prop());
   if (ratioBar_) renderer->AddViewProp(ratioBar_);
 }
-
-namespace {
-
-vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, Vec3 at, const Rgb& color,
-                                               int size) {
-  auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-  actor->SetInput(text.c_str());
-  actor->SetPosition(at.x, at.y, at.z);
-  vtkTextProperty* p = actor->GetTextProperty();
-  p->SetColor(color.data());
-  p->SetFontSize(size);
-  p->BoldOn();
-  p->SetJustificationToCentered();
-  p->SetVerticalJustificationToCentered();
-  p->SetBackgroundColor(1, 1, 1);
-  p->SetBackgroundOpacity(0.75);
-  actor->PickableOff();
-  return actor;
-}
-
-}  // namespace
 
 void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   if (renderer_)
     for (const auto& prop : overlayProps_) renderer_->RemoveViewProp(prop);
   overlayProps_.clear();
+  labels_->set(LabelGroup::SurfaceOverlay, {});
   if (!overlay) return;
+  std::vector<SceneLabel> texts;
   const double diagonal = std::max(1e-9, surfaces_->GetLength());
 
   // Vertex types: coloured spheres with the type's letter beside them.
@@ -288,8 +278,10 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     const vtkIdType id = points->InsertNextPoint(g.position.x, g.position.y, g.position.z);
     verts->InsertNextCell(1, &id);
     colors->InsertNextTypedTuple(colorBytes(vertexTypeColor(g.type)).data());
-    overlayProps_.push_back(label(vertexTypeLetter(g.type), g.position + 0.03 * diagonal * g.normal,
-                                  vertexTypeColor(g.type), fontPx(15)));
+    texts.push_back({{g.position + 0.03 * diagonal * g.normal},
+                     vertexTypeLetter(g.type),
+                     vertexTypeColor(g.type),
+                     fontPx(15)});
   }
   auto glyphs = vtkSmartPointer<vtkPolyData>::New();
   glyphs->SetPoints(points);
@@ -314,8 +306,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
     const Rgb c = u.text.empty() ? style_.curve : labelColor(u.label);
     useColors->InsertNextTypedTuple(colorBytes(c).data());
     if (!u.text.empty())
-      overlayProps_.push_back(
-          label(u.text, u.position + 0.035 * diagonal * u.normal, c, fontPx(17)));
+      texts.push_back({{u.position + 0.035 * diagonal * u.normal}, u.text, c, fontPx(17)});
   }
   auto marks = vtkSmartPointer<vtkPolyData>::New();
   marks->SetPoints(at);
@@ -333,6 +324,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   arrows->SetScaleModeToDataScalingOff();
   arrows->SetColorModeToColorByScalar();
   overlayProps_.push_back(pointColoredActor(arrows));
+  labels_->set(LabelGroup::SurfaceOverlay, std::move(texts));
 
   if (renderer_)
     for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
@@ -346,6 +338,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
     for (const auto& prop : intervalProps_) renderer_->RemoveViewProp(prop);
   intervalProps_.clear();
   intervalLabels_ = 0;
+  labels_->set(LabelGroup::Counts, {});
   if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
   // Count anchors are made once per scene (a normal evaluation per surface of each curve), and
   // only where counts are shown: placing them costs each frame about 0.1 s per 9,000 curves on
@@ -355,7 +348,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
     countAnchors_ = countAnchors(*model_, 0.02 * std::max(1e-9, surfaces_->GetLength()));
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
-  CountLabels counts;
+  std::vector<SceneLabel> counts;
   for (const Curve& c : model_->curves()) {
     const long k = intervalOf(*intervals, c.id);
     if (k < 1 || c.polyline.size() < 2) continue;
@@ -374,9 +367,9 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
       verts->InsertNextCell(1, &id);
     }
     if (countAnchors_.empty()) continue;
-    counts.anchors.push_back(countAnchors_[static_cast<size_t>(c.id - 1)]);
-    counts.texts.push_back(std::to_string(k));
-    counts.priorities.push_back(c.length);  // where counts crowd, the longer curve's shows
+    // Where counts crowd, the longer curve's shows.
+    counts.push_back({countAnchors_[static_cast<size_t>(c.id - 1)], std::to_string(k), ink,
+                      fontPx(13), c.length});
   }
   auto nodes = vtkSmartPointer<vtkPolyData>::New();
   nodes->SetPoints(points);
@@ -387,8 +380,8 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   actor->GetProperty()->LightingOff();
   actor->PickableOff();
   intervalProps_.push_back(actor);
-  intervalLabels_ = counts.anchors.size();
-  if (intervalLabels_ > 0) intervalProps_.push_back(countLabelActor(counts, ink, fontPx(13)));
+  intervalLabels_ = counts.size();
+  labels_->set(LabelGroup::Counts, std::move(counts));
   applyVisibility();
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->AddViewProp(prop);
@@ -431,6 +424,10 @@ void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
     ratioBar_ = bar;
     if (renderer_) renderer_->AddViewProp(ratioBar_);
   }
+  // The bar and its labels: the bar's box and a little room for the numbers beside it.
+  labels_->reserve(
+      ReservedFor::ColorBar,
+      on ? std::optional<ReservedArea>({0.90, 0.08, 0.97, 0.48, -4, -10, 40, 24}) : std::nullopt);
   recolor();
 }
 
@@ -443,6 +440,8 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   if (renderer_)
     for (const auto& [layer, prop] : sweepProps_) renderer_->RemoveViewProp(prop);
   sweepProps_.clear();
+  labels_->set(LabelGroup::SweepMarkers, {});
+  legendArea_.reset();
   surfaceColors_.clear();
   if (overlay) surfaceColors_ = overlay->surfaceColors;
   recolor();
@@ -455,8 +454,10 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
     add(SceneLayer::SweepMarkers, markerSpheres(overlay->superVertices));
   if (!overlay->subVertices.empty())
     add(SceneLayer::SweepMarkers, markerSpheres(overlay->subVertices));
+  std::vector<SceneLabel> names;
   for (const SweepMarker& m : overlay->superVertices)
-    add(SceneLayer::SweepMarkers, label(m.label, m.labelAt, {0.1, 0.1, 0.1}, fontPx(15)));
+    names.push_back({{m.labelAt}, m.label, {0.1, 0.1, 0.1}, fontPx(15)});
+  labels_->set(LabelGroup::SweepMarkers, std::move(names));
   // Ties from each loop to its super-vertex, then the paths as tubes.
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
@@ -499,6 +500,10 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
   tubes->CappingOn();
   add(SceneLayer::SweepPaths, pointColoredActor(tubes));
   for (auto& prop : legendPanel(overlay->legend, style_.pixelScale)) add(SceneLayer::Legend, prop);
+  if (!overlay->legend.empty()) {
+    const LegendExtent e = legendExtent(overlay->legend, style_.pixelScale);
+    legendArea_ = ReservedArea{0, 1, 0, 1, 0, -e.bottom, e.right, 0};
+  }
   applyVisibility();
   if (renderer_)
     for (const auto& [layer, prop] : sweepProps_) renderer_->AddViewProp(prop);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "iastudio/topology.h"
+#include "label_layer.h"
 #include "picked_entity.h"
 #include "scene_style.h"
 #include "surface_overlay.h"
@@ -44,16 +45,18 @@ class ModelScene {
   /// Draws a surface's vertex types and curve-use labels (nullptr removes them). Takes effect in
   /// the renderer given to addTo.
   void setSurfaceOverlay(const SurfaceOverlay* overlay);
-  /// Number of overlay props now in the scene (glyphs, arrows, labels), for tests.
+  /// Number of overlay props now in the scene (glyphs, arrows; the letters and i-j labels are in
+  /// labels()), for tests.
   [[nodiscard]] size_t overlayPropCount() const { return overlayProps_.size(); }
   /// Draws the swept volumes: surface colours, super- and sub-vertices, path tubes, legend
   /// (nullptr removes it and restores the plain colours).
   void setSweepOverlay(const SweepOverlay* overlay);
   [[nodiscard]] size_t sweepPropCount() const { return sweepProps_.size(); }
-  /// Draws each curve's assigned intervals: node marks along it and (for models of up to 400
-  /// curves) the count at its middle. nullptr removes them. intervals[c - 1] is curve c's.
-  /// `stale` draws them grey: intervals that do not answer the current settings (the last good
-  /// ones kept while the model is infeasible, or while a slow solve runs).
+  /// Draws each curve's assigned intervals: node marks along it and (for models of up to
+  /// kLabelledCurves curves) the count beside it (count_labels.h). nullptr removes them.
+  /// intervals[c - 1] is curve c's. `stale` draws them grey: intervals that do not answer the
+  /// current settings (the last good ones kept while the model is infeasible, or while a slow solve
+  /// runs).
   void setIntervals(const std::vector<long>* intervals, bool stale = false);
   [[nodiscard]] size_t intervalPropCount() const { return intervalProps_.size(); }
   /// Curves with an interval count to show (which of them are drawn depends on the view).
@@ -94,6 +97,9 @@ class ModelScene {
   void setPickFilter(PickFilter filter) { pickFilter_ = filter; }
   [[nodiscard]] PickFilter pickFilter() const { return pickFilter_; }
 
+  /// Every text of the scene (names, letters, counts), placed together each frame.
+  [[nodiscard]] const LabelLayer& labels() const { return *labels_; }
+
   [[nodiscard]] vtkActor* surfaceActor() const;
   [[nodiscard]] vtkActor* curveActor() const;
 
@@ -126,9 +132,11 @@ class ModelScene {
   std::vector<std::pair<SceneLayer, vtkSmartPointer<vtkProp>>> sweepProps_;
   std::vector<vtkSmartPointer<vtkProp>> intervalProps_;
   size_t intervalLabels_ = 0;
-  std::vector<Vec3> countAnchors_;      // by curve id - 1 (count_labels.h); made on first counts
-  std::shared_ptr<const Model> model_;  // the model the scene was built from
-  std::map<Id, Rgb> surfaceColors_;     // from the sweep overlay; style colour otherwise
+  std::vector<std::vector<Vec3>> countAnchors_;  // by curve id - 1 (count_labels.h); made once
+  std::unique_ptr<LabelLayer> labels_ = std::make_unique<LabelLayer>();
+  std::optional<ReservedArea> legendArea_;  // the sweep legend's, kept free of labels
+  std::shared_ptr<const Model> model_;      // the model the scene was built from
+  std::map<Id, Rgb> surfaceColors_;         // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
   std::set<Id> hidden_;
   bool sheets_ = false;                // a surface bounds no volume (its back can be seen)

@@ -5,6 +5,8 @@
 #include <iterator>
 #include <numeric>
 
+#include "polyline_point.h"
+
 namespace iastudio::ui {
 
 namespace {
@@ -21,16 +23,7 @@ double loopExtent(const Model& model, const std::vector<Id>& curves) {
 /// the curve has no polyline).
 Vec3 quarterAlong(const Model& model, const SubVertex& sub) {
   if (sub.curves.empty()) return sub.position;
-  const std::vector<Vec3>& line = model.curve(sub.curves.front()).polyline;
-  double total = 0;
-  for (size_t i = 1; i < line.size(); ++i) total += norm(line[i] - line[i - 1]);
-  double left = 0.25 * total;
-  for (size_t i = 1; i < line.size(); ++i) {
-    const double span = norm(line[i] - line[i - 1]);
-    if (span > 0 && span >= left) return line[i - 1] + (left / span) * (line[i] - line[i - 1]);
-    left -= span;
-  }
-  return sub.position;
+  return pointAlong(model.curve(sub.curves.front()).polyline, 0.25, sub.position);
 }
 
 }  // namespace
