@@ -601,3 +601,32 @@ TEST_F(GuiTest, SizesAtEveryLevelAreUndoableEditsTheGoalsFollow) {
   undo->undo();
   EXPECT_NEAR(window_->session()->system().curves[edge].goal, std::max(1.0, length / 0.5), 1e-9);
 }
+
+TEST_F(GuiTest, CtrlZInAFieldTakesBackTheLastEditOnceTheFieldHasNothingOfItsOwnToUndo) {
+  // Shortcuts reach the actions of the active window only.
+  window_->show();
+  window_->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+  window_->select(PickedEntity{EntityKind::Curve, 3});
+  CurvePanel* panel = window_->curvePanel();
+  QDoubleSpinBox* box = panel->intervalsBox();
+  box->setFocus();
+  box->selectAll();
+  QTest::keyClicks(box, "9");
+  QTest::keyClick(box, Qt::Key_Return);
+  QUndoStack* undo = window_->session()->undoStack();
+  ASSERT_TRUE(undo->undoText().endsWith("-> 9")) << undo->undoText().toStdString();
+  const int committed = undo->index();
+  // Typing, then Ctrl+Z: the field takes back its own typing first, the edit stays.
+  QTest::keyClicks(box, "7");
+  QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(undo->index(), committed);
+  // With nothing typed, Ctrl+Z in the field is the window's Undo: the goal edit goes.
+  QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(undo->index(), committed - 1);
+  EXPECT_FALSE(window_->session()->settings().curves.count(3) &&
+               window_->session()->settings().curves.at(3).intervals == 9.0);
+  // And Ctrl+Shift+Z (Redo) brings it back.
+  QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(undo->index(), committed);
+}

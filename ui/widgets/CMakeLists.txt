@@ -27,6 +27,7 @@ add_library(iastudio_ui STATIC
   solve_runner.cpp
   solve_indicator.cpp
   save_dialog.cpp
+  field_undo_router.cpp
 )
 set_target_properties(iastudio_ui PROPERTIES AUTOMOC ON)
 target_compile_definitions(iastudio_ui PRIVATE IASTUDIO_VERSION="${PROJECT_VERSION}")

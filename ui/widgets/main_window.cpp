@@ -15,6 +15,7 @@
 #include "curve_panel.h"
 #include "curve_table.h"
 #include "edit_names.h"
+#include "field_undo_router.h"
 #include "iastudio/by_id.h"
 #include "iastudio/curve_limits.h"
 #include "iastudio/model_io.h"
@@ -36,6 +37,7 @@ namespace iastudio::ui {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("IA Studio"));
+  new FieldUndoRouter(this);  // Ctrl+Z in a field with nothing typed is the window's Undo
   view_ = new VtkViewWidget(this);
   setCentralWidget(view_);
 
@@ -80,7 +82,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1200, 800);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // QWidget's destructor moves the focus out of a field, whose editingFinished would then edit
+  // through members already gone (a window destroyed with the focus in a panel's field hung).
+  for (QObject* child : findChildren<QObject*>()) child->blockSignals(true);
+}
 
 const Model* MainWindow::model() const { return session_ ? &session_->model() : nullptr; }
 
