@@ -4,6 +4,7 @@ find_package(OpenCASCADE CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Boost REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Debian ships lp_solve as static libraries only; the PIC one links into anything.
 find_library(LPSOLVE_LIBRARY NAMES liblpsolve55_pic.a lpsolve55_pic REQUIRED)
 find_library(COLAMD_LIBRARY NAMES colamd REQUIRED)  # header-only Boost.Geometry, for projected overlaps
@@ -55,6 +56,7 @@ add_library(iastudio_engine STATIC
   src/solve/infeasibility.cpp
   src/solve/level_bound.cpp
   src/solve/level_search.cpp
+  src/solve/least_squares_hints.cpp
   src/solve/lexicographic_search.cpp
   src/solve/lp_feasibility.cpp
   src/solve/model_problem.cpp
@@ -82,7 +84,7 @@ target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 target_link_libraries(iastudio_engine
   PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
-          TKShHealing TKXSBase TKSTEP nlohmann_json::nlohmann_json ZLIB::ZLIB
+          TKShHealing TKXSBase TKSTEP nlohmann_json::nlohmann_json ZLIB::ZLIB Eigen3::Eigen
           ${LPSOLVE_LIBRARY} ${COLAMD_LIBRARY} ${CMAKE_DL_LIBS} m)
 set_target_properties(iastudio_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 iastudio_warnings(iastudio_engine)

@@ -12,6 +12,7 @@
 #include "solve/feasibility_dive.h"
 #include "solve/feasibility_jump.h"
 #include "solve/goal_ratios.h"
+#include "solve/least_squares_hints.h"
 #include "solve/level_bound.h"
 #include "solve/level_search.h"
 #include "solve/lexicographic_search.h"
@@ -200,13 +201,23 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
       tryDive(INFINITY, extendPoint(p, lp.hints), "dive from the LP relaxation");
     trace.step("dive from the LP", point ? largestRatio(p, *point) : 0);
   }
+  std::vector<long> startHints = idealHints;
+  if (!point && !limits.stop() && !lpFits) {
+    const std::vector<long> ls = leastSquaresHints(p, limits);
+    trace.step("least-squares hints");
+    if (!ls.empty()) {
+      startHints = extendPoint(p, ls);
+      tryDive(INFINITY, startHints, "dive from the least-squares point");
+      trace.step("dive from least squares", point ? largestRatio(p, *point) : 0);
+    }
+  }
   if (!point && !limits.stop()) {
     // The dive thrashed (and lp_solve, where it runs, neither refuted nor led to a point): local
     // search over whole points, then a dive from where it got to. Steps are budgeted by size as
     // well, so a part with no point does not spend a quarter of the time here.
     SearchLimits jumpLimits = quarterOfTimeLeft(limits);
     jumpLimits.nodes = kJumpStepsPerVariable * static_cast<long>(p.vars.size()) + 20000;
-    const JumpResult jump = feasibilityJump(jumpSystem(), idealHints, INFINITY, jumpLimits);
+    const JumpResult jump = feasibilityJump(jumpSystem(), startHints, INFINITY, jumpLimits);
     if (jump.point && satisfies(p, *jump.point)) point = jump.point, method = "feasibility jump";
     trace.step("feasibility jump", point ? largestRatio(p, *point) : 0);
     if (!point && !jump.hints.empty())
@@ -284,6 +295,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   if (p.vars.size() <= kLevelSearchVariables && !paved && (small || !limits.stop())) {
     LevelSearchLimits levels;
     levels.limits = limits;
+    levels.lpVariables = kLpVariables;
     const SearchResult r = levelSearch(p, *point, levels);
     if (r.best) point = r.best;
     trace.step("level search", largestRatio(p, *point));

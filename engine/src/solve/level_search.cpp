@@ -265,6 +265,7 @@ class LevelSearch {
       return Check::Found;
     }
     if (r.status == SearchStatus::Infeasible) return Check::None;
+    if (p_.vars.size() > limits_.lpVariables) return Check::Unknown;
     // The dive could not decide: lp_solve's branch and bound, complete, and bounded by the
     // relaxation, which sees combinations of rows that propagation does not.
     SearchProblem boxed = p_;

@@ -27,6 +27,9 @@ struct LevelSearchLimits {
   SearchLimits limits;         ///< the whole search's deadline and interrupt
   long nodesPerCheck = 20000;  ///< each capped box's dive; beyond it the search stops unproved
   long fallbackNodes = 20000;  ///< the branch and bound when a level cannot be settled
+  /// lp_solve decides boxes the dive cannot on parts up to this size only: on larger ones its
+  /// model takes longer to build than a box's share of the time (component_solver.cpp).
+  size_t lpVariables = 5000;
 };
 
 /// From `start` (a point of `problem`), the lexicographic optimum: Optimal with the optimum,
