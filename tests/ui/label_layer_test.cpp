@@ -131,6 +131,16 @@ TEST(LabelLayer, OnAnAssemblyWithItsSweepAndCountsNoTwoTextsOverlapAndEveryNameS
   const SweepOverlay overlay = makeSweepOverlay(*model, system.sweeps);
   scene.setSweepOverlay(&overlay);
   scene.setIntervals(&solution.result.x);
+  // Curves of the hidden volumes only are not drawn, nor are their counts.
+  size_t shown = 0;
+  for (const Curve& c : model->curves()) {
+    bool onShown = false;
+    for (Id s : model->surfacesOfCurve(c.id))
+      for (Id v : model->surface(s).volumes) onShown |= v != 1 && v != 4;
+    shown += onShown ? 1 : 0;
+  }
+  ASSERT_LT(shown, model->curves().size());
+  EXPECT_EQ(scene.intervalLabelCount(), shown);
   applyCameraView(renderer, CameraView::Iso, model->boundingBox());
   window->Render();
   const std::vector<LabelLayer::Placed>& placed = scene.labels().lastPlaced();

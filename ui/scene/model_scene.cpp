@@ -117,11 +117,19 @@ vtkSmartPointer<vtkPolyData> buildCurves(const Model& model, const std::set<Id>&
   return data;
 }
 
-vtkSmartPointer<vtkPolyData> buildVertices(const Model& model) {
+/// The vertices of the curves drawn (a vertex on hidden volumes only is left out with them).
+vtkSmartPointer<vtkPolyData> buildVertices(const Model& model, const std::set<Id>& hidden) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
   auto ids = idArray();
   for (const Vertex& v : model.vertices()) {
+    if (!hidden.empty()) {
+      const std::vector<Id>& curves = model.curvesOfVertex(v.id);
+      if (!curves.empty() && std::all_of(curves.begin(), curves.end(), [&](Id c) {
+            return allHidden(curveVolumes(model, model.curve(c)), hidden);
+          }))
+        continue;
+    }
     const vtkIdType p = points->InsertNextPoint(v.point.x, v.point.y, v.point.z);
     verts->InsertNextCell(1, &p);
     ids->InsertNextValue(v.id);
@@ -142,7 +150,7 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
   surfaces_ = buildSurfaces(m, hidden_);
   curves_ = buildCurves(m, hidden_);
-  vertices_ = buildVertices(m);
+  vertices_ = buildVertices(m, hidden_);
   addColorArrays();
   if (m.volumes().size() > 1)  // one volume shares nothing: no per-curve work for a plate
     for (const Curve& c : m.curves())
@@ -192,11 +200,18 @@ void ModelScene::setHiddenVolumes(const std::set<Id>& volumes) {
   hidden_ = volumes;
   surfaces_ = buildSurfaces(*model_, hidden_);
   curves_ = buildCurves(*model_, hidden_);
+  vertices_ = buildVertices(*model_, hidden_);
   addColorArrays();
   vtkPolyDataMapper::SafeDownCast(surfaceActor_->GetMapper())->SetInputData(surfaces_);
   vtkPolyDataMapper::SafeDownCast(curveActor_->GetMapper())->SetInputData(curves_);
+  vtkPolyDataMapper::SafeDownCast(vertexActor_->GetMapper())->SetInputData(vertices_);
   applyCulling();
   recolor();
+  // Node marks and counts of the curves no longer drawn go with them.
+  if (!intervals_.empty()) {
+    const std::vector<long> intervals = intervals_;
+    setIntervals(&intervals, intervalsStale_);
+  }
 }
 
 void ModelScene::applyCulling() {
@@ -339,10 +354,13 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   intervalProps_.clear();
   intervalLabels_ = 0;
   labels_->set(LabelGroup::Counts, {});
+  intervals_.clear();
   if (!intervals || !model_ || intervals->size() != model_->curves().size()) return;
+  intervals_ = *intervals;
   // Count anchors are made once per scene (a normal evaluation per surface of each curve), and
-  // only where counts are shown: placing them costs each frame about 0.1 s per 9,000 curves on
-  // software rendering (plate-holes-3000: an edit's frame 0.29 -> 0.39 s), so beyond
+  // only where counts are shown: placing them cost each frame about 0.1 s per 9,000 curves on
+  // software rendering with VTK's label placement (plate-holes-3000: an edit's frame 0.29 ->
+  // 0.39 s; not measured again with the label layer that replaced it), so beyond
   // kLabelledCurves the counts are read in the curve table and the hover text instead.
   if (countAnchors_.empty() && model_->curves().size() <= kLabelledCurves)
     countAnchors_ = countAnchors(*model_, 0.02 * std::max(1e-9, surfaces_->GetLength()));
@@ -352,6 +370,8 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   for (const Curve& c : model_->curves()) {
     const long k = intervalOf(*intervals, c.id);
     if (k < 1 || c.polyline.size() < 2) continue;
+    // A curve of hidden volumes only is not drawn: neither are its nodes and count.
+    if (!hidden_.empty() && allHidden(curveVolumes(*model_, c), hidden_)) continue;
     // The k + 1 nodes at equal arc length along the display polyline.
     std::vector<double> along{0};
     for (size_t i = 1; i < c.polyline.size(); ++i)

@@ -147,6 +147,7 @@ class ModelScene {
   bool interacting_ = false;
   PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
   bool intervalsStale_ = false;
+  std::vector<long> intervals_;  // the intervals drawn (redrawn when volumes are hidden)
   std::set<SceneLayer> hiddenLayers_;
 };
 
