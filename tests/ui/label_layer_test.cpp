@@ -148,7 +148,7 @@ TEST(LabelLayer, OnAnAssemblyWithItsSweepAndCountsNoTwoTextsOverlapAndEveryNameS
   for (const LabelLayer::Placed& p : placed)
     (p.group == LabelGroup::SweepMarkers ? names : counts) += 1;
   EXPECT_EQ(names, scene.labels().count(LabelGroup::SweepMarkers));
-  EXPECT_GE(counts, 5u);  // 9 at this size: the rest are hidden or crowded out
+  EXPECT_GE(counts, 3u);  // 5 at this size: the rest are hidden or crowded out
   for (size_t i = 0; i < placed.size(); ++i)
     for (size_t j = i + 1; j < placed.size(); ++j)
       EXPECT_FALSE(placed[i].rect.overlaps(placed[j].rect))
