@@ -324,7 +324,8 @@ if(IASTUDIO_BUILD_GUI)
   add_executable(iastudio_ui_tests ui/gui_fixture.cpp ui/gui_view_test.cpp ui/gui_editing_test.cpp
                                    ui/gui_project_test.cpp ui/gui_quality_test.cpp
                                    ui/gui_help_test.cpp ui/gui_responsiveness_test.cpp
-                                   ui/sweep_overlay_test.cpp ui/label_layer_test.cpp)
+                                   ui/sweep_overlay_test.cpp ui/label_layer_test.cpp
+                                   ui/gui_table_test.cpp)
   target_compile_definitions(iastudio_ui_tests PRIVATE
     IASTUDIO_BASELINE_DIR="${IASTUDIO_BASELINE_DIR}"
     IASTUDIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

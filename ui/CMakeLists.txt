@@ -16,6 +16,7 @@ add_library(iastudio_scene STATIC
   scene/label_layer.cpp
   scene/polyline_point.cpp
   scene/screen_occupancy.cpp
+  scene/scene_polydata.cpp
   scene/model_scene.cpp
   scene/headless_render_window.cpp
   scene/egl_context.cpp

@@ -15,7 +15,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkProp.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -31,18 +30,11 @@
 #include "label_layer.h"
 #include "legend_panel.h"
 #include "marker_actors.h"
+#include "scene_polydata.h"
 
 namespace iastudio::ui {
 
 namespace {
-
-constexpr const char* kEntityId = "entity_id";
-
-vtkSmartPointer<vtkIntArray> idArray() {
-  auto ids = vtkSmartPointer<vtkIntArray>::New();
-  ids->SetName(kEntityId);
-  return ids;
-}
 
 void setColor(vtkUnsignedCharArray* colors, vtkIdType i, const Rgb& c) {
   colors->SetTypedTuple(i, colorBytes(c).data());
@@ -63,84 +55,6 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, bool scalars) {
   return actor;
 }
 
-bool allHidden(const std::vector<Id>& volumes, const std::set<Id>& hidden) {
-  return !volumes.empty() &&
-         std::all_of(volumes.begin(), volumes.end(), [&](Id v) { return hidden.count(v) > 0; });
-}
-
-vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model, const std::set<Id>& hidden) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  auto ids = idArray();
-  for (const Surface& s : model.surfaces()) {
-    if (allHidden(s.volumes, hidden)) continue;
-    const vtkIdType base = points->GetNumberOfPoints();
-    const TriangleMesh& mesh = model.displayMesh(s.id);
-    for (const Vec3& p : mesh.points) points->InsertNextPoint(p.x, p.y, p.z);
-    for (const auto& t : mesh.triangles) {
-      const vtkIdType tri[3] = {base + t[0], base + t[1], base + t[2]};
-      polys->InsertNextCell(3, tri);
-      ids->InsertNextValue(s.id);
-    }
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  data->GetCellData()->AddArray(ids);
-  // Smooth normals within each surface; sharp CAD edges stay sharp (feature angle).
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(data);
-  normals->SetFeatureAngle(35);
-  normals->SplittingOn();
-  normals->ConsistencyOff();
-  normals->AutoOrientNormalsOff();
-  normals->Update();
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->DeepCopy(normals->GetOutput());
-  return result;
-}
-
-vtkSmartPointer<vtkPolyData> buildCurves(const Model& model, const std::set<Id>& hidden) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto lines = vtkSmartPointer<vtkCellArray>::New();
-  auto ids = idArray();
-  for (const Curve& c : model.curves()) {
-    if (!hidden.empty() && allHidden(curveVolumes(model, c), hidden)) continue;
-    lines->InsertNextCell(static_cast<int>(c.polyline.size()));
-    for (const Vec3& p : c.polyline) lines->InsertCellPoint(points->InsertNextPoint(p.x, p.y, p.z));
-    ids->InsertNextValue(c.id);
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetLines(lines);
-  data->GetCellData()->AddArray(ids);
-  return data;
-}
-
-/// The vertices of the curves drawn (a vertex on hidden volumes only is left out with them).
-vtkSmartPointer<vtkPolyData> buildVertices(const Model& model, const std::set<Id>& hidden) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto verts = vtkSmartPointer<vtkCellArray>::New();
-  auto ids = idArray();
-  for (const Vertex& v : model.vertices()) {
-    if (!hidden.empty()) {
-      const std::vector<Id>& curves = model.curvesOfVertex(v.id);
-      if (!curves.empty() && std::all_of(curves.begin(), curves.end(), [&](Id c) {
-            return allHidden(curveVolumes(model, model.curve(c)), hidden);
-          }))
-        continue;
-    }
-    const vtkIdType p = points->InsertNextPoint(v.point.x, v.point.y, v.point.z);
-    verts->InsertNextCell(1, &p);
-    ids->InsertNextValue(v.id);
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetVerts(verts);
-  data->GetCellData()->AddArray(ids);
-  return data;
-}
-
 }  // namespace
 
 ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
@@ -148,9 +62,10 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   const Model& m = *model_;
   // Lines lie exactly on the surfaces' boundaries: push the polygons back, never the lines.
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  shownCurves_ = shownCurves(m, hidden_);
   surfaces_ = buildSurfaces(m, hidden_);
-  curves_ = buildCurves(m, hidden_);
-  vertices_ = buildVertices(m, hidden_);
+  curves_ = buildCurves(m, shownCurves_);
+  vertices_ = buildVertices(m, shownCurves_);
   addColorArrays();
   if (m.volumes().size() > 1)  // one volume shares nothing: no per-curve work for a plate
     for (const Curve& c : m.curves())
@@ -198,9 +113,10 @@ void ModelScene::addColorArrays() {
 void ModelScene::setHiddenVolumes(const std::set<Id>& volumes) {
   if (volumes == hidden_ || !model_) return;
   hidden_ = volumes;
+  shownCurves_ = shownCurves(*model_, hidden_);
   surfaces_ = buildSurfaces(*model_, hidden_);
-  curves_ = buildCurves(*model_, hidden_);
-  vertices_ = buildVertices(*model_, hidden_);
+  curves_ = buildCurves(*model_, shownCurves_);
+  vertices_ = buildVertices(*model_, shownCurves_);
   addColorArrays();
   vtkPolyDataMapper::SafeDownCast(surfaceActor_->GetMapper())->SetInputData(surfaces_);
   vtkPolyDataMapper::SafeDownCast(curveActor_->GetMapper())->SetInputData(curves_);
@@ -371,7 +287,7 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
     const long k = intervalOf(*intervals, c.id);
     if (k < 1 || c.polyline.size() < 2) continue;
     // A curve of hidden volumes only is not drawn: neither are its nodes and count.
-    if (!hidden_.empty() && allHidden(curveVolumes(*model_, c), hidden_)) continue;
+    if (!shownCurves_[static_cast<size_t>(c.id - 1)]) continue;
     // The k + 1 nodes at equal arc length along the display polyline.
     std::vector<double> along{0};
     for (size_t i = 1; i < c.polyline.size(); ++i)
@@ -538,7 +454,7 @@ void ModelScene::recolor() {
   // Several volumes: each its own tint, and curves merged between volumes in their own colour.
   const bool assembly = model_ && model_->volumes().size() > 1;
   auto paint = [&](vtkPolyData* data, EntityKind kind, const Rgb& normal, const Rgb& lit) {
-    auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityId));
+    auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityIdArray));
     auto* colors = vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars());
     for (vtkIdType i = 0; i < data->GetNumberOfCells(); ++i) {
       const Id id = ids->GetValue(i);
@@ -565,7 +481,7 @@ void ModelScene::recolor() {
   std::vector<Id> thick = emphasized_;
   if (highlight_ && highlight_->kind == EntityKind::Curve) thick.push_back(highlight_->id);
   if (!thick.empty()) {
-    auto* ids = vtkIntArray::SafeDownCast(curves_->GetCellData()->GetArray(kEntityId));
+    auto* ids = vtkIntArray::SafeDownCast(curves_->GetCellData()->GetArray(kEntityIdArray));
     for (vtkIdType i = 0; i < curves_->GetNumberOfCells(); ++i) {
       if (std::find(thick.begin(), thick.end(), ids->GetValue(i)) == thick.end()) continue;
       vtkCell* cell = curves_->GetCell(i);
@@ -593,7 +509,7 @@ std::optional<PickedEntity> ModelScene::pick(vtkRenderer* renderer, double x, do
     picker_->PickFromListOn();
     picker_->SetTolerance(kind == EntityKind::Curve ? 0.006 : 0.0005);
     if (!picker_->Pick(x, y, 0, renderer) || picker_->GetCellId() < 0) continue;
-    auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityId));
+    auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityIdArray));
     if (!ids || picker_->GetCellId() >= ids->GetNumberOfTuples()) continue;
     return PickedEntity{kind, ids->GetValue(picker_->GetCellId())};
   }

@@ -139,6 +139,7 @@ class ModelScene {
   std::map<Id, Rgb> surfaceColors_;         // from the sweep overlay; style colour otherwise
   std::vector<Id> emphasized_;
   std::set<Id> hidden_;
+  std::vector<char> shownCurves_;      // by curve id - 1: drawn (scene_polydata.h)
   bool sheets_ = false;                // a surface bounds no volume (its back can be seen)
   std::set<Id> sharedCurves_;          // curves on more than one volume (a merged assembly)
   std::vector<double> curveRatios_;    // by curve id - 1; empty: plain colours

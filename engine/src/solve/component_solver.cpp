@@ -201,13 +201,14 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
       tryDive(INFINITY, extendPoint(p, lp.hints), "dive from the LP relaxation");
     trace.step("dive from the LP", point ? largestRatio(p, *point) : 0);
   }
-  std::vector<long> startHints = idealHints;
+  // Where the local search starts: the goals, or the least-squares point where it was made.
+  std::vector<long> leastSquares;
   if (!point && !limits.stop() && !lpFits) {
     const std::vector<long> ls = leastSquaresHints(p, limits);
     trace.step("least-squares hints");
     if (!ls.empty()) {
-      startHints = extendPoint(p, ls);
-      tryDive(INFINITY, startHints, "dive from the least-squares point");
+      leastSquares = extendPoint(p, ls);
+      tryDive(INFINITY, leastSquares, "dive from the least-squares point");
       trace.step("dive from least squares", point ? largestRatio(p, *point) : 0);
     }
   }
@@ -217,7 +218,8 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     // well, so a part with no point does not spend a quarter of the time here.
     SearchLimits jumpLimits = quarterOfTimeLeft(limits);
     jumpLimits.nodes = kJumpStepsPerVariable * static_cast<long>(p.vars.size()) + 20000;
-    const JumpResult jump = feasibilityJump(jumpSystem(), startHints, INFINITY, jumpLimits);
+    const JumpResult jump = feasibilityJump(
+        jumpSystem(), leastSquares.empty() ? idealHints : leastSquares, INFINITY, jumpLimits);
     if (jump.point && satisfies(p, *jump.point)) point = jump.point, method = "feasibility jump";
     trace.step("feasibility jump", point ? largestRatio(p, *point) : 0);
     if (!point && !jump.hints.empty())
