@@ -149,6 +149,12 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (joined.status == ParityJoinStatus::Stopped)
       point = std::move(joined.x), method = "parity join";
   }
+  if (!point && !small && limits.stop()) {  // its share was gone before it began
+    ComponentOutcome out;
+    out.status = SolveStatus::NoSolutionInTime;
+    out.method = "no time left";
+    return out;
+  }
   // A first point. Dives first, each variable starting at its best value (a parity row's
   // helper at the value its row then asks): uncapped, then with every ratio capped (finite
   // domains let propagation bound each row from both sides). Where dives thrash, lp_solve's
@@ -158,6 +164,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   if (reduced.infeasible) return infeasible("elimination");
   trace.step("elimination");
   const LevelBound floor = provedLevelBound(p, INFINITY, limits);
+  trace.step("propagated bound");
   // Every equality eliminated, long ones too (a local search cannot keep an equality); made once,
   // when first needed.
   std::optional<Eliminated> forJump;

@@ -108,6 +108,7 @@ void Propagator::queueAll() {
 
 bool Propagator::propagate() {
   const size_t limit = steps_ + stepLimit_;
+  size_t visits = 0;
   stalled_ = false;
   conflictRow_ = -1;
   auto reset = [&] {
@@ -126,7 +127,8 @@ bool Propagator::propagate() {
       reset();
       return false;
     }
-    if (steps_ > limit || creeping_) {  // stopped short: proves nothing, harms nothing
+    const bool late = limits_ && (++visits & 1023) == 0 && limits_->stop();
+    if (steps_ > limit || creeping_ || late) {  // stopped short: proves nothing, harms nothing
       stalled_ = true;
       reset();
       return true;

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "solve/search_limits.h"
 #include "solve/search_problem.h"
 
 namespace iastudio {
@@ -42,6 +43,9 @@ class Propagator {
   [[nodiscard]] int conflictRow() const { return conflictRow_; }
   /// Queues every row (the first propagation of a problem).
   void queueAll();
+  /// From now on propagate() also stops short (stalled()) when `limits` says stop: a first
+  /// propagation of a large system can take longer than a short time limit allows.
+  void watch(const SearchLimits& limits) { limits_ = &limits; }
 
   /// A point to come back to, and the way back.
   [[nodiscard]] size_t mark() const { return trail_.size(); }
@@ -79,6 +83,7 @@ class Propagator {
   std::vector<int> queue_;
   size_t steps_ = 0;
   size_t stepLimit_;
+  const SearchLimits* limits_ = nullptr;
   bool stalled_ = false;
   bool creeping_ = false;
   int conflictRow_ = -1;

@@ -1,9 +1,7 @@
 #include "solve/equality_elimination.h"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
-#include <set>
 
 namespace iastudio {
 
@@ -13,13 +11,34 @@ namespace {
 constexpr long kLargestCoefficient = 1L << 20;
 
 struct Row {
-  std::map<int, long> terms;
+  std::vector<std::pair<int, long>> terms;  // sorted by variable, no zero coefficient
   __int128 lo, hi;
   bool even;
   int residue;
 };
 
 bool open(__int128 b) { return b <= -kOpenRow || b >= kOpenRow; }
+
+long coefficientOf(const Row& row, int k) {
+  const auto it = std::lower_bound(row.terms.begin(), row.terms.end(), std::make_pair(k, 0L),
+                                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return it != row.terms.end() && it->first == k ? it->second : 0;
+}
+
+/// The row's terms with duplicates summed and zeros dropped, sorted by variable.
+std::vector<std::pair<int, long>> merged(std::vector<std::pair<int, long>> terms) {
+  std::sort(terms.begin(), terms.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::pair<int, long>> out;
+  for (const auto& [k, a] : terms) {
+    if (!out.empty() && out.back().first == k)
+      out.back().second += a;
+    else
+      out.push_back({k, a});
+    if (out.back().second == 0) out.pop_back();
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -29,9 +48,9 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   out.problem.vars = p.vars;
   out.originalVariables = p.vars.size();
   std::vector<Row> rows;
+  rows.reserve(p.rows.size());
   for (const SearchRow& r : p.rows) {
-    Row w{{}, r.lo, r.hi, r.even, r.residue};
-    for (const auto& [k, a] : r.terms) w.terms[k] += a;
+    Row w{merged(r.terms), r.lo, r.hi, r.even, r.residue};
     if (w.even) {
       // sum - 2 k = residue, with the row's range on k.
       SearchVariable k;
@@ -40,19 +59,25 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
       k.hi = open(w.hi) ? kNoBound : static_cast<long>(floorDiv(w.hi - res, 2));
       const int index = static_cast<int>(out.problem.vars.size());
       out.problem.vars.push_back(k);
-      w.terms[index] = -2;
+      w.terms.push_back({index, -2});  // the largest variable so far: the terms stay sorted
       w.lo = w.hi = res;
       w.even = false;
       w.residue = 0;
     }
     rows.push_back(std::move(w));
   }
-  const std::vector<Row> original = rows;
-  out.dependent.assign(out.problem.vars.size(), 0);
-  std::vector<std::set<int>> rowsOf(out.problem.vars.size());
+  const std::vector<Row> original = keepOriginalRows ? rows : std::vector<Row>{};
+  const size_t n = out.problem.vars.size();
+  out.dependent.assign(n, 0);
+  // The rows each variable is in: rowsOf may hold rows a variable has left since (checked
+  // where read), uses counts exactly.
+  std::vector<std::vector<int>> rowsOf(n);
+  std::vector<size_t> uses(n, 0);
   for (size_t r = 0; r < rows.size(); ++r)
-    for (const auto& [k, a] : rows[r].terms)
-      rowsOf[static_cast<size_t>(k)].insert(static_cast<int>(r));
+    for (const auto& [k, a] : rows[r].terms) {
+      rowsOf[static_cast<size_t>(k)].push_back(static_cast<int>(r));
+      ++uses[static_cast<size_t>(k)];
+    }
   // Equalities, shortest first: short rows make sparse pivots.
   std::vector<int> order;
   for (size_t r = 0; r < rows.size(); ++r)
@@ -63,6 +88,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   });
   bool growing = true;
   std::vector<char> settled(rows.size(), 0);
+  std::vector<std::pair<int, long>> sum;  // scratch for row -= m pivotRow
   // Pivots on row r when it has a unit coefficient and is at most `longest` long; true when the
   // row needs nothing more (pivoted on, emptied or divided into a contradiction).
   auto pivotOn = [&](int r, size_t longest) {
@@ -86,36 +112,48 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
     size_t fewest = 0;
     for (const auto& [k, a] : pivotRow.terms) {
       if ((a != 1 && a != -1) || out.dependent[static_cast<size_t>(k)]) continue;
-      const size_t uses = rowsOf[static_cast<size_t>(k)].size();
-      if (pivot < 0 || uses < fewest) pivot = k, fewest = uses;
+      if (pivot < 0 || uses[static_cast<size_t>(k)] < fewest)
+        pivot = k, fewest = uses[static_cast<size_t>(k)];
     }
     if (pivot < 0) return false;
-    const long s = pivotRow.terms.at(pivot);
+    const long s = coefficientOf(pivotRow, pivot);
     const __int128 b = pivotRow.lo;
     out.dependent[static_cast<size_t>(pivot)] = 1;
-    const std::set<int> others = rowsOf[static_cast<size_t>(pivot)];
+    std::vector<int> others = std::move(rowsOf[static_cast<size_t>(pivot)]);
+    std::sort(others.begin(), others.end());
+    others.erase(std::unique(others.begin(), others.end()), others.end());
     for (int o : others) {
       if (o == r) continue;
       Row& row = rows[static_cast<size_t>(o)];
-      const long c = row.terms.at(pivot);
-      // row -= c s pivotRow
+      const long c = coefficientOf(row, pivot);
+      if (c == 0) continue;  // a row the pivot has left
+      // row -= c s pivotRow, merging the two sorted term lists
       const long m = c * s;
+      sum.clear();
+      auto i = row.terms.begin();
       for (const auto& [k, a] : pivotRow.terms) {
-        long& t = row.terms[k];
-        t -= m * a;
+        for (; i != row.terms.end() && i->first < k; ++i) sum.push_back(*i);
+        const bool shared = i != row.terms.end() && i->first == k;
+        const long t = (shared ? i->second : 0) - m * a;
+        if (shared) ++i;
         if (t > kLargestCoefficient || t < -kLargestCoefficient) growing = false;
-        if (t == 0) {
-          row.terms.erase(k);
-          rowsOf[static_cast<size_t>(k)].erase(o);
-        } else {
-          rowsOf[static_cast<size_t>(k)].insert(o);
+        if (t != 0) sum.push_back({k, t});
+        if (t == 0 && shared) {
+          --uses[static_cast<size_t>(k)];
+        } else if (t != 0 && !shared) {
+          ++uses[static_cast<size_t>(k)];
+          rowsOf[static_cast<size_t>(k)].push_back(o);
         }
       }
+      sum.insert(sum.end(), i, row.terms.end());
+      row.terms.swap(sum);
       const __int128 shift = static_cast<__int128>(m) * b;
       if (!open(row.lo)) row.lo -= shift;
       if (!open(row.hi)) row.hi -= shift;
       if (row.even) row.residue ^= static_cast<int>(shift & 1);
     }
+    rowsOf[static_cast<size_t>(pivot)] = {r};
+    uses[static_cast<size_t>(pivot)] = 1;
     return true;
   };
   // Short rows first; then, their fill settled, the rows left: those that grew long, and those
@@ -129,7 +167,8 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   // directly, and elimination can spread one row's direct bound over two unbounded variables
   // (a parity row's helper against another's), where propagation no longer finds it.
   if (keepOriginalRows) rows.insert(rows.end(), original.begin(), original.end());
-  for (const Row& w : rows) {
+  out.problem.rows.reserve(rows.size());
+  for (Row& w : rows) {
     if (w.terms.empty()) {  // what the elimination left of a row: it holds or it never can
       const bool holds =
           (open(w.lo) || w.lo <= 0) && (open(w.hi) || w.hi >= 0) && (!w.even || w.residue == 0);
@@ -137,7 +176,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
       continue;
     }
     SearchRow r;
-    for (const auto& [k, a] : w.terms) r.terms.push_back({k, a});
+    r.terms = std::move(w.terms);
     r.lo = open(w.lo) ? -kOpenRow : static_cast<long>(w.lo);
     r.hi = open(w.hi) ? kOpenRow : static_cast<long>(w.hi);
     r.even = w.even, r.residue = w.residue;
@@ -145,7 +184,6 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   }
   return out;
 }
-
 std::vector<long> extendPoint(const SearchProblem& p, const std::vector<long>& x) {
   std::vector<long> out = x;
   for (const SearchRow& r : p.rows) {

@@ -67,6 +67,7 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
   SearchResult result;
   const SearchProblem& p = reduced.problem;
   Propagator prop(p);
+  prop.watch(limits);
   bool open = !reduced.infeasible;
   if (std::isfinite(cap))
     for (size_t k = 0; k < p.vars.size() && open; ++k)
@@ -77,6 +78,10 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
   prop.queueAll();
   if (!open || !prop.propagate()) {
     result.status = SearchStatus::Infeasible;
+    return result;
+  }
+  if (prop.stalled() && limits.stop()) {  // the time ran out in the first propagation
+    result.status = SearchStatus::Stopped;
     return result;
   }
   const size_t root = prop.mark();
@@ -121,7 +126,7 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
   bool entering = true;
   for (;;) {
     if (entering) {
-      if (++result.nodes > limits.nodes || ((result.nodes & 255) == 0 && limits.stop())) {
+      if (++result.nodes > limits.nodes || limits.stopAtStep(result.nodes, n)) {
         result.status = SearchStatus::Stopped;
         return result;
       }

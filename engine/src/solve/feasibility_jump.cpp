@@ -108,7 +108,7 @@ class JumpSearch {
     size_t fewest = violated_.size() + 1;
     std::vector<long> best = value_;
     for (long iteration = 0; !violated_.empty(); ++iteration) {
-      if (iteration >= limits.nodes || ((iteration & 63) == 0 && limits.stop())) break;
+      if (iteration >= limits.nodes || limits.stopAtStep(iteration, value_.size())) break;
       if (violated_.size() < fewest) fewest = violated_.size(), best = value_;
       Move move = bestSampledMove();
       if (move.var < 0 || move.gain <= 1e-12) {

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <deque>
-#include <map>
 #include <numeric>
-#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -33,8 +31,49 @@ struct Link {
   long offset;
 };
 
+/// (class, coefficient) sorted by class, no zero coefficient.
+using Terms = std::vector<std::pair<int, long>>;
+
+Terms::iterator find(Terms& terms, int cls) {
+  const auto it =
+      std::lower_bound(terms.begin(), terms.end(), cls,
+                       [](const std::pair<int, long>& t, int c) { return t.first < c; });
+  return it != terms.end() && it->first == cls ? it : terms.end();
+}
+
+/// Adds a x_cls to the terms, dropping a coefficient that becomes 0; true when x_cls remains.
+bool addTerm(Terms& terms, int cls, long a) {
+  auto it = std::lower_bound(terms.begin(), terms.end(), cls,
+                             [](const std::pair<int, long>& t, int c) { return t.first < c; });
+  if (it == terms.end() || it->first != cls) {
+    if (a != 0) terms.insert(it, {cls, a});
+    return a != 0;
+  }
+  it->second += a;
+  if (it->second != 0) return true;
+  terms.erase(it);
+  return false;
+}
+
+/// A set of rows as a sorted vector (most classes are in a handful of rows).
+struct RowSet {
+  std::vector<int> rows;
+  void insert(int r) {
+    const auto it = std::lower_bound(rows.begin(), rows.end(), r);
+    if (it == rows.end() || *it != r) rows.insert(it, r);
+  }
+  void erase(int r) {
+    const auto it = std::lower_bound(rows.begin(), rows.end(), r);
+    if (it != rows.end() && *it == r) rows.erase(it);
+  }
+  [[nodiscard]] size_t size() const { return rows.size(); }
+  void clear() { rows.clear(); }
+  [[nodiscard]] auto begin() const { return rows.begin(); }
+  [[nodiscard]] auto end() const { return rows.end(); }
+};
+
 struct WorkRow {
-  std::map<int, long> terms;  // class -> coefficient
+  Terms terms;
   Wide lo = -kOpen, hi = kOpen;
   bool even = false;
   int residue = 0;
@@ -45,7 +84,7 @@ struct WorkRow {
 
 class Presolver {
  public:
-  explicit Presolver(const Problem& p) : p_(p) {}
+  Presolver(const Problem& p, const SearchLimits* limits) : p_(p), limits_(limits) {}
 
   Presolved run() {
     const size_t n = p_.variables.size();
@@ -68,11 +107,20 @@ class Presolver {
       const ProblemRow& row = p_.rows[r];
       WorkRow w;
       for (const auto& [j, a] : row.terms) {
-        w.terms[j] += a;
+        w.terms.push_back({j, a});
         ++uses_[static_cast<size_t>(j)];
       }
-      for (auto it = w.terms.begin(); it != w.terms.end();)
-        it = it->second == 0 ? w.terms.erase(it) : std::next(it);
+      std::sort(w.terms.begin(), w.terms.end(),
+                [](const auto& x, const auto& y) { return x.first < y.first; });
+      Terms summed;
+      for (const auto& [j, a] : w.terms)
+        if (!summed.empty() && summed.back().first == j)
+          summed.back().second += a;
+        else
+          summed.push_back({j, a});
+      w.terms.clear();
+      for (const auto& t : summed)
+        if (t.second != 0) w.terms.push_back(t);
       switch (row.sense) {
         case Sense::Equal:
           w.lo = w.hi = row.rhs;
@@ -95,7 +143,11 @@ class Presolver {
       rows_.push_back(std::move(w));
       queue(static_cast<int>(r));
     }
-    while (!pending_.empty() && !out_.infeasible) {
+    for (size_t examined = 1; !pending_.empty() && !out_.infeasible; ++examined) {
+      if (limits_ && examined % 1024 == 0 && limits_->stop()) {
+        out_.stopped = true;
+        return std::move(out_);
+      }
       const int r = pending_.front();
       pending_.pop_front();
       queued_[static_cast<size_t>(r)] = 0;
@@ -159,19 +211,20 @@ class Presolver {
   }
 
   void substituteFixed(WorkRow& w, int r) {
-    for (auto it = w.terms.begin(); it != w.terms.end();) {
-      const ClassData& c = classes_[static_cast<size_t>(it->first)];
+    size_t kept = 0;
+    for (const auto& [cls, a] : w.terms) {
+      const ClassData& c = classes_[static_cast<size_t>(cls)];
       if (!c.isFixed()) {
-        ++it;
+        w.terms[kept++] = {cls, a};
         continue;
       }
-      const Wide shift = static_cast<Wide>(it->second) * c.lo;
+      const Wide shift = static_cast<Wide>(a) * c.lo;
       if (!open(w.lo)) w.lo -= shift;
       if (!open(w.hi)) w.hi -= shift;
       if (w.even) w.residue ^= static_cast<int>(shift & 1);
-      rowsOf_[static_cast<size_t>(it->first)].erase(r);
-      it = w.terms.erase(it);
+      rowsOf_[static_cast<size_t>(cls)].erase(r);
     }
+    w.terms.resize(kept);
   }
 
   /// Divides by the coefficients' gcd and signs the first coefficient positive; false when that
@@ -295,23 +348,20 @@ class Presolver {
       classes_[static_cast<size_t>(into)].columns.push_back(col);
     }
     f.columns.clear();
-    const std::set<int> rows = rowsOf_[static_cast<size_t>(from)];
+    const std::vector<int> rows = rowsOf_[static_cast<size_t>(from)].rows;
     for (int r : rows) {
       WorkRow& w = rows_[static_cast<size_t>(r)];
-      const long a = w.terms.at(from);
-      w.terms.erase(from);
+      const auto at = find(w.terms, from);
+      const long a = at->second;
+      w.terms.erase(at);
       const Wide shift = static_cast<Wide>(a) * offset;
       if (!open(w.lo)) w.lo -= shift;
       if (!open(w.hi)) w.hi -= shift;
       if (w.even) w.residue ^= static_cast<int>(shift & 1);
-      long& merged = w.terms[into];
-      merged += a * scale;
-      if (merged == 0) {
-        w.terms.erase(into);
-        rowsOf_[static_cast<size_t>(into)].erase(r);
-      } else {
+      if (addTerm(w.terms, into, a * scale))
         rowsOf_[static_cast<size_t>(into)].insert(r);
-      }
+      else
+        rowsOf_[static_cast<size_t>(into)].erase(r);
       queue(r);
     }
     rowsOf_[static_cast<size_t>(from)].clear();
@@ -359,7 +409,7 @@ class Presolver {
           if (j == col) source.row = origin;
       classes_[static_cast<size_t>(cls)].alive = false;
       rowsOf_[static_cast<size_t>(cls)].clear();
-      w.terms.erase(cls);
+      w.terms.erase(find(w.terms, cls));
       ++out_.sizes.slacks;
       queue(r);
       return true;
@@ -369,10 +419,16 @@ class Presolver {
 
   void mergeDuplicate(int r) {
     WorkRow& w = rows_[static_cast<size_t>(r)];
-    std::ostringstream key;
-    key << w.even << ':' << w.residue;
-    for (const auto& [cls, a] : w.terms) key << ';' << cls << '*' << a;
-    const auto [it, inserted] = byKey_.emplace(key.str(), r);
+    // The row's terms and parity as bytes: rows with the same key differ only in their range.
+    std::string key;
+    key.reserve(2 + w.terms.size() * (sizeof(int) + sizeof(long)));
+    key.push_back(static_cast<char>(w.even));
+    key.push_back(static_cast<char>(w.residue));
+    for (const auto& [cls, a] : w.terms) {
+      key.append(reinterpret_cast<const char*>(&cls), sizeof cls);
+      key.append(reinterpret_cast<const char*>(&a), sizeof a);
+    }
+    const auto [it, inserted] = byKey_.emplace(std::move(key), r);
     if (inserted || it->second == r) return;
     WorkRow& other = rows_[static_cast<size_t>(it->second)];
     if (!other.alive || other.terms != w.terms || other.even != w.even ||
@@ -435,10 +491,11 @@ class Presolver {
   }
 
   const Problem& p_;
+  const SearchLimits* limits_;
   Presolved out_;
   std::vector<ClassData> classes_;
   std::vector<Link> links_;
-  std::vector<std::set<int>> rowsOf_;
+  std::vector<RowSet> rowsOf_;
   std::vector<int> uses_;
   std::vector<WorkRow> rows_;
   std::deque<int> pending_;
@@ -448,7 +505,9 @@ class Presolver {
 
 }  // namespace
 
-Presolved presolve(const Problem& problem) { return Presolver(problem).run(); }
+Presolved presolve(const Problem& problem, const SearchLimits* limits) {
+  return Presolver(problem, limits).run();
+}
 
 std::vector<long> columnValues(const Problem& p, const Presolved& pre,
                                const std::vector<long>& classValues) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "iastudio/problem.h"
+#include "solve/search_limits.h"
 #include "solve/search_problem.h"
 
 namespace iastudio {
@@ -44,11 +45,14 @@ struct Presolved {
   std::vector<std::vector<int>> varColumns;  ///< per class: its columns
   std::vector<ColumnSource> columns;         ///< per problem column
   bool infeasible = false;  ///< a contradiction was proved (a row or bound with no point)
+  bool stopped = false;     ///< the limits stopped it: nothing else here is to be used
   std::vector<int> contradictionRows;  ///< problem rows of the contradiction (a hint, not minimal)
   PresolveSizes sizes;
 };
 
-[[nodiscard]] Presolved presolve(const Problem& problem);
+/// With `limits`, stops (`stopped`) when they say stop: presolving 137,000 variables takes a
+/// quarter of a second, more than a short time limit allows.
+[[nodiscard]] Presolved presolve(const Problem& problem, const SearchLimits* limits = nullptr);
 
 /// The problem's columns from values of the classes (one per variable of `presolved.problem`).
 [[nodiscard]] std::vector<long> columnValues(const Problem& problem, const Presolved& presolved,

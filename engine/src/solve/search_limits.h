@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 
 namespace iastudio {
 
@@ -17,6 +18,13 @@ struct SearchLimits {
     return (interrupt && interrupt->load(std::memory_order_relaxed)) ||
            SolveClock::now() > deadline;
   }
+  /// stop(), asked at every `step` of a search over `variables` variables: every step on large
+  /// problems (a step there costs a pass over them, 1 ms and more, so the clock costs nothing),
+  /// every 256th on small ones.
+  [[nodiscard]] bool stopAtStep(long step, size_t variables) const {
+    return (variables > kEveryStepVariables || step % 256 == 0) && stop();
+  }
+  static constexpr size_t kEveryStepVariables = 2000;
 };
 
 }  // namespace iastudio

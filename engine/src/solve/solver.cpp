@@ -119,6 +119,7 @@ struct Part {
   ComponentOutcome outcome;
   ComponentReport report;
   bool done = false;
+  bool unsolvable = false;  // its piece was not presolved in time
 };
 
 class Solver {
@@ -138,9 +139,16 @@ class Solver {
       return finish();
     }
     cut();
+    SearchLimits limits;
+    limits.deadline = deadline_;
+    limits.interrupt = o_.interrupt;
     for (size_t i = 0; i < pieces_.size(); ++i) {
       Piece& piece = pieces_[i];
-      piece.pre = presolve(piece.problem);
+      piece.pre = presolve(piece.problem, &limits);
+      if (piece.pre.stopped) {
+        unpresolved(i);
+        continue;
+      }
       add(piece.pre.sizes);
       if (piece.pre.infeasible) {
         piece.infeasible = true;
@@ -194,6 +202,21 @@ class Solver {
     r.merged += s.merged, r.fixed += s.fixed, r.slacks += s.slacks,
         r.rowsToBounds += s.singletonRows;
     r.duplicateRows += s.duplicateRows, r.satisfiedRows += s.satisfiedRows;
+  }
+
+  /// A piece whose presolve ran out of time: one part without a point, named in the answer.
+  void unpresolved(size_t index) {
+    const Piece& piece = pieces_[index];
+    Part part;
+    part.piece = index;
+    part.columns = piece.columns;
+    part.unsolvable = true;
+    part.report.variables = static_cast<int>(piece.columns.size());
+    part.report.rows = static_cast<int>(piece.rows.size());
+    part.report.name = columnsName(p_, part.columns);
+    part.report.status = SolveStatus::NoSolutionInTime;
+    part.report.method = "not presolved in time";
+    parts_.push_back(std::move(part));
   }
 
   /// The piece's presolved problem, cut into components by its rows.
@@ -252,6 +275,7 @@ class Solver {
     std::vector<size_t> order;
     for (size_t i = 0; i < parts_.size(); ++i) {
       Part& part = parts_[i];
+      if (part.unsolvable) continue;
       if (o_.cache)
         if (auto x = o_.cache->find(part.key); x && x->size() == part.local.vars.size()) {
           part.outcome = {SolveStatus::Optimal, std::move(*x), 1, "reused", false};

@@ -70,3 +70,24 @@ TEST(DomainPropagation, CreepingBoundsStopAsStalledNotAsAProof) {
   EXPECT_TRUE(prop.propagate());  // not refuted...
   EXPECT_TRUE(prop.stalled());    // ...but stopped short
 }
+
+TEST(DomainPropagation, AWatchedPropagationStopsShortWhenTheTimeIsUp) {
+  // x0 <= x1 <= ... <= x4999 <= 100000 over 4,999 rows: bringing x0's upper bound down from
+  // x4999's takes a pass over every row.
+  SearchProblem p;
+  const int n = 5000;
+  for (int j = 0; j < n; ++j) p.vars.push_back(domain(0, j == n - 1 ? 100000 : kNoBound));
+  for (int j = 0; j + 1 < n; ++j) p.rows.push_back({{{j, 1}, {j + 1, -1}}, -kOpenRow, 0, false, 0});
+  Propagator free(p);
+  free.queueAll();
+  ASSERT_TRUE(free.propagate());
+  EXPECT_FALSE(free.stalled());
+  EXPECT_EQ(free.hi(0), 100000);
+  SearchLimits past;
+  past.deadline = SolveClock::now() - std::chrono::seconds(1);
+  Propagator watched(p);
+  watched.watch(past);
+  watched.queueAll();
+  EXPECT_TRUE(watched.propagate());  // stopped short: proves nothing either way
+  EXPECT_TRUE(watched.stalled());
+}

@@ -94,3 +94,21 @@ TEST(Presolve, ContradictionsAreProvedWithTheirRows) {
   r.rows = {row({{0, 2}}, Sense::Even, 1)};
   EXPECT_TRUE(presolve(r).infeasible);
 }
+
+TEST(Presolve, StopsWhenItsLimitsSayStopAndOtherwiseRunsToTheEnd) {
+  // A chain x0 = x1 = ... = x3000 with a goal each: one class once every row is examined.
+  Problem p;
+  for (int j = 0; j <= 3000; ++j) p.variables.push_back(var(1, {}, 2.0 + j % 5));
+  for (int j = 0; j < 3000; ++j) p.rows.push_back(row({{j, 1}, {j + 1, -1}}, Sense::Equal, 0));
+  SearchLimits past;
+  past.deadline = SolveClock::now() - std::chrono::seconds(1);
+  const Presolved stopped = presolve(p, &past);
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_FALSE(stopped.infeasible);
+  SearchLimits ample;
+  ample.deadline = SolveClock::now() + std::chrono::hours(1);
+  const Presolved whole = presolve(p, &ample);
+  EXPECT_FALSE(whole.stopped);
+  EXPECT_EQ(whole.sizes.classes, 1u);
+  EXPECT_EQ(whole.problem.vars.front().goals.size(), 3001u);
+}

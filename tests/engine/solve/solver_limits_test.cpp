@@ -142,3 +142,21 @@ TEST(SolverLimits, ASmallPartIsProvedEvenWithItsShareOfTheTimeGone) {
   EXPECT_EQ(out.status, SolveStatus::Optimal) << out.method;
   EXPECT_EQ(out.x, (std::vector<long>{8, 4, 4}));
 }
+
+TEST(SolverLimits, WithNoTimeAtAllALargeProblemIsNamedAsNotPresolvedAndHasNoPoint) {
+  const Problem p = bench::assemblyProblem(250, 8, 18);  // 20,632 variables
+  SolveOptions o;
+  o.timeLimitSeconds = 0;
+  const SolveResult r = solveProblem(p, o);
+  EXPECT_EQ(r.status, SolveStatus::NoSolutionInTime);
+  EXPECT_TRUE(r.x.empty());
+  bool named = false;
+  for (const ComponentReport& c : r.componentReports)
+    if (c.method == "not presolved in time") {
+      named = true;
+      EXPECT_EQ(c.status, SolveStatus::NoSolutionInTime);
+      EXPECT_GT(c.variables, 1000);
+    }
+  EXPECT_TRUE(named);
+  EXPECT_NE(r.explanation.find("no point found in time for the part of"), std::string::npos);
+}
