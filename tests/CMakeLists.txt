@@ -34,6 +34,7 @@ add_executable(iastudio_engine_tests
   engine/solve/curve_limits_test.cpp
   engine/solve/level_search_test.cpp
   engine/solve/least_squares_hints_test.cpp
+  engine/solve/relaxation_point_test.cpp
   engine/solve/lexicographic_search_test.cpp
   engine/solve/neighbourhood_search_test.cpp
   engine/solve/model_problem_test.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include <cmath>
 #include <cstdio>
@@ -19,6 +21,8 @@
 #include "solve/lp_feasibility.h"
 #include "solve/neighbourhood_search.h"
 #include "solve/parity_join.h"
+#include "solve/relaxation_dive.h"
+#include "solve/relaxation_point.h"
 
 namespace iastudio {
 
@@ -72,6 +76,13 @@ constexpr double kDiveSecondsPerVariable = 2.5e-4;
 // factorisation take seconds before it first looks at the time (10.8 s past a 1.3 s share on
 // 46,897 variables), and its relaxation alone takes 20 s on 6,821 (bench/results-solver.md).
 constexpr size_t kLpVariables = 5000;
+// Parts this large and up to kRelaxationVariables round a relaxation point (relaxation_point.h)
+// where a capped dive fails; beyond it the factorisation's fill costs seconds (17,800 variables:
+// 0.9 s, 46,897: 19 s). A first point comes from it on parts beyond lp_solve's reach.
+constexpr size_t kRelaxationFrom = 1000;
+constexpr size_t kRelaxationVariables = 25000;
+// The relaxation is factorised only with this many times its expected cost left.
+constexpr double kRelaxationRoom = 4;
 // The local search eliminates rows up to this long (feasibility_jump.h).
 constexpr size_t kLongPivotRow = 64;
 // The first local search: at most this many steps per variable (6,821 variables needed 2,900).
@@ -195,9 +206,44 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (r.best) point = r.best, method = how;
     return std::isinf(cap) && r.status == SearchStatus::Infeasible;
   };
+  // The relaxation, made when first needed and where its factorisation fits the time left.
+  std::unique_ptr<RelaxationPoint> relaxation;
+  bool relaxationTried = false;
+  auto relaxed = [&]() -> RelaxationPoint* {
+    if (!relaxationTried && p.vars.size() >= kRelaxationFrom &&
+        p.vars.size() <= kRelaxationVariables) {
+      relaxationTried = true;
+      const double left =
+          std::chrono::duration<double>(limits.deadline - SolveClock::now()).count();
+      if (left > kRelaxationRoom * RelaxationPoint::factorSeconds(p.vars.size())) {
+        relaxation = std::make_unique<RelaxationPoint>(p);
+        if (!relaxation->ready()) relaxation.reset();
+      }
+      trace.step("relaxation factorised");
+    }
+    return relaxation.get();
+  };
+  // Integer points in a box around the relaxation's point under the cap.
+  auto nearRelaxation = [&](double cap,
+                            const SearchLimits& attempt) -> std::optional<std::vector<long>> {
+    RelaxationPoint* r = relaxed();
+    if (!r) return std::nullopt;
+    const std::vector<double> x = r->solve(cap, attempt);
+    if (x.empty()) return std::nullopt;
+    std::optional<std::vector<long>> found = relaxationDive(reduced, x, cap, attempt);
+    if (found && !satisfies(p, *found)) found.reset();
+    return found;
+  };
+  const bool lpFits = p.vars.size() <= kLpVariables;
+  // Beyond lp_solve's reach the relaxation is the surer way to a first point: there the dive
+  // from the goals thrashes (assembly-250x8's 6,821 variables: 2 s without a point).
+  if (!lpFits) {
+    if ((point = nearRelaxation(INFINITY, quarterOfTimeLeft(limits))))
+      method = "near the relaxation";
+    trace.step("near the relaxation", point ? largestRatio(p, *point) : 0);
+  }
   if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
   trace.step("dive", point ? largestRatio(p, *point) : 0);
-  const bool lpFits = p.vars.size() <= kLpVariables;
   if (!point && !limits.stop() && lpFits) {
     // lp_solve on a large part can take most of the time (15.8 s of 20 on 6,821 variables):
     // a quarter of what is left, so the dives after it keep the rest.
@@ -276,6 +322,12 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
           std::min(limits.deadline, SolveClock::now() + (limits.deadline - SolveClock::now()) / 10);
       const std::vector<long> hints = extendPoint(p, *point);
       SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
+      if (!r.best && r.status != SearchStatus::Infeasible && !limits.stop()) {
+        SearchLimits near = limits;
+        near.deadline = std::min(limits.deadline,
+                                 SolveClock::now() + (limits.deadline - SolveClock::now()) / 10);
+        r.best = nearRelaxation(cap, near);
+      }
       if (!r.best && r.status != SearchStatus::Infeasible && !limits.stop()) {
         // The dive neither found nor refuted: repair the best point under the cap instead.
         SearchLimits repair = attempt;

@@ -74,6 +74,7 @@ IlpResult solveIlp(const IlpModel& m, const SearchLimits& limits) {
   for (const auto& [c, a] : m.objective) values.push_back(a), columns.push_back(c + 1);
   set_obj_fnex(lp, static_cast<int>(values.size()), values.data(), columns.data());
   set_minim(lp);
+  if (m.firstPoint) set_break_at_first(lp, TRUE);
   put_abortfunc(lp, abortWhenDue, const_cast<SearchLimits*>(&limits));
   const int status = solve(lp);
   if (status == OPTIMAL || status == PRESOLVED) {

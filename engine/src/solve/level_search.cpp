@@ -276,7 +276,7 @@ class LevelSearch {
     if (lpLimits.deadline > now)
       lpLimits.deadline = std::min(now + (lpLimits.deadline - now) / kLpShare,
                                    now + std::chrono::milliseconds(kLpMilliseconds));
-    const LpPoint lp = lpSolvePoint(boxed, lpLimits);
+    const LpPoint lp = lpSolvePoint(boxed, lpLimits, true);
     if (lp.provedInfeasible) return Check::None;
     if (lp.x && satisfies(boxed, *lp.x)) {
       x_ = *lp.x;

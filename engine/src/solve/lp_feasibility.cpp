@@ -76,8 +76,10 @@ LpRelaxation lpRelaxation(const SearchProblem& p, const SearchLimits& limits) {
   return out;
 }
 
-LpPoint lpSolvePoint(const SearchProblem& p, const SearchLimits& limits) {
-  const IlpResult result = solveIlp(program(p, false), limits);
+LpPoint lpSolvePoint(const SearchProblem& p, const SearchLimits& limits, bool firstPoint) {
+  IlpModel model = program(p, false);
+  model.firstPoint = firstPoint;
+  const IlpResult result = solveIlp(model, limits);
   LpPoint point;
   if (result.status == IlpStatus::Infeasible) point.provedInfeasible = true;
   if (!result.x.empty()) {

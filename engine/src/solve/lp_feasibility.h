@@ -17,7 +17,10 @@ struct LpPoint {
   bool provedInfeasible = false;
 };
 
-[[nodiscard]] LpPoint lpSolvePoint(const SearchProblem& problem, const SearchLimits& limits);
+/// With `firstPoint` the search stops at its first integer point: what a question "is there a
+/// point in this box?" needs (the level method's boxes), often far sooner than the best one.
+[[nodiscard]] LpPoint lpSolvePoint(const SearchProblem& problem, const SearchLimits& limits,
+                                   bool firstPoint = false);
 
 struct LpRelaxation {
   std::vector<long> hints;  ///< empty when lp_solve found no optimum in time

@@ -1,0 +1,130 @@
+#include "solve/relaxation_point.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solve/goal_ratios.h"
+
+namespace iastudio {
+
+namespace {
+constexpr double kInfinite = 1e30;
+constexpr double kRho = 1, kEqualityRho = 1e3, kOpenRho = 1e-6, kSigma = 1e-6, kAlpha = 1.6;
+constexpr double kFreeWeight = 1e-4;
+constexpr int kIterations = 300;
+constexpr int kCheckEvery = 25;
+constexpr double kPrimalTolerance = 5e-3, kDualTolerance = 5e-2;
+
+double rowSide(long b) {
+  if (b <= -kOpenRow) return -kInfinite;
+  if (b >= kOpenRow) return kInfinite;
+  return static_cast<double>(b);
+}
+double domainSide(long b) {
+  if (b <= -kNoBound) return -kInfinite;
+  if (b >= kNoBound) return kInfinite;
+  return static_cast<double>(b);
+}
+}  // namespace
+
+struct RelaxationPoint::Impl {
+  const SearchProblem& p;
+  Eigen::Index n = 0, rows = 0, m = 0;  // variables, problem rows, rows with the domains
+  Eigen::SparseMatrix<double> C;        // the rows, then one identity row per variable
+  Eigen::VectorXd lo, hi;               // C's ranges without a cap
+  Eigen::VectorXd weight, q, rho;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::VectorXd x, z, y;  // the iterate, kept for a warm start
+  bool ready = false;
+
+  explicit Impl(const SearchProblem& problem) : p(problem) {
+    n = static_cast<Eigen::Index>(p.vars.size());
+    rows = static_cast<Eigen::Index>(p.rows.size());
+    m = rows + n;
+    std::vector<Eigen::Triplet<double>> entries;
+    lo.resize(m), hi.resize(m), rho.resize(m);
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const SearchRow& row = p.rows[static_cast<size_t>(r)];
+      for (const auto& [k, a] : row.terms) entries.emplace_back(r, k, static_cast<double>(a));
+      lo[r] = rowSide(row.lo), hi[r] = rowSide(row.hi);
+    }
+    weight.resize(n), q.resize(n), x.resize(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const SearchVariable& v = p.vars[static_cast<size_t>(k)];
+      entries.emplace_back(rows + k, k, 1.0);
+      lo[rows + k] = domainSide(v.lo), hi[rows + k] = domainSide(v.hi);
+      double w = 0;
+      // A step of one interval weighs by the goal's size: a ratio, as the objective.
+      for (const GoalMember& g : v.goals) w += 1 / std::max(g.goal * g.goal, 1e-6);
+      weight[k] = v.goals.empty() ? kFreeWeight : w;
+      const double best = static_cast<double>(bestValue(v, v.lo, v.hi, v.parity));
+      q[k] = -weight[k] * best;
+      x[k] = best;
+    }
+    // As OSQP: equalities stiff, a row open on both sides (a free variable's domain) all but
+    // left out.
+    for (Eigen::Index i = 0; i < m; ++i)
+      rho[i] = lo[i] == hi[i]                              ? kEqualityRho
+               : lo[i] <= -kInfinite && hi[i] >= kInfinite ? kOpenRho
+                                                           : kRho;
+    C.resize(m, n);
+    C.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseMatrix<double> K = C.transpose() * rho.asDiagonal() * C;
+    for (Eigen::Index k = 0; k < n; ++k) K.coeffRef(k, k) += weight[k] + kSigma;
+    ldlt.compute(K);
+    ready = ldlt.info() == Eigen::Success;
+    z = (C * x).cwiseMax(lo).cwiseMin(hi);
+    y = Eigen::VectorXd::Zero(m);
+  }
+
+  std::vector<double> solve(double cap, const SearchLimits& limits) {
+    if (!ready) return {};
+    Eigen::VectorXd l = lo, u = hi;
+    if (std::isfinite(cap))
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const SearchVariable& v = p.vars[static_cast<size_t>(k)];
+        if (v.goals.empty()) continue;
+        const auto [clo, chi] = valuesUnderCap(v, cap);
+        l[rows + k] = std::max(l[rows + k], domainSide(clo));
+        u[rows + k] = std::min(u[rows + k], domainSide(chi));
+        if (l[rows + k] > u[rows + k]) return {};
+      }
+    for (int it = 1; it <= kIterations; ++it) {
+      const Eigen::VectorXd rhs = kSigma * x - q + C.transpose() * (rho.cwiseProduct(z) - y).eval();
+      const Eigen::VectorXd xt = ldlt.solve(rhs);
+      const Eigen::VectorXd zt = C * xt;
+      const Eigen::VectorXd relaxed = kAlpha * zt + (1 - kAlpha) * z;
+      const Eigen::VectorXd zn = (relaxed + y.cwiseQuotient(rho)).cwiseMax(l).cwiseMin(u);
+      y += rho.cwiseProduct(relaxed - zn);
+      x = kAlpha * xt + (1 - kAlpha) * x;
+      z = zn;
+      if (it % kCheckEvery != 0) continue;
+      if (limits.stop()) return {};
+      const double primal = (C * x - z).lpNorm<Eigen::Infinity>();
+      const double dual =
+          (weight.cwiseProduct(x) + q + C.transpose() * y).lpNorm<Eigen::Infinity>();
+      if (primal < kPrimalTolerance && dual < kDualTolerance) break;
+    }
+    return std::vector<double>(x.data(), x.data() + n);
+  }
+};
+
+RelaxationPoint::RelaxationPoint(const SearchProblem& problem)
+    : impl_(std::make_unique<Impl>(problem)) {}
+RelaxationPoint::~RelaxationPoint() = default;
+
+bool RelaxationPoint::ready() const { return impl_->ready; }
+
+std::vector<double> RelaxationPoint::solve(double cap, const SearchLimits& limits) {
+  return impl_->solve(cap, limits);
+}
+
+double RelaxationPoint::factorSeconds(size_t variables) {
+  // 0.1 s at 6,936 variables, 0.9 s at 18,098 (assembly-250x8 and 500x10 presolved).
+  return 0.1 * std::pow(static_cast<double>(variables) / 6936.0, 2.3);
+}
+
+}  // namespace iastudio

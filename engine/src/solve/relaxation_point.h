@@ -1,0 +1,51 @@
+#pragma once
+// Private: a point of a part's continuous relaxation, for parts beyond lp_solve's reach. Every
+// row's range and every domain hold (parities are dropped) and the point is the weighted
+// least-squares one nearest each variable's best value, found by ADMM in the splitting of OSQP
+// (Stellato, Banjac, Goulart, Bemporad and Boyd, 2020): one sparse LDL^T factorisation of
+// P + sigma I + C^T R C, then cheap iterations of a solve, a projection on the ranges and a
+// dual step. It is approximate (a residual of about 1e-3 of a curve's interval), which is all
+// its use needs: the dives of relaxation_dive.h search the integer points in a narrow box
+// around it, and the largest ratio comes out near the relaxation's.
+//
+// Decided: the weights are those of least_squares_hints.h (1/goal^2 per goal, a tenth of that
+// for goal-less variables); rho is 1 on inequality rows and domains and 1,000 on equalities, as
+// OSQP sets it, and kept fixed, so one factorisation serves every cap of a bisection: a cap
+// only moves the domains, never the matrix.
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "solve/search_limits.h"
+#include "solve/search_problem.h"
+
+namespace iastudio {
+
+class RelaxationPoint {
+ public:
+  /// Factorises once (about 0.1 s for 7,000 variables, 1 s for 18,000 on 2 cores).
+  explicit RelaxationPoint(const SearchProblem& problem);
+  ~RelaxationPoint();
+  RelaxationPoint(const RelaxationPoint&) = delete;
+  RelaxationPoint& operator=(const RelaxationPoint&) = delete;
+
+  /// Whether the factorisation succeeded (a definite matrix; it always is unless memory ran
+  /// out or the data are beyond double precision).
+  [[nodiscard]] bool ready() const;
+
+  /// The relaxation's point with every goal's ratio at most `cap` (infinity: no cap), from where
+  /// the last call ended (a warm start). Empty when the limits stopped it or its domains are
+  /// empty under the cap.
+  [[nodiscard]] std::vector<double> solve(double cap, const SearchLimits& limits);
+
+  /// A guess of the factorisation's seconds for a problem of this many variables (measured on
+  /// the generated assemblies; fill grows faster than the size).
+  [[nodiscard]] static double factorSeconds(size_t variables);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace iastudio

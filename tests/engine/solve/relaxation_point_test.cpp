@@ -1,0 +1,102 @@
+// A point of the continuous relaxation nearest the goals (solve/relaxation_point.h), and the
+// integer points found in a box around it (solve/relaxation_dive.h).
+
+#include "solve/relaxation_point.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "generators/problem_generators.h"
+#include "solve/equality_elimination.h"
+#include "solve/presolve.h"
+#include "solve/relaxation_dive.h"
+
+using namespace iastudio;
+
+namespace {
+
+SearchVariable withGoal(double goal, long lo = 1, long hi = kNoBound) {
+  SearchVariable v;
+  v.lo = lo, v.hi = hi;
+  v.goals.push_back({goal, 1, 0});
+  return v;
+}
+
+SearchRow row(std::vector<std::pair<int, long>> terms, long lo, long hi) {
+  SearchRow r;
+  r.terms = std::move(terms);
+  r.lo = lo, r.hi = hi;
+  return r;
+}
+
+}  // namespace
+
+TEST(RelaxationPoint, SitsAtTheGoalsWhereTheyFitAndMeetsTheRowsWhereTheyDoNot) {
+  // x0 + x1 = 10 with goals 3 and 7: the goals themselves.
+  SearchProblem fits;
+  fits.vars = {withGoal(3), withGoal(7)};
+  fits.rows = {row({{0, 1}, {1, 1}}, 10, 10)};
+  RelaxationPoint a(fits);
+  ASSERT_TRUE(a.ready());
+  const std::vector<double> x = a.solve(INFINITY, SearchLimits{});
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0], 3, 1e-2);
+  EXPECT_NEAR(x[1], 7, 1e-2);
+  // Goals 2 and 2 with x0 <= 3: the row holds, the bound holds, the rest goes to x1.
+  SearchProblem meets;
+  meets.vars = {withGoal(2, 1, 3), withGoal(2)};
+  meets.rows = {row({{0, 1}, {1, 1}}, 10, 10)};
+  RelaxationPoint b(meets);
+  const std::vector<double> y = b.solve(INFINITY, SearchLimits{});
+  ASSERT_EQ(y.size(), 2u);
+  EXPECT_NEAR(y[0] + y[1], 10, 1e-2);
+  EXPECT_LE(y[0], 3 + 1e-2);
+  EXPECT_NEAR(y[1], 7, 2e-2);
+}
+
+TEST(RelaxationPoint, ACapNarrowsTheDomainsAndAnEmptyOneHasNoPoint) {
+  // x0 + x1 >= 12 with goals 4 and 4: under a cap of 1.5 both are in [3, 6] (ratio 6/4 = 1.5).
+  SearchProblem p;
+  p.vars = {withGoal(4), withGoal(4)};
+  p.rows = {row({{0, 1}, {1, 1}}, 12, kOpenRow)};
+  RelaxationPoint r(p);
+  const std::vector<double> x = r.solve(1.5, SearchLimits{});
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0] + x[1], 12, 2e-2);
+  EXPECT_LE(std::max(x[0], x[1]), 6 + 1e-2);
+  // A variable with a goal of 4 and a domain [10, 20] has no value under a cap of 2.
+  SearchProblem q;
+  q.vars = {withGoal(4, 10, 20)};
+  q.rows = {row({{0, 1}}, 0, 100)};
+  RelaxationPoint s(q);
+  EXPECT_TRUE(s.solve(2, SearchLimits{}).empty());
+  EXPECT_FALSE(s.solve(INFINITY, SearchLimits{}).empty());
+}
+
+TEST(RelaxationPoint, TheLimitsStopIt) {
+  SearchProblem p;
+  for (int k = 0; k < 50; ++k) p.vars.push_back(withGoal(2 + k % 7));
+  for (int k = 0; k + 1 < 50; ++k) p.rows.push_back(row({{k, 1}, {k + 1, -1}}, 0, 0));
+  RelaxationPoint r(p);
+  SearchLimits past;
+  past.deadline = SolveClock::now() - std::chrono::seconds(1);
+  EXPECT_TRUE(r.solve(INFINITY, past).empty());
+}
+
+TEST(RelaxationDive, AGeneratedAssemblyHasAnIntegerPointNearItsRelaxationThatKeepsEveryRow) {
+  // 60 blocks in 4 layers: mapped, submapped and paved faces, holes, fixed and bounded curves.
+  const Problem problem = bench::assemblyProblem(60, 4, 16);
+  const Presolved pre = presolve(problem);
+  ASSERT_FALSE(pre.infeasible);
+  RelaxationPoint relaxation(pre.problem);
+  ASSERT_TRUE(relaxation.ready());
+  const std::vector<double> x = relaxation.solve(INFINITY, SearchLimits{});
+  ASSERT_EQ(x.size(), pre.problem.vars.size());
+  const Eliminated reduced = eliminateEqualities(pre.problem);
+  const auto point = relaxationDive(reduced, x, INFINITY, SearchLimits{});
+  ASSERT_TRUE(point.has_value());
+  EXPECT_TRUE(satisfies(pre.problem, *point));
+  // Near it: every variable within the widest box's reach of its relaxed value.
+  for (size_t k = 0; k < x.size(); ++k) EXPECT_LE(std::abs((*point)[k] - x[k]), 4.0) << k;
+}
