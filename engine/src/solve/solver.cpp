@@ -366,6 +366,10 @@ class Solver {
           report.maxF = 1;
           for (size_t i = 0; i < part.local.vars.size(); ++i)
             report.maxF = std::max(report.maxF, maxRatio(part.local.vars[i], part.outcome.x[i]));
+          // An optimum's largest ratio is the least any point of its part can have, and the
+          // whole problem's largest ratio is at least each part's.
+          if (report.status == SolveStatus::Optimal)
+            report.provedLowerBound = std::max(report.provedLowerBound, report.maxF);
           break;
         case SolveStatus::Infeasible:
           if (part.done) pieces_[part.piece].infeasible = true;
@@ -400,6 +404,12 @@ class Solver {
     std::vector<long> x(p_.variables.size(), 0);
     for (size_t i = 0; i < pieces_.size(); ++i) {
       const Piece& piece = pieces_[i];
+      // A column presolve fixed has its ratio in every point: a floor on the largest.
+      for (size_t c = 0; c < piece.pre.columns.size(); ++c)
+        if (const ColumnSource& s = piece.pre.columns[c]; s.kind == ColumnSource::Kind::Fixed)
+          if (const auto& goal = piece.problem.variables[c].goal)
+            result_.provedLowerBound =
+                std::max(result_.provedLowerBound, goalRatio(*goal, s.value));
       const std::vector<long> local = columnValues(piece.problem, piece.pre, classValues[i]);
       for (size_t c = 0; c < local.size(); ++c) x[static_cast<size_t>(piece.columns[c])] = local[c];
     }

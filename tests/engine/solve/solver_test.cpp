@@ -69,6 +69,25 @@ TEST(Solver, TheIdealPointWinsWhenTheRowsAllowIt) {
   EXPECT_EQ(r.ratios, (std::vector<double>{1, 1, 1}));
 }
 
+TEST(Solver, TheProvedFloorOnTheLargestRatioCountsFixedCurvesAndProvedParts) {
+  // x0 fixed at 10 with goal 2 (ratio 5, in every point); x1 = x2 + x3 with goals 9, 3, 3 (an
+  // optimum of ratio 1.125 at 8 = 4 + 4, say); x4 alone.
+  Problem p;
+  p.variables = {var(10, 10, 2.0), var(1, std::nullopt, 9.0), var(1, std::nullopt, 3.0),
+                 var(1, std::nullopt, 3.0), var(1, std::nullopt, 6.0)};
+  p.rows = {row({{1, 1}, {2, -1}, {3, -1}}, Sense::Equal, 0)};
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_DOUBLE_EQ(r.ratios.front(), 5);
+  EXPECT_DOUBLE_EQ(r.provedLowerBound, 5);  // was 1: the fixed curve was in no part
+  // Without the fixed curve the floor is the proved part's own largest ratio.
+  p.variables[0].hi = std::nullopt, p.variables[0].lo = 1;
+  const SolveResult free = solveProblem(p);
+  ASSERT_EQ(free.status, SolveStatus::Optimal);
+  EXPECT_GT(free.ratios.front(), 1);
+  EXPECT_DOUBLE_EQ(free.provedLowerBound, free.ratios.front());
+}
+
 TEST(Solver, TheLexicographicAndTheSumObjectivesDisagree) {
   // a + b = 10 (goals 3, 3) and c = a (goal 8). The lexicographic optimum a = 5 has ratios
   // (5/3, 5/3, 8/5), sum 4.93; the smallest sum of ratios is at a = 7: (7/3, 1, 8/7), sum 4.48, but
