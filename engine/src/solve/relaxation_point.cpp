@@ -122,6 +122,12 @@ std::vector<double> RelaxationPoint::solve(double cap, const SearchLimits& limit
   return impl_->solve(cap, limits);
 }
 
+size_t RelaxationPoint::productEntries(const SearchProblem& problem) {
+  size_t out = 0;
+  for (const SearchRow& r : problem.rows) out += r.terms.size() * r.terms.size();
+  return out;
+}
+
 double RelaxationPoint::factorSeconds(size_t variables) {
   // 0.1 s at 6,936 variables, 0.9 s at 18,098 (assembly-250x8 and 500x10 presolved).
   return 0.1 * std::pow(static_cast<double>(variables) / 6936.0, 2.3);

@@ -42,6 +42,9 @@ class RelaxationPoint {
   /// A guess of the factorisation's seconds for a problem of this many variables (measured on
   /// the generated assemblies; fill grows faster than the size).
   [[nodiscard]] static double factorSeconds(size_t variables);
+  /// The entries of C^T C before fill, the sum of the squared row lengths: a paved face's parity
+  /// row over thousands of curves alone makes millions, and the factorisation a dense block.
+  [[nodiscard]] static size_t productEntries(const SearchProblem& problem);
 
  private:
   struct Impl;
