@@ -8,17 +8,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include "support/search_variables.h"
 
 using namespace iastudio;
+using test::withGoal;
 
 namespace {
-
-SearchVariable withGoal(double goal, long lo = 1, long hi = kNoBound) {
-  SearchVariable v;
-  v.lo = lo, v.hi = hi;
-  v.goals.push_back({goal, 1, 0});
-  return v;
-}
 
 SearchRow sumsEqual(std::vector<int> left, std::vector<int> right) {
   SearchRow r;

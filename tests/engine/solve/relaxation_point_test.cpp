@@ -11,17 +11,12 @@
 #include "solve/equality_elimination.h"
 #include "solve/presolve.h"
 #include "solve/relaxation_dive.h"
+#include "support/search_variables.h"
 
 using namespace iastudio;
+using test::withGoal;
 
 namespace {
-
-SearchVariable withGoal(double goal, long lo = 1, long hi = kNoBound) {
-  SearchVariable v;
-  v.lo = lo, v.hi = hi;
-  v.goals.push_back({goal, 1, 0});
-  return v;
-}
 
 SearchRow row(std::vector<std::pair<int, long>> terms, long lo, long hi) {
   SearchRow r;
