@@ -58,8 +58,13 @@ int main(int argc, char** argv) {
         // Curves spread over the model, each given a goal 30 % above its length's default.
         const Id curve = static_cast<Id>(1 + (static_cast<size_t>(e) * 7919) % curves);
         const CurveGoal& before = system.curves[curve];
+        const Settings previous = settings;
         settings.curves[curve].intervals = std::max(1.0, before.goal * 1.3);
-        rebuild.push_back(seconds([&] { system = buildConstraintSystem(model, settings); }));
+        // As ModelSession::edit: the goals made again when only they change.
+        rebuild.push_back(seconds([&] {
+          auto quick = rebuildGoals(system, previous, model, settings);
+          system = quick ? std::move(*quick) : buildConstraintSystem(model, settings);
+        }));
         ModelSolution s;
         resolve.push_back(seconds([&] { s = solveModel(model, system, 60, &cache); }));
         int fresh = 0;

@@ -96,8 +96,13 @@ Row measure(const std::string& spec, int edits, int width, int height) {
   for (int e = 0; e < edits; ++e) {
     // As the curve panel does: one curve's goal 30 % above what it was, curves spread out.
     const Id curve = static_cast<Id>(1 + (static_cast<size_t>(e) * 7919) % curves);
+    const Settings previous = settings;
     settings.curves[curve].intervals = std::max(1.0, system.curves[curve].goal * 1.3);
-    const double b = seconds([&] { system = buildConstraintSystem(*model, settings); });
+    // As ModelSession::edit: the goals made again when only they change, else a whole build.
+    const double b = seconds([&] {
+      auto quick = rebuildGoals(system, previous, *model, settings);
+      system = quick ? std::move(*quick) : buildConstraintSystem(*model, settings);
+    });
     const double s = seconds([&] { solution = solveModel(*model, system, 60, &cache); });
     const double u = seconds([&] { scene->setIntervals(&solution.result.x); });
     const double f = seconds(frame);

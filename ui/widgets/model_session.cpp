@@ -98,6 +98,9 @@ void ModelSession::restoreModel(std::shared_ptr<const Model> model, const Settin
                                 bool merged) {
   model_ = std::move(model);
   merged_ = merged;
+  // The current system belongs to the model replaced: no goal-only shortcut from it.
+  if (!pending_)
+    pending_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
   emit modelReplaced();
   restore(settings);
 }
@@ -106,7 +109,7 @@ std::optional<QString> ModelSession::edit(const QString& text, const Settings& s
   // Nothing changed (a spin box reports Return and then the focus leaving it): no history entry.
   if (settingsToJson(settings) == settingsToJson(settings_)) return std::nullopt;
   try {
-    pending_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
+    pending_ = systemFor(settings);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
@@ -117,11 +120,17 @@ std::optional<QString> ModelSession::edit(const QString& text, const Settings& s
   return std::nullopt;
 }
 
+std::shared_ptr<const ConstraintSystem> ModelSession::systemFor(const Settings& settings) const {
+  if (std::optional<ConstraintSystem> quick = rebuildGoals(*system_, settings_, *model_, settings))
+    return std::make_shared<const ConstraintSystem>(std::move(*quick));
+  return std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
+}
+
 void ModelSession::restore(const Settings& settings) {
   if (pending_) {
     system_ = std::move(pending_);  // leaves pending_ empty
   } else {                          // undo, redo: validated when the edit was made
-    system_ = std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
+    system_ = systemFor(settings);
   }
   settings_ = settings;
   emit changed();

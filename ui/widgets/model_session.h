@@ -93,6 +93,10 @@ class ModelSession : public QObject {
   std::shared_ptr<const ConstraintSystem> pending_;
   QUndoStack undo_;
   bool merged_ = false;
+
+  /// The system of `settings` on the current model: from the current system when only goals
+  /// change (rebuildGoals: a size edit on plate-holes-3000 in milliseconds), else built anew.
+  [[nodiscard]] std::shared_ptr<const ConstraintSystem> systemFor(const Settings& settings) const;
 };
 
 }  // namespace iastudio::ui

@@ -7,6 +7,7 @@
 // Decision: a target of a swept volume is meshed by projecting the sources' meshes, so its own
 // scheme adds no rows (the sweep's rows and the linking surfaces fix its boundary).
 
+#include <optional>
 #include <vector>
 
 #include "iastudio/by_id.h"
@@ -47,5 +48,18 @@ struct ConstraintSystem {
 /// @throws InputError for invalid settings, an impossible scheme override or a designated sweep
 ///         (by surfaces or direction) that does not fit its volume.
 [[nodiscard]] ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings);
+
+/// The system for `settings` made from `base`, the system of `baseSettings`, when the two differ
+/// only in what sets curve goals and bounds (sizes at any level, a curve's count, firmness and
+/// bounds, the closed-curve minimum) and every fixed curve stays fixed at the same count: the
+/// rows, the sweeps and the reduction are then those of `base`, and only the curves' goals and
+/// bounds are made again (a goal edit on 9,000 curves in milliseconds instead of a whole build).
+/// Nothing when anything else differs: build anew. The result equals
+/// buildConstraintSystem(model, settings).
+/// @throws InputError for invalid settings, as buildConstraintSystem.
+[[nodiscard]] std::optional<ConstraintSystem> rebuildGoals(const ConstraintSystem& base,
+                                                           const Settings& baseSettings,
+                                                           const Model& model,
+                                                           const Settings& settings);
 
 }  // namespace iastudio

@@ -35,7 +35,42 @@ Reduction reduceSystem(const ConstraintSystem& system) {
   return reduceEqualities(equalities);
 }
 
+/// The settings without what only sets curve goals and bounds: a surface left with nothing but
+/// a size is dropped, so "size 2 on surface 4" and no entry at all compare equal.
+Settings withoutGoalSettings(Settings s) {
+  s.size.reset();
+  s.closedCurveMinimum.reset();
+  s.volumes.clear();
+  s.curves.clear();
+  for (auto it = s.surfaces.begin(); it != s.surfaces.end();) {
+    it->second.size.reset();
+    const SurfaceSettings& f = it->second;
+    it = !f.scheme && !f.loopMin && f.vertexTypes.empty() ? s.surfaces.erase(it) : std::next(it);
+  }
+  return s;
+}
+
 }  // namespace
+
+std::optional<ConstraintSystem> rebuildGoals(const ConstraintSystem& base,
+                                             const Settings& baseSettings, const Model& model,
+                                             const Settings& settings) {
+  if (settingsToJson(withoutGoalSettings(baseSettings)) !=
+      settingsToJson(withoutGoalSettings(settings)))
+    return std::nullopt;
+  validateSettings(model, settings);
+  ById<CurveGoal> curves = curveGoals(model, settings);
+  if (curves.size() != base.curves.size()) return std::nullopt;
+  for (const CurveGoal& g : curves) {
+    const CurveGoal& was = base.curves[g.curve];
+    // A fixed count is a row of the reduction; goals and bounds are the solver's alone.
+    const bool hard = g.firmness == Firmness::Hard;
+    if (hard != (was.firmness == Firmness::Hard) || (hard && g.lo != was.lo)) return std::nullopt;
+  }
+  ConstraintSystem out = base;
+  out.curves = std::move(curves);
+  return out;
+}
 
 ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings) {
   validateSettings(model, settings);

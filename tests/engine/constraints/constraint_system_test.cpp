@@ -10,6 +10,7 @@
 #include <numeric>
 #include <set>
 
+#include "iastudio/constraint_json.h"
 #include "iastudio/constraint_system.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
@@ -167,5 +168,50 @@ TEST(SurfaceConstraints, TargetsGetAnEvenBoundaryAndTheSolutionKeepsIt) {
       sum += uses * solution.result.x[static_cast<size_t>(curve - 1)];
     EXPECT_EQ(sum % 2, 0) << "surface " << target << " boundary " << sum;
     EXPECT_GE(sum, 4);
+  }
+}
+
+// A goal edit makes only the goals again (what the GUI does on every size or count change): the
+// result must be the whole build's, and anything that touches rows or fixed counts must be left
+// to the whole build.
+TEST(ConstraintSystem, AGoalEditRebuildsOnlyTheGoalsAndEqualsTheWholeBuild) {
+  for (const char* name :
+       {"cam-shaft", "plate-holes-9", "blind-hole-block", "through-hole-block"}) {
+    SCOPED_TRACE(name);
+    const Model m = buildExample(name);
+    Settings base;
+    for (const Volume& v : m.volumes()) {
+      SweepSpec s;
+      s.volume = v.id;
+      s.automatic = true;
+      base.sweeps[v.id] = s;
+    }
+    const ConstraintSystem system = buildConstraintSystem(m, base);
+    const Id curve = m.curves().front().id, surface = m.surfaces().back().id;
+    std::vector<Settings> goalEdits(5, base);
+    goalEdits[0].size = 0.37;
+    goalEdits[1].surfaces[surface].size = 0.21;
+    goalEdits[2].curves[curve].intervals = 7;  // soft: a goal, not a bound
+    goalEdits[3].volumes[m.volumes().front().id].size = 0.5, goalEdits[3].curves[curve].size = 1;
+    goalEdits[4].curves[curve].lo = 2, goalEdits[4].curves[curve].hi = 40;  // bounds, not rows
+    for (const Settings& s : goalEdits) {
+      const std::optional<ConstraintSystem> quick = rebuildGoals(system, base, m, s);
+      ASSERT_TRUE(quick.has_value()) << settingsToJson(s);
+      const ConstraintSystem whole = buildConstraintSystem(m, s);
+      EXPECT_EQ(constraintSystemToJson(m, *quick), constraintSystemToJson(m, whole));
+      EXPECT_EQ(sweepsToJson(*quick), sweepsToJson(whole));
+      EXPECT_EQ(quick->reduction.consistent(), whole.reduction.consistent());
+    }
+    std::vector<Settings> otherEdits(3, base);
+    otherEdits[0].curves[curve].intervals = 7,
+    otherEdits[0].curves[curve].firmness = Firmness::Hard;
+    otherEdits[1].surfaces[surface].scheme = Scheme::Pave;
+    otherEdits[2].constraints.push_back("c" + std::to_string(curve) + " >= 2");
+    for (const Settings& s : otherEdits)
+      EXPECT_FALSE(rebuildGoals(system, base, m, s).has_value()) << settingsToJson(s);
+    // Invalid settings are refused as by the whole build.
+    Settings bad = base;
+    bad.size = -1;
+    EXPECT_THROW((void)rebuildGoals(system, base, m, bad), InputError);
   }
 }
