@@ -234,7 +234,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (!r) return std::nullopt;
     const std::vector<double> x = r->solve(cap, attempt);
     if (x.empty()) return std::nullopt;
-    std::optional<std::vector<long>> found = relaxationDive(reduced, x, cap, attempt);
+    std::optional<std::vector<long>> found = relaxationDive(p, reduced, x, cap, attempt);
     if (found && !satisfies(p, *found)) found.reset();
     return found;
   };

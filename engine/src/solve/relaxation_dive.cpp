@@ -17,16 +17,19 @@ constexpr long kNodes = 2000;
 constexpr long kNodesPerVariable = 1;
 }  // namespace
 
-std::optional<std::vector<long>> relaxationDive(const Eliminated& reduced,
+std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
+                                                const Eliminated& reduced,
                                                 const std::vector<double>& relaxed, double cap,
                                                 const SearchLimits& limits) {
   const size_t n = std::min(relaxed.size(), reduced.originalVariables);
   Eliminated boxed = reduced;
-  std::vector<long> hints(reduced.problem.vars.size(), 0);
-  for (size_t k = 0; k < hints.size(); ++k) {
+  std::vector<long> rounded(n);
+  for (size_t k = 0; k < n; ++k) {
     const SearchVariable& v = reduced.problem.vars[k];
-    hints[k] = k < n ? std::clamp(std::lround(relaxed[k]), v.lo, v.hi) : 0;
+    rounded[k] = std::clamp(std::lround(relaxed[k]), v.lo, v.hi);
   }
+  // Each parity row's helper at the value its row then asks (the dive's own hints do the same).
+  const std::vector<long> hints = extendPoint(problem, rounded);
   for (size_t w = 0; w < std::size(kWidths); ++w) {
     if (limits.stop()) return std::nullopt;
     for (size_t k = 0; k < n; ++k) {

@@ -15,9 +15,10 @@
 
 namespace iastudio {
 
-/// A point of `reduced`'s problem (its own variables) with every goal's ratio at most `cap`, or
-/// none. `relaxed` has a value per variable of the problem `reduced` was made from.
-[[nodiscard]] std::optional<std::vector<long>> relaxationDive(const Eliminated& reduced,
+/// A point of `problem` with every goal's ratio at most `cap`, or none. `reduced` is `problem`
+/// eliminated (equality_elimination.h); `relaxed` has a value per variable of `problem`.
+[[nodiscard]] std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
+                                                              const Eliminated& reduced,
                                                               const std::vector<double>& relaxed,
                                                               double cap,
                                                               const SearchLimits& limits);

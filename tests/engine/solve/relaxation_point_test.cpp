@@ -89,7 +89,7 @@ TEST(RelaxationDive, AGeneratedAssemblyHasAnIntegerPointNearItsRelaxationThatKee
   const std::vector<double> x = relaxation.solve(INFINITY, SearchLimits{});
   ASSERT_EQ(x.size(), pre.problem.vars.size());
   const Eliminated reduced = eliminateEqualities(pre.problem);
-  const auto point = relaxationDive(reduced, x, INFINITY, SearchLimits{});
+  const auto point = relaxationDive(pre.problem, reduced, x, INFINITY, SearchLimits{});
   ASSERT_TRUE(point.has_value());
   EXPECT_TRUE(satisfies(pre.problem, *point));
   // Near it: every variable within the widest box's reach of its relaxed value.
