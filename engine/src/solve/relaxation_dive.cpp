@@ -15,6 +15,8 @@ constexpr double kNear = 1e-3;
 // 6,821 variables; one without thrashes on through 350,000).
 constexpr long kNodes = 2000;
 constexpr long kNodesPerVariable = 1;
+// Relaxed values beyond this are left unboxed (a free variable far out: no box to speak of).
+constexpr double kLargest = 1e15;
 }  // namespace
 
 std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
@@ -26,7 +28,8 @@ std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
   std::vector<long> rounded(n);
   for (size_t k = 0; k < n; ++k) {
     const SearchVariable& v = reduced.problem.vars[k];
-    rounded[k] = std::clamp(std::lround(relaxed[k]), v.lo, v.hi);
+    rounded[k] = std::abs(relaxed[k]) < kLargest ? std::clamp(std::lround(relaxed[k]), v.lo, v.hi)
+                                                 : std::clamp(0L, v.lo, v.hi);
   }
   // Each parity row's helper at the value its row then asks (the dive's own hints do the same).
   const std::vector<long> hints = extendPoint(problem, rounded);
@@ -34,6 +37,7 @@ std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
     if (limits.stop()) return std::nullopt;
     for (size_t k = 0; k < n; ++k) {
       const SearchVariable& v = reduced.problem.vars[k];
+      if (!(std::abs(relaxed[k]) < kLargest)) continue;  // its own domain
       const long width = kWidths[w];
       const long lo = static_cast<long>(std::floor(relaxed[k] + kNear)) - width;
       const long hi = static_cast<long>(std::ceil(relaxed[k] - kNear)) + width;

@@ -106,8 +106,10 @@ struct RelaxationPoint::Impl {
       const double primal = (C * x - z).lpNorm<Eigen::Infinity>();
       const double dual =
           (weight.cwiseProduct(x) + q + C.transpose() * y).lpNorm<Eigen::Infinity>();
+      if (!std::isfinite(primal) || !std::isfinite(dual)) return {};  // beyond double precision
       if (primal < kPrimalTolerance && dual < kDualTolerance) break;
     }
+    if (!x.allFinite()) return {};
     return std::vector<double>(x.data(), x.data() + n);
   }
 };

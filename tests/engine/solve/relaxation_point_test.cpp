@@ -95,3 +95,16 @@ TEST(RelaxationDive, AGeneratedAssemblyHasAnIntegerPointNearItsRelaxationThatKee
   // Near it: every variable within the widest box's reach of its relaxed value.
   for (size_t k = 0; k < x.size(); ++k) EXPECT_LE(std::abs((*point)[k] - x[k]), 4.0) << k;
 }
+
+TEST(RelaxationDive, ValuesBeyondAnyBoxLeaveTheirVariablesTheirOwnDomains) {
+  // x0 + x1 = 10 with goals 3 and 7; relaxed values that no box can be made of.
+  SearchProblem p;
+  p.vars = {withGoal(3), withGoal(7)};
+  p.rows = {row({{0, 1}, {1, 1}}, 10, 10)};
+  const Eliminated reduced = eliminateEqualities(p);
+  for (const double odd : {static_cast<double>(NAN), static_cast<double>(INFINITY), 1e300}) {
+    const auto point = relaxationDive(p, reduced, {odd, 7.0}, INFINITY, SearchLimits{});
+    ASSERT_TRUE(point.has_value());
+    EXPECT_TRUE(satisfies(p, *point));
+  }
+}
