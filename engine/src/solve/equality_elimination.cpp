@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "solve/sorted_terms.h"
+
 namespace iastudio {
 
 namespace {
@@ -11,34 +13,13 @@ namespace {
 constexpr long kLargestCoefficient = 1L << 20;
 
 struct Row {
-  std::vector<std::pair<int, long>> terms;  // sorted by variable, no zero coefficient
+  Terms terms;  // sorted by variable, no zero coefficient
   __int128 lo, hi;
   bool even;
   int residue;
 };
 
 bool open(__int128 b) { return b <= -kOpenRow || b >= kOpenRow; }
-
-long coefficientOf(const Row& row, int k) {
-  const auto it = std::lower_bound(row.terms.begin(), row.terms.end(), std::make_pair(k, 0L),
-                                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  return it != row.terms.end() && it->first == k ? it->second : 0;
-}
-
-/// The row's terms with duplicates summed and zeros dropped, sorted by variable.
-std::vector<std::pair<int, long>> merged(std::vector<std::pair<int, long>> terms) {
-  std::sort(terms.begin(), terms.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::pair<int, long>> out;
-  for (const auto& [k, a] : terms) {
-    if (!out.empty() && out.back().first == k)
-      out.back().second += a;
-    else
-      out.push_back({k, a});
-    if (out.back().second == 0) out.pop_back();
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -50,7 +31,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   std::vector<Row> rows;
   rows.reserve(p.rows.size());
   for (const SearchRow& r : p.rows) {
-    Row w{merged(r.terms), r.lo, r.hi, r.even, r.residue};
+    Row w{sortedTerms(r.terms), r.lo, r.hi, r.even, r.residue};
     if (w.even) {
       // sum - 2 k = residue, with the row's range on k.
       SearchVariable k;
@@ -88,7 +69,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   });
   bool growing = true;
   std::vector<char> settled(rows.size(), 0);
-  std::vector<std::pair<int, long>> sum;  // scratch for row -= m pivotRow
+  Terms sum;  // scratch for row -= m pivotRow
   // Pivots on row r when it has a unit coefficient and is at most `longest` long; true when the
   // row needs nothing more (pivoted on, emptied or divided into a contradiction).
   auto pivotOn = [&](int r, size_t longest) {
@@ -116,7 +97,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
         pivot = k, fewest = uses[static_cast<size_t>(k)];
     }
     if (pivot < 0) return false;
-    const long s = coefficientOf(pivotRow, pivot);
+    const long s = coefficientOf(pivotRow.terms, pivot);
     const __int128 b = pivotRow.lo;
     out.dependent[static_cast<size_t>(pivot)] = 1;
     std::vector<int> others = std::move(rowsOf[static_cast<size_t>(pivot)]);
@@ -125,7 +106,7 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
     for (int o : others) {
       if (o == r) continue;
       Row& row = rows[static_cast<size_t>(o)];
-      const long c = coefficientOf(row, pivot);
+      const long c = coefficientOf(row.terms, pivot);
       if (c == 0) continue;  // a row the pivot has left
       // row -= c s pivotRow, merging the two sorted term lists
       const long m = c * s;

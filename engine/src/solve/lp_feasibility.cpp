@@ -8,16 +8,8 @@
 namespace iastudio {
 
 namespace {
-double bound(long b) {
-  if (b <= -kNoBound) return -kUnbounded;
-  if (b >= kNoBound) return kUnbounded;
-  return static_cast<double>(b);
-}
-double rowBound(long b) {
-  if (b <= -kOpenRow) return -kUnbounded;
-  if (b >= kOpenRow) return kUnbounded;
-  return static_cast<double>(b);
-}
+double bound(long b) { return realDomainBound(b, kUnbounded); }
+double rowBound(long b) { return realRowBound(b, kUnbounded); }
 }  // namespace
 
 namespace {

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "solve/sorted_terms.h"
+
 namespace iastudio {
 
 namespace {
@@ -31,20 +33,10 @@ struct Link {
   long offset;
 };
 
-/// (class, coefficient) sorted by class, no zero coefficient.
-using Terms = std::vector<std::pair<int, long>>;
-
-Terms::iterator find(Terms& terms, int cls) {
-  const auto it =
-      std::lower_bound(terms.begin(), terms.end(), cls,
-                       [](const std::pair<int, long>& t, int c) { return t.first < c; });
-  return it != terms.end() && it->first == cls ? it : terms.end();
-}
-
-/// Adds a x_cls to the terms, dropping a coefficient that becomes 0; true when x_cls remains.
+/// Adds a x_cls to the sorted terms, dropping a coefficient that becomes 0; true when x_cls
+/// remains.
 bool addTerm(Terms& terms, int cls, long a) {
-  auto it = std::lower_bound(terms.begin(), terms.end(), cls,
-                             [](const std::pair<int, long>& t, int c) { return t.first < c; });
+  const auto it = lowerTerm(terms.begin(), terms.end(), cls);
   if (it == terms.end() || it->first != cls) {
     if (a != 0) terms.insert(it, {cls, a});
     return a != 0;
@@ -73,7 +65,7 @@ struct RowSet {
 };
 
 struct WorkRow {
-  Terms terms;
+  Terms terms;  // (class, coefficient), sorted by class
   Wide lo = -kOpen, hi = kOpen;
   bool even = false;
   int residue = 0;
@@ -106,21 +98,8 @@ class Presolver {
     for (size_t r = 0; r < p_.rows.size(); ++r) {
       const ProblemRow& row = p_.rows[r];
       WorkRow w;
-      for (const auto& [j, a] : row.terms) {
-        w.terms.push_back({j, a});
-        ++uses_[static_cast<size_t>(j)];
-      }
-      std::sort(w.terms.begin(), w.terms.end(),
-                [](const auto& x, const auto& y) { return x.first < y.first; });
-      Terms summed;
-      for (const auto& [j, a] : w.terms)
-        if (!summed.empty() && summed.back().first == j)
-          summed.back().second += a;
-        else
-          summed.push_back({j, a});
-      w.terms.clear();
-      for (const auto& t : summed)
-        if (t.second != 0) w.terms.push_back(t);
+      for (const auto& [j, a] : row.terms) ++uses_[static_cast<size_t>(j)];
+      w.terms = sortedTerms(row.terms);
       switch (row.sense) {
         case Sense::Equal:
           w.lo = w.hi = row.rhs;
@@ -351,7 +330,7 @@ class Presolver {
     const std::vector<int> rows = rowsOf_[static_cast<size_t>(from)].rows;
     for (int r : rows) {
       WorkRow& w = rows_[static_cast<size_t>(r)];
-      const auto at = find(w.terms, from);
+      const auto at = findTerm(w.terms.begin(), w.terms.end(), from);
       const long a = at->second;
       w.terms.erase(at);
       const Wide shift = static_cast<Wide>(a) * offset;
@@ -409,7 +388,7 @@ class Presolver {
           if (j == col) source.row = origin;
       classes_[static_cast<size_t>(cls)].alive = false;
       rowsOf_[static_cast<size_t>(cls)].clear();
-      w.terms.erase(find(w.terms, cls));
+      w.terms.erase(findTerm(w.terms.begin(), w.terms.end(), cls));
       ++out_.sizes.slacks;
       queue(r);
       return true;

@@ -18,16 +18,9 @@ constexpr int kIterations = 300;
 constexpr int kCheckEvery = 25;
 constexpr double kPrimalTolerance = 5e-3, kDualTolerance = 5e-2;
 
-double rowSide(long b) {
-  if (b <= -kOpenRow) return -kInfinite;
-  if (b >= kOpenRow) return kInfinite;
-  return static_cast<double>(b);
-}
-double domainSide(long b) {
-  if (b <= -kNoBound) return -kInfinite;
-  if (b >= kNoBound) return kInfinite;
-  return static_cast<double>(b);
-}
+// Finite stand-ins for infinity: the projection on a range clamps to them.
+double rowSide(long b) { return realRowBound(b, kInfinite); }
+double domainSide(long b) { return realDomainBound(b, kInfinite); }
 }  // namespace
 
 struct RelaxationPoint::Impl {

@@ -36,6 +36,19 @@ constexpr long kOpenRow = std::numeric_limits<long>::max() / 2;
   return static_cast<long>(v);
 }
 
+/// A domain bound as a real number, +-`infinity` where it means "no bound".
+[[nodiscard]] inline double realDomainBound(long bound, double infinity) {
+  if (bound <= -kNoBound) return -infinity;
+  if (bound >= kNoBound) return infinity;
+  return static_cast<double>(bound);
+}
+/// A row bound as a real number, +-`infinity` where the row is open.
+[[nodiscard]] inline double realRowBound(long bound, double infinity) {
+  if (bound <= -kOpenRow) return -infinity;
+  if (bound >= kOpenRow) return infinity;
+  return static_cast<double>(bound);
+}
+
 /// One goal of a variable: the ratio of `goal` at the column value scale * X + offset.
 struct GoalMember {
   double goal = 1;
