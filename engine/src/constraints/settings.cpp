@@ -7,6 +7,7 @@
 
 #include "common/json_input.h"
 #include "iastudio/constraint.h"
+#include "iastudio/curve_goals.h"
 #include "iastudio/error.h"
 #include "iastudio/files.h"
 
@@ -302,6 +303,13 @@ void validateSettings(const Model& model, const Settings& s) {
       if (*c.intervals != std::floor(*c.intervals)) {
         std::ostringstream m;
         m << who << ": a fixed interval count must be whole (got " << *c.intervals << ")";
+        throw InputError(m.str());
+      }
+      // Checked before the conversion to long, which a count past 2^63 would overflow.
+      if (*c.intervals > kLargestGoal) {
+        std::ostringstream m;
+        m << who << ": a fixed interval count of " << *c.intervals
+          << " is beyond the largest supported, 2^40";
         throw InputError(m.str());
       }
       const long fixed = static_cast<long>(*c.intervals);

@@ -77,6 +77,19 @@ TEST(SurfaceConstraints, ClosedCurvesGetAtLeastThreeIntervalsUnlessTheUserSaysOt
   settings.curves[rim].firmness = Firmness::Hard;
   EXPECT_EQ(curveGoals(m, settings)[rim].hi, 2);
   EXPECT_EQ(curveGoals(m, settings)[rim].lo, 2);
+  // A fixed count past the largest supported is refused, naming the curve (the fuzzer found
+  // 8.6e27 overflowing the conversion to long).
+  settings.curves[rim].intervals = 8.555555555555556e27;
+  try {
+    validateSettings(m, settings);
+    ADD_FAILURE() << "a fixed count of 8.6e27 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("curve " + std::to_string(rim) +
+                                         ": a fixed interval count of 8.55556e+27 is beyond"),
+              std::string::npos)
+        << e.what();
+  }
+  settings.curves[rim] = {};
   // And a minimum below 1 is refused, naming the setting.
   settings.closedCurveMinimum = 0;
   try {
