@@ -11,7 +11,7 @@
 // by the same check. Without --iia only our side is measured.
 //
 //   iastudio-bench-solver [--set all|cubit|perturbed|mixed|random] [--runs 3] [--time-limit 60]
-//       [--iia PATH] [--only NAME] [--write DIR] [--output results.md]
+//       [--iia PATH] [--only NAME] [--seeds K] [--write DIR] [--output results.md]
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -40,7 +40,7 @@ struct Case {
   Problem problem;
 };
 
-std::vector<Case> cases(const std::string& set, const fs::path& problems) {
+std::vector<Case> cases(const std::string& set, const fs::path& problems, int seeds) {
   std::vector<Case> out;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(problems / "cubit")) files.push_back(e.path());
@@ -72,14 +72,19 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems) {
   }
   if (set == "all" || set == "random") {
     // Unit coefficients (IIA's kind) close together and anywhere, then general ones.
-    uint32_t seed = 31;
+    // Seeds 31-42 one a shape; with --seeds K, K a shape (the first as before, then seeds from
+    // 1000 on), for the spread of times over problems of one kind, not one draw.
+    uint32_t seed = 31, more = 1000;
     for (const auto& [unit, local] : {std::pair{true, true}, {true, false}, {false, true}})
       for (int n : {30, 100, 300, 1000}) {
-        bench::RandomShape shape;
-        shape.variables = n, shape.unitCoefficients = unit, shape.local = local;
-        shape.seed = seed++;
-        bench::GeneratedProblem g = bench::randomProblem(shape);
-        out.push_back({"random", g.problem.name, std::move(g.problem)});
+        for (int k = 0; k < seeds; ++k) {
+          bench::RandomShape shape;
+          shape.variables = n, shape.unitCoefficients = unit, shape.local = local;
+          shape.seed = k == 0 ? seed : more++;
+          bench::GeneratedProblem g = bench::randomProblem(shape);
+          out.push_back({"random", g.problem.name, std::move(g.problem)});
+        }
+        ++seed;
       }
   }
   return out;
@@ -183,7 +188,7 @@ std::string number(double v, int digits = 4) {
 int main(int argc, char** argv) {
   CLI::App app{"The solver against IIA on Cubit's, perturbed and generated problems"};
   std::string set = "all", driver, only, write, output;
-  int runs = 3;
+  int runs = 3, seeds = 1;
   double limit = 60;
   std::string problems = IASTUDIO_BENCH_PROBLEMS_DIR;
   app.add_option("--set", set, "all, cubit, perturbed, mixed or random")
@@ -192,6 +197,8 @@ int main(int argc, char** argv) {
   app.add_option("--time-limit", limit, "our time limit per solve, seconds")
       ->check(CLI::PositiveNumber);
   app.add_option("--iia", driver, "IIA's driver program (the anchor's build.sh makes it)");
+  app.add_option("--seeds", seeds, "random problems per shape of the random set")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--only", only, "only problems whose name contains this");
   app.add_option("--write", write, "also write each problem as an ia-problem/1 file here");
   app.add_option("--problems", problems, "the folder holding cubit/");
@@ -207,7 +214,7 @@ int main(int argc, char** argv) {
            "presolve |\n"
         << "| --- | --- | ---: | ---: | --- | ---: | ---: | --- | --- | --- | ---: | ---: | ---: | "
            "--- |\n";
-  for (const Case& c : cases(set, problems)) {
+  for (const Case& c : cases(set, problems, seeds)) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     const fs::path file = scratch / (c.name + ".json");
     { std::ofstream(file) << problemToJson(c.problem); }
