@@ -9,6 +9,7 @@
 #include <vtkPolyDataNormals.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace iastudio::ui {
 
@@ -71,10 +72,20 @@ vtkSmartPointer<vtkPolyData> buildCurves(const Model& model, const std::vector<c
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   auto ids = idArray();
+  // Every other point of a curved polyline on large models, as their surfaces are triangulated
+  // at half the angular resolution there (display_mesh.cpp): software rendering pays per line
+  // segment (plate-holes-3000's 9,012 curves: 330,024 points, 60 ms of a 250 ms frame on
+  // llvmpipe). A circle keeps 26 segments, more than its faces' 21.
+  const size_t step = model.surfaces().size() > kCoarseCurveSurfaces ? 2 : 1;
+  std::vector<vtkIdType> cell;
   for (const Curve& c : model.curves()) {
     if (!shown[static_cast<size_t>(c.id - 1)]) continue;
-    lines->InsertNextCell(static_cast<int>(c.polyline.size()));
-    for (const Vec3& p : c.polyline) lines->InsertCellPoint(points->InsertNextPoint(p.x, p.y, p.z));
+    const std::vector<Vec3>& line = c.polyline;
+    cell.clear();
+    for (size_t i = 0; i < line.size(); ++i)
+      if (i % step == 0 || i + 1 == line.size())
+        cell.push_back(points->InsertNextPoint(line[i].x, line[i].y, line[i].z));
+    lines->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
     ids->InsertNextValue(c.id);
   }
   auto data = vtkSmartPointer<vtkPolyData>::New();

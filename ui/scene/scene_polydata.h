@@ -24,6 +24,8 @@ constexpr const char* kEntityIdArray = "entity_id";
 /// Display triangles of the surfaces on a shown volume, with normals smooth within a surface.
 [[nodiscard]] vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model,
                                                          const std::set<Id>& hidden);
+/// Models of more than this many surfaces draw every other point of a curve's polyline.
+constexpr size_t kCoarseCurveSurfaces = 1000;
 /// The shown curves' polylines.
 [[nodiscard]] vtkSmartPointer<vtkPolyData> buildCurves(const Model& model,
                                                        const std::vector<char>& shown);
