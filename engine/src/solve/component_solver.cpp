@@ -241,7 +241,10 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   const bool lpFits = p.vars.size() <= kLpVariables;
   // Beyond lp_solve's reach the relaxation is the surer way to a first point: there the dive
   // from the goals thrashes (assembly-250x8's 6,821 variables: 2 s without a point).
-  if (!lpFits) {
+  // Not where the T-join's stopped search left a point already (a paved part of 5,046 classes:
+  // its point of max f 5 was replaced, the bisection took 2.3 s to get back to 5 and the vector
+  // ended worse from rank 5).
+  if (!lpFits && !point) {
     if ((point = nearRelaxation(INFINITY, quarterOfTimeLeft(limits))))
       method = "near the relaxation";
     trace.step("near the relaxation", point ? largestRatio(p, *point) : 0);

@@ -217,16 +217,20 @@ TEST(ParityJoin, CubitPavedProblemsAreOptimalAndNoWorseThanIIA) {
 TEST(ParityJoin, ManyDistinctGoalsGetANearPairingJoinWhoseLargestRatioIsProved) {
   // Perturbed goals give ~1300 distinct ratios: too many for exact weights, and hundreds of odd
   // rows, which pair with near neighbours only. The point is not claimed optimal; its largest
-  // ratio is, by the level bound.
-  const Problem p =
-      bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem("scale_fin_pave4_AA")), 7);
-  SolveOptions o;
-  o.timeLimitSeconds = 30;
-  const SolveResult r = solveProblem(p, o);
-  ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
-  EXPECT_TRUE(checkSolution(p, r.x).none());
-  ASSERT_EQ(r.componentReports.size(), 1U);
-  EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
-      << r.componentReports[0].method;
-  EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
+  // ratio is, by the level bound. pave1_CC's part (5,046 classes) is beyond lp_solve's size,
+  // where the first point came from the relaxation instead and the join's was lost (max f 93.6
+  // again, 2.3 s of bisection back to 5, a worse vector from rank 5).
+  for (const char* name : {"scale_fin_pave4_AA", "scale_fin_pave1_CC"}) {
+    SCOPED_TRACE(name);
+    const Problem p = bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem(name)), 7);
+    SolveOptions o;
+    o.timeLimitSeconds = 30;
+    const SolveResult r = solveProblem(p, o);
+    ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
+    EXPECT_TRUE(checkSolution(p, r.x).none());
+    ASSERT_EQ(r.componentReports.size(), 1U);
+    EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
+        << r.componentReports[0].method;
+    EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
+  }
 }
