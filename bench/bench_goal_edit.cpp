@@ -61,10 +61,8 @@ int main(int argc, char** argv) {
         const Settings previous = settings;
         settings.curves[curve].intervals = std::max(1.0, before.goal * 1.3);
         // As ModelSession::edit: the goals made again when only they change.
-        rebuild.push_back(seconds([&] {
-          auto quick = rebuildGoals(system, previous, model, settings);
-          system = quick ? std::move(*quick) : buildConstraintSystem(model, settings);
-        }));
+        rebuild.push_back(
+            seconds([&] { system = systemAfterEdit(system, previous, model, settings); }));
         ModelSolution s;
         resolve.push_back(seconds([&] { s = solveModel(model, system, 60, &cache); }));
         int fresh = 0;

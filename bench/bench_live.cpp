@@ -99,10 +99,7 @@ Row measure(const std::string& spec, int edits, int width, int height) {
     const Settings previous = settings;
     settings.curves[curve].intervals = std::max(1.0, system.curves[curve].goal * 1.3);
     // As ModelSession::edit: the goals made again when only they change, else a whole build.
-    const double b = seconds([&] {
-      auto quick = rebuildGoals(system, previous, *model, settings);
-      system = quick ? std::move(*quick) : buildConstraintSystem(*model, settings);
-    });
+    const double b = seconds([&] { system = systemAfterEdit(system, previous, *model, settings); });
     const double s = seconds([&] { solution = solveModel(*model, system, 60, &cache); });
     const double u = seconds([&] { scene->setIntervals(&solution.result.x); });
     const double f = seconds(frame);

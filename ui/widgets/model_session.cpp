@@ -121,9 +121,8 @@ std::optional<QString> ModelSession::edit(const QString& text, const Settings& s
 }
 
 std::shared_ptr<const ConstraintSystem> ModelSession::systemFor(const Settings& settings) const {
-  if (std::optional<ConstraintSystem> quick = rebuildGoals(*system_, settings_, *model_, settings))
-    return std::make_shared<const ConstraintSystem>(std::move(*quick));
-  return std::make_shared<const ConstraintSystem>(buildConstraintSystem(*model_, settings));
+  return std::make_shared<const ConstraintSystem>(
+      systemAfterEdit(*system_, settings_, *model_, settings));
 }
 
 void ModelSession::restore(const Settings& settings) {

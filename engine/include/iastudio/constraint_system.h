@@ -62,4 +62,12 @@ struct ConstraintSystem {
                                                            const Model& model,
                                                            const Settings& settings);
 
+/// The system for `settings` after an edit from `baseSettings` (whose system is `base`): by
+/// rebuildGoals where it applies, else by buildConstraintSystem. What the GUI's edits, undo and
+/// redo use.
+/// @throws InputError for invalid settings, as buildConstraintSystem.
+[[nodiscard]] ConstraintSystem systemAfterEdit(const ConstraintSystem& base,
+                                               const Settings& baseSettings, const Model& model,
+                                               const Settings& settings);
+
 }  // namespace iastudio

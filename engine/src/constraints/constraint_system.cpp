@@ -72,6 +72,12 @@ std::optional<ConstraintSystem> rebuildGoals(const ConstraintSystem& base,
   return out;
 }
 
+ConstraintSystem systemAfterEdit(const ConstraintSystem& base, const Settings& baseSettings,
+                                 const Model& model, const Settings& settings) {
+  std::optional<ConstraintSystem> quick = rebuildGoals(base, baseSettings, model, settings);
+  return quick ? std::move(*quick) : buildConstraintSystem(model, settings);
+}
+
 ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings) {
   validateSettings(model, settings);
   ConstraintSystem system;
