@@ -6,7 +6,9 @@
 //          overlay and the intervals) -> first frame;
 //   edit:  a goal edit -> constraint system -> cached re-solve -> intervals on the scene -> frame;
 //   orbit: the camera turned 5 degrees -> frame, with the scene the view draws while dragging
-//          (ModelScene::setInteracting: markers and node marks left out on large models).
+//          (ModelScene::setInteracting: markers and node marks left out on large models),
+//          then the release's whole frame (untimed), as the view draws it.
+// No multisampling, as the view and the CLI draw.
 // "peak MB" is the process's peak resident size so far: run one model per call for its own.
 // Usage: iastudio-bench-live [--edits N] [--size WxH] [--output results.md] MODEL...
 
@@ -34,6 +36,7 @@
 #include "iastudio/model_solve.h"
 #include "iastudio/sweep.h"
 #include "model_scene.h"
+#include "static_layer_pass.h"
 #include "sweep_overlay.h"
 #include "timing.h"
 
@@ -55,6 +58,7 @@ struct Row {
   double load = 0, display = 0, constraints = 0, solve = 0, scene = 0, firstFrame = 0;
   double editConstraints = 0, editSolve = 0, editScene = 0, editFrame = 0, editTotal = 0;
   double orbit = 0, megabytes = 0;
+  size_t fromPicture = 0, redrawn = 0;  // frames of the still picture (static_layer_pass.h)
 };
 
 Row measure(const std::string& spec, int edits, int width, int height) {
@@ -74,6 +78,9 @@ Row measure(const std::string& spec, int edits, int width, int height) {
 
   const std::unique_ptr<ui::HeadlessContext> context = ui::createOsMesaContext(width, height);
   auto window = vtkSmartPointer<ui::HeadlessRenderWindow>::New();
+  // As the view and the CLI draw (VtkViewWidget, offscreen_render): VTK's default would be
+  // 4x multisampling here, a dearer frame than any the GUI draws.
+  window->SetMultiSamples(0);
   window->attachToCurrentContext(width, height);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
@@ -111,12 +118,16 @@ Row measure(const std::string& spec, int edits, int width, int height) {
       renderer->GetActiveCamera()->Azimuth(5);
       frame();
     }));
+    // The release: the view draws the whole scene again (VtkViewWidget's interaction end).
     scene->setInteracting(false);
+    frame();
   }
   row.editConstraints = median(build), row.editSolve = median(solve);
   row.editScene = median(update), row.editFrame = median(draw), row.editTotal = median(total);
   row.orbit = median(orbit);
   row.megabytes = peakMegabytes();
+  row.fromPicture = scene->pass()->framesFromPicture();
+  row.redrawn = scene->pass()->framesRedrawn();
   window->RemoveRenderer(renderer);
   return row;
 }
@@ -156,7 +167,8 @@ int main(int argc, char** argv) {
             << r.editScene << " | " << r.editFrame << " | " << r.editTotal << " | " << r.orbit
             << " | " << r.megabytes << " |\n";
       std::cerr << spec << ": open " << open << " s, edit " << r.editTotal << " s, orbit "
-                << r.orbit << " s\n";
+                << r.orbit << " s; frames over the kept picture " << r.fromPicture
+                << ", drawing it again " << r.redrawn << "\n";
     } catch (const std::exception& e) {
       std::cerr << spec << ": " << e.what() << "\n";
       return 1;

@@ -18,6 +18,7 @@ add_library(iastudio_scene STATIC
   scene/screen_occupancy.cpp
   scene/scene_polydata.cpp
   scene/model_scene.cpp
+  scene/static_layer_pass.cpp
   scene/headless_render_window.cpp
   scene/egl_context.cpp
   scene/offscreen_render.cpp

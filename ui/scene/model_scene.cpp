@@ -31,6 +31,7 @@
 #include "legend_panel.h"
 #include "marker_actors.h"
 #include "scene_polydata.h"
+#include "static_layer_pass.h"
 
 namespace iastudio::ui {
 
@@ -93,6 +94,7 @@ ModelScene::ModelScene(std::shared_ptr<const Model> model, SceneStyle style)
   highlightActor_->GetProperty()->LightingOff();
   highlightActor_->PickableOff();
   picker_ = vtkSmartPointer<vtkCellPicker>::New();
+  pass_ = vtkSmartPointer<StaticLayerPass>::New();
   picker_->SetTolerance(0.004);
   // Counts sit 2 % of the diagonal off their surfaces (count_labels.h); those on a curve between
   // two volumes sit on it.
@@ -148,6 +150,7 @@ void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
 
 vtkActor* ModelScene::surfaceActor() const { return surfaceActor_; }
 vtkActor* ModelScene::curveActor() const { return curveActor_; }
+StaticLayerPass* ModelScene::pass() const { return pass_; }
 
 void ModelScene::setInteracting(bool on) {
   if (on == interacting_) return;
@@ -184,6 +187,7 @@ void ModelScene::addTo(vtkRenderer* renderer) {
   renderer->SetBackground(style_.background.data());
   renderer->SetBackground2(style_.backgroundTop.data());
   renderer->GradientBackgroundOn();
+  renderer->SetPass(pass_);
   renderer->AddActor(surfaceActor_);
   renderer->AddActor(curveActor_);
   renderer->AddActor(vertexActor_);
@@ -319,12 +323,17 @@ void ModelScene::setIntervals(const std::vector<long>* intervals, bool stale) {
   intervalLabels_ = counts.size();
   labels_->set(LabelGroup::Counts, std::move(counts));
   applyVisibility();
+  // The node marks change with every solve: drawn each frame over the kept picture.
+  pass_->setLiveProps({intervalProps_.front().Get()});
   if (renderer_)
     for (const auto& prop : intervalProps_) renderer_->AddViewProp(prop);
 }
 
 void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
   const bool on = ratios && model_ && ratios->size() == model_->curves().size();
+  // Every solve sets them again, mostly to what they were: recolouring would redraw the
+  // still picture (static_layer_pass.h) and upload every colour again.
+  if (on == coloredByRatio() && (!on || *ratios == curveRatios_)) return;
   curveRatios_ = on ? *ratios : std::vector<double>{};
   if (renderer_ && ratioBar_) renderer_->RemoveViewProp(ratioBar_);
   ratioBar_ = nullptr;
@@ -368,6 +377,7 @@ void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
 }
 
 void ModelScene::setEmphasizedCurves(const std::vector<Id>& curves) {
+  if (curves == emphasized_) return;  // as setCurveRatios
   emphasized_ = curves;
   recolor();
 }
@@ -446,6 +456,10 @@ void ModelScene::setSweepOverlay(const SweepOverlay* overlay) {
 }
 
 void ModelScene::setHighlight(std::optional<PickedEntity> entity) {
+  const auto same = [](const std::optional<PickedEntity>& a, const std::optional<PickedEntity>& b) {
+    return a.has_value() == b.has_value() && (!a || (a->kind == b->kind && a->id == b->id));
+  };
+  if (same(entity, highlight_)) return;
   highlight_ = entity;
   recolor();
 }

@@ -26,6 +26,8 @@ class vtkProp;
 
 namespace iastudio::ui {
 
+class StaticLayerPass;
+
 class ModelScene {
  public:
   /// Models of up to this many curves show each curve's interval count beside it.
@@ -37,8 +39,11 @@ class ModelScene {
   ModelScene(const ModelScene&) = delete;
   ModelScene& operator=(const ModelScene&) = delete;
 
-  /// Adds every actor of the scene to the renderer (and sets its background).
+  /// Adds every actor of the scene to the renderer (and sets its background and its pass: the
+  /// still props are kept as a picture between frames, static_layer_pass.h).
   void addTo(vtkRenderer* renderer);
+  /// The renderer's pass given by addTo (frames drawn from its picture, for tests and benches).
+  [[nodiscard]] StaticLayerPass* pass() const;
   /// Highlights one surface or curve (nullopt clears the highlight).
   void setHighlight(std::optional<PickedEntity> entity);
   [[nodiscard]] std::optional<PickedEntity> highlight() const { return highlight_; }
@@ -125,6 +130,7 @@ class ModelScene {
   vtkSmartPointer<vtkActor> surfaceActor_, curveActor_, vertexActor_, highlightActor_;
   vtkSmartPointer<vtkPolyData> highlightCurve_;
   vtkSmartPointer<vtkCellPicker> picker_;
+  vtkSmartPointer<StaticLayerPass> pass_;
   std::optional<PickedEntity> highlight_;
   vtkRenderer* renderer_ = nullptr;  // the renderer given to addTo (not owned)
   std::vector<vtkSmartPointer<vtkProp>> overlayProps_;
