@@ -87,6 +87,12 @@ int ConstraintsPanel::selectedUserConstraint() const {
 }
 
 void ConstraintsPanel::show(std::shared_ptr<const ConstraintSystem> shared) {
+  // A goal edit's system has the rows shown (constraint_system.h's structure): the table stays
+  // (refilling it was 27 ms of a goal edit on plate-holes-1000, on the GUI thread).
+  if (shared && system_ && shared->structure == system_->structure) {
+    system_ = std::move(shared);
+    return;
+  }
   system_ = std::move(shared);
   const ConstraintSystem* system = system_.get();
   const QSignalBlocker block(table_);

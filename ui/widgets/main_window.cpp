@@ -299,6 +299,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
     lastGood_.clear();
     hidden_.clear();
     view_->setModel(session_->sharedModel());
+    overlayStructure_ = 0;  // the new scene has no overlay yet
     tree_->setModel(&session_->model());
   });
   connect(session_.get(), &ModelSession::changed, this, [this] {
@@ -325,6 +326,7 @@ void MainWindow::adopt(std::unique_ptr<ModelSession> session, const QString& pro
   selection_.reset();
   hidden_.clear();
   view_->setModel(session_->sharedModel());
+  overlayStructure_ = 0;
   tree_->setModel(&model);
   refreshModelViews();
   refreshSelection();
@@ -358,23 +360,29 @@ void MainWindow::select(std::optional<PickedEntity> entity) {
 void MainWindow::refreshModelViews() {
   if (!session_) return;
   const ConstraintSystem& system = session_->system();
-  // The engine's sweeps, or (while designating) the draft's picks in source/target colours.
-  SweepOverlay overlay = makeSweepOverlay(session_->model(), system.sweeps);
-  bool draftPending = false;
-  for (const auto& [volume, w] : draft_) {
-    bool applied = false;
-    for (const VolumeSweep& sweep : system.sweeps)
-      applied = applied || (sweep.spec.volume == volume && sweep.spec.sources == w.sources &&
-                            sweep.spec.targets == w.targets);
-    if (applied) continue;
-    draftPending = true;
-    for (Id s : w.sources) overlay.surfaceColors[s] = sourceColor();
-    for (Id t : w.targets) overlay.surfaceColors[t] = targetColor();
+  // A goal edit keeps the sweeps as drawn (the same structure, no designation in progress):
+  // drawing them again was 12 ms and a redraw of the view's still picture on plate-holes-1000.
+  if (system.structure != overlayStructure_ || !draft_.empty() || overlayDrafted_) {
+    // The engine's sweeps, or (while designating) the draft's picks in source/target colours.
+    SweepOverlay overlay = makeSweepOverlay(session_->model(), system.sweeps);
+    bool draftPending = false;
+    for (const auto& [volume, w] : draft_) {
+      bool applied = false;
+      for (const VolumeSweep& sweep : system.sweeps)
+        applied = applied || (sweep.spec.volume == volume && sweep.spec.sources == w.sources &&
+                              sweep.spec.targets == w.targets);
+      if (applied) continue;
+      draftPending = true;
+      for (Id s : w.sources) overlay.surfaceColors[s] = sourceColor();
+      for (Id t : w.targets) overlay.surfaceColors[t] = targetColor();
+    }
+    if (system.sweeps.empty() && !draftPending)
+      view_->setSweepOverlay(nullptr);
+    else
+      view_->setSweepOverlay(&overlay);
+    overlayStructure_ = system.structure;
+    overlayDrafted_ = !draft_.empty();
   }
-  if (system.sweeps.empty() && !draftPending)
-    view_->setSweepOverlay(nullptr);
-  else
-    view_->setSweepOverlay(&overlay);
   constraints_->show(session_->sharedSystem());
   curves_->show(&session_->model(), &system, solution_ ? solution_->result.x : std::vector<long>{});
   histogram_->show(&system, solution_ ? solution_->result.x : std::vector<long>{});

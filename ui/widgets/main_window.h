@@ -174,6 +174,10 @@ class MainWindow : public QMainWindow {
   void connectHistogram();
   QAction* designate_ = nullptr;
   std::map<Id, SweepSpec> draft_;
+  /// The system structure whose sweeps the view draws (0: none yet), and whether a draft was
+  /// drawn over them: refreshModelViews draws the sweeps again only when either changes.
+  unsigned long long overlayStructure_ = 0;
+  bool overlayDrafted_ = false;
   std::vector<Id> emphasized_;  // curves of the constraint row selected in the panel
   SolveRunner* solver_ = nullptr;
   SolveIndicator* solveIndicator_ = nullptr;

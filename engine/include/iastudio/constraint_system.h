@@ -33,6 +33,10 @@ struct ConstraintSystem {
   /// one such volume never refuses the others.
   std::vector<std::string> unswept;
   Reduction reduction;  ///< of every equality row and fixed curve
+  /// Names the surfaces, rows, sweeps and reduction: rebuildGoals keeps it, every build takes a
+  /// new one. Two systems with the same number differ at most in the curves' goals and bounds,
+  /// so what a view drew from the one's sweeps and rows stands for the other (a goal edit).
+  unsigned long long structure = 0;
 
   /// The row with id `id` (1-based). @throws Error when there is none.
   [[nodiscard]] const ConstraintRow& row(int id) const {

@@ -2,6 +2,7 @@
 
 #include "iastudio/constraint_system.h"
 
+#include <atomic>
 #include <map>
 
 namespace iastudio {
@@ -81,6 +82,8 @@ ConstraintSystem systemAfterEdit(const ConstraintSystem& base, const Settings& b
 ConstraintSystem buildConstraintSystem(const Model& model, const Settings& settings) {
   validateSettings(model, settings);
   ConstraintSystem system;
+  static std::atomic<unsigned long long> builds{0};  // builds run on several threads
+  system.structure = ++builds;
   system.curves = curveGoals(model, settings);
   std::map<Id, const SurfaceSettings*> surfaceSettings;
   for (const Surface& s : model.surfaces()) {

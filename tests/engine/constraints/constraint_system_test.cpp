@@ -201,6 +201,9 @@ TEST(ConstraintSystem, AGoalEditRebuildsOnlyTheGoalsAndEqualsTheWholeBuild) {
       EXPECT_EQ(constraintSystemToJson(m, *quick), constraintSystemToJson(m, whole));
       EXPECT_EQ(sweepsToJson(*quick), sweepsToJson(whole));
       EXPECT_EQ(quick->reduction.consistent(), whole.reduction.consistent());
+      // The same structure (the GUI keeps what it drew of the sweeps and rows), unlike a build.
+      EXPECT_EQ(quick->structure, system.structure);
+      EXPECT_NE(whole.structure, system.structure);
     }
     std::vector<Settings> otherEdits(3, base);
     otherEdits[0].curves[curve].intervals = 7,
