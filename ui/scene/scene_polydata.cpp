@@ -2,13 +2,16 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataNormals.h>
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 namespace iastudio::ui {
@@ -37,35 +40,88 @@ std::vector<char> shownCurves(const Model& model, const std::set<Id>& hidden) {
 }
 
 vtkSmartPointer<vtkPolyData> buildSurfaces(const Model& model, const std::set<Id>& hidden) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  auto ids = idArray();
+  // The arrays are sized first and filled in place, and each point's normal is the normalised
+  // sum of its triangles' unit normals, as vtkPolyDataNormals makes them: inserting one by one
+  // and that filter (its point links and fan walks over the whole model) were 57 ms of
+  // plate-holes-1000's 172,012 triangles, on the GUI thread while a model opens. A surface's
+  // points are its own, so its normals are smooth within it and its edges stay sharp; inside
+  // one B-rep face there is no crease for the filter's feature angle to split.
+  std::vector<const Surface*> drawn;
+  size_t pointCount = 0, triangleCount = 0;
   for (const Surface& s : model.surfaces()) {
     if (allHidden(s.volumes, hidden)) continue;
-    const vtkIdType base = points->GetNumberOfPoints();
     const TriangleMesh& mesh = model.displayMesh(s.id);
-    for (const Vec3& p : mesh.points) points->InsertNextPoint(p.x, p.y, p.z);
-    for (const auto& t : mesh.triangles) {
-      const vtkIdType tri[3] = {base + t[0], base + t[1], base + t[2]};
-      polys->InsertNextCell(3, tri);
-      ids->InsertNextValue(s.id);
-    }
+    drawn.push_back(&s);
+    pointCount += mesh.points.size();
+    triangleCount += mesh.triangles.size();
   }
+  auto coordinates = vtkSmartPointer<vtkFloatArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(pointCount));
+  auto normals = vtkSmartPointer<vtkFloatArray>::New();
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(static_cast<vtkIdType>(pointCount));
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(triangleCount + 1));
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * triangleCount));
+  auto ids = idArray();
+  ids->SetNumberOfValues(static_cast<vtkIdType>(triangleCount));
+  float* xyz = coordinates->GetPointer(0);
+  float* n = normals->GetPointer(0);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* corner = connectivity->GetPointer(0);
+  int* id = ids->GetPointer(0);
+  std::vector<Vec3> sum;
+  vtkIdType base = 0, triangle = 0;
+  for (const Surface* s : drawn) {
+    const TriangleMesh& mesh = model.displayMesh(s->id);
+    for (size_t i = 0; i < mesh.points.size(); ++i) {
+      float* p = xyz + 3 * (static_cast<size_t>(base) + i);
+      p[0] = static_cast<float>(mesh.points[i].x);
+      p[1] = static_cast<float>(mesh.points[i].y);
+      p[2] = static_cast<float>(mesh.points[i].z);
+    }
+    // From the coordinates as drawn (single precision), as the filter computed them.
+    const auto at = [&](int i) {
+      const float* p = xyz + 3 * (static_cast<size_t>(base) + static_cast<size_t>(i));
+      return Vec3{p[0], p[1], p[2]};
+    };
+    sum.assign(mesh.points.size(), Vec3{0, 0, 0});
+    for (const std::array<int, 3>& t : mesh.triangles) {
+      const Vec3 a = at(t[0]);
+      const Vec3 normal = cross(at(t[1]) - a, at(t[2]) - a);
+      const double length = norm(normal);
+      for (int k = 0; k < 3; ++k) {
+        if (length > 0)
+          sum[static_cast<size_t>(t[k])] = sum[static_cast<size_t>(t[k])] + (1 / length) * normal;
+        *corner++ = base + t[k];
+      }
+      offset[triangle] = 3 * triangle;
+      id[triangle++] = s->id;
+    }
+    for (size_t i = 0; i < sum.size(); ++i) {
+      const double length = norm(sum[i]);
+      const Vec3 unit = length > 0 ? (1 / length) * sum[i] : sum[i];
+      float* q = n + 3 * (static_cast<size_t>(base) + i);
+      q[0] = static_cast<float>(unit.x);
+      q[1] = static_cast<float>(unit.y);
+      q[2] = static_cast<float>(unit.z);
+    }
+    base += static_cast<vtkIdType>(mesh.points.size());
+  }
+  offset[triangle] = 3 * triangle;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(points);
   data->SetPolys(polys);
+  data->GetPointData()->SetNormals(normals);
   data->GetCellData()->AddArray(ids);
-  // Smooth normals within each surface; sharp CAD edges stay sharp (feature angle).
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(data);
-  normals->SetFeatureAngle(35);
-  normals->SplittingOn();
-  normals->ConsistencyOff();
-  normals->AutoOrientNormalsOff();
-  normals->Update();
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->DeepCopy(normals->GetOutput());
-  return result;
+  return data;
 }
 
 vtkSmartPointer<vtkPolyData> buildCurves(const Model& model, const std::vector<char>& shown) {
