@@ -8,7 +8,8 @@
 //   orbit: the camera turned 5 degrees -> frame, with the scene the view draws while dragging
 //          (ModelScene::setInteracting: markers and node marks left out on large models),
 //          then the release's whole frame (untimed), as the view draws it.
-// No multisampling, as the view and the CLI draw.
+// No multisampling, as the view and the CLI draw; the shaders warmed up first, as the view does
+// at launch (not counted in open).
 // "peak MB" is the process's peak resident size so far: run one model per call for its own.
 // Usage: iastudio-bench-live [--edits N] [--size WxH] [--output results.md] MODEL...
 
@@ -36,6 +37,7 @@
 #include "iastudio/model_solve.h"
 #include "iastudio/sweep.h"
 #include "model_scene.h"
+#include "shader_warm_up.h"
 #include "static_layer_pass.h"
 #include "sweep_overlay.h"
 #include "timing.h"
@@ -58,6 +60,7 @@ struct Row {
   double load = 0, display = 0, constraints = 0, solve = 0, scene = 0, firstFrame = 0;
   double editConstraints = 0, editSolve = 0, editScene = 0, editFrame = 0, editTotal = 0;
   double orbit = 0, megabytes = 0;
+  double warmUp = 0;                    // the launch's shader warm-up (shader_warm_up.h)
   size_t fromPicture = 0, redrawn = 0;  // frames of the still picture (static_layer_pass.h)
 };
 
@@ -84,6 +87,13 @@ Row measure(const std::string& spec, int edits, int width, int height) {
   window->attachToCurrentContext(width, height);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
+  // As the view at launch (VtkViewWidget::paintGL): the shader programs compiled before any
+  // model opens.
+  row.warmUp = seconds([&] {
+    const ui::ShaderWarmUp warmUp(renderer);
+    window->Render();
+    window->WaitForCompletion();
+  });
   std::unique_ptr<ui::ModelScene> scene;
   row.scene = seconds([&] {
     scene = std::make_unique<ui::ModelScene>(model);
@@ -167,8 +177,9 @@ int main(int argc, char** argv) {
             << r.editScene << " | " << r.editFrame << " | " << r.editTotal << " | " << r.orbit
             << " | " << r.megabytes << " |\n";
       std::cerr << spec << ": open " << open << " s, edit " << r.editTotal << " s, orbit "
-                << r.orbit << " s; frames over the kept picture " << r.fromPicture
-                << ", drawing it again " << r.redrawn << "\n";
+                << r.orbit << " s; launch warm-up " << r.warmUp
+                << " s; frames over the kept picture " << r.fromPicture << ", drawing it again "
+                << r.redrawn << "\n";
     } catch (const std::exception& e) {
       std::cerr << spec << ": " << e.what() << "\n";
       return 1;

@@ -326,7 +326,8 @@ if(IASTUDIO_BUILD_GUI)
                                    ui/gui_project_test.cpp ui/gui_quality_test.cpp
                                    ui/gui_help_test.cpp ui/gui_responsiveness_test.cpp
                                    ui/sweep_overlay_test.cpp ui/label_layer_test.cpp
-                                   ui/gui_table_test.cpp ui/static_layer_pass_test.cpp)
+                                   ui/gui_table_test.cpp ui/static_layer_pass_test.cpp
+                                   ui/shader_warm_up_test.cpp)
   target_compile_definitions(iastudio_ui_tests PRIVATE
     IASTUDIO_BASELINE_DIR="${IASTUDIO_BASELINE_DIR}"
     IASTUDIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

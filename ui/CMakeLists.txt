@@ -19,6 +19,7 @@ add_library(iastudio_scene STATIC
   scene/scene_polydata.cpp
   scene/model_scene.cpp
   scene/static_layer_pass.cpp
+  scene/shader_warm_up.cpp
   scene/headless_render_window.cpp
   scene/egl_context.cpp
   scene/offscreen_render.cpp

@@ -2,6 +2,7 @@
 
 #include <QTimer>
 #include <QToolTip>
+#include <exception>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -17,6 +18,7 @@
 
 #include "framebuffer_blit.h"
 #include "model_scene.h"
+#include "shader_warm_up.h"
 
 namespace iastudio::ui {
 
@@ -104,6 +106,7 @@ VtkViewWidget::~VtkViewWidget() {
 void VtkViewWidget::releaseGraphics() {
   if (initialized_) vtk_->window->ReleaseGraphicsResources(vtk_->window);
   initialized_ = false;
+  warmedUp_ = false;
 }
 
 void VtkViewWidget::initializeGL() {
@@ -132,7 +135,20 @@ void VtkViewWidget::resizeGL(int w, int h) {
   if (fitted_ && box_) applyCameraView(vtk_->renderer, *fitted_, *box_);
 }
 
-void VtkViewWidget::paintGL() { renderIntoFramebuffer(vtk_->window, defaultFramebufferObject()); }
+void VtkViewWidget::paintGL() {
+  // The window's first frame compiles the shader programs of a whole scene (shader_warm_up.h):
+  // at launch, not while the first model opens.
+  if (!warmedUp_) {
+    warmedUp_ = true;
+    try {
+      const ShaderWarmUp warmUp(vtk_->renderer);
+      renderIntoFramebuffer(vtk_->window, defaultFramebufferObject());
+    } catch (const std::exception&) {
+      // Only a head start: without it the first model's frame compiles them.
+    }
+  }
+  renderIntoFramebuffer(vtk_->window, defaultFramebufferObject());
+}
 
 void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   Vtk& v = *vtk_;

@@ -104,6 +104,7 @@ class VtkViewWidget : public QOpenGLWidget {
   QPoint hoverAt_;
   QString hoverText_;
   bool initialized_ = false;
+  bool warmedUp_ = false;  // the shader programs compiled in this GL context (paintGL)
   QMetaObject::Connection contextHook_;
 };
 
