@@ -25,6 +25,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 
 #include "count_labels.h"
 #include "label_layer.h"
@@ -36,10 +37,6 @@
 namespace iastudio::ui {
 
 namespace {
-
-void setColor(vtkUnsignedCharArray* colors, vtkIdType i, const Rgb& c) {
-  colors->SetTypedTuple(i, colorBytes(c).data());
-}
 
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, bool scalars) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -139,7 +136,7 @@ void ModelScene::applyCulling() {
 
 void ModelScene::setSurfaceDisplay(SurfaceDisplay display) {
   surfaceDisplay_ = display;
-  surfaceActor_->SetVisibility(display != SurfaceDisplay::Wireframe);
+  applyVisibility();
   surfaceActor_->GetProperty()->SetOpacity(
       display == SurfaceDisplay::Transparent ? style_.transparentOpacity : 1.0);
   applyCulling();
@@ -166,18 +163,36 @@ void ModelScene::setLayerVisible(SceneLayer layer, bool on) {
   applyVisibility();
 }
 
+void ModelScene::setReveal(Reveal reveal) {
+  if (reveal == reveal_) return;
+  reveal_ = reveal;
+  applyVisibility();
+}
+
 void ModelScene::applyVisibility() {
   // While the camera moves on a large model, the markers, ties, node marks and labels are left
   // out; surfaces, curves, paths and the legend stay.
   const bool light = interacting_ && model_->curves().size() > kLightCurves;
+  const bool whole = reveal_ == Reveal::Whole;
+  const auto shownBy = [this](SceneLayer layer) {
+    return reveal_ >= (layer == SceneLayer::SweepPaths ? Reveal::Paths : Reveal::Markers);
+  };
+  surfaceActor_->SetVisibility(surfaceDisplay_ != SurfaceDisplay::Wireframe &&
+                               reveal_ != Reveal::Curves);
   vertexActor_->SetVisibility(!light);
   for (const auto& p : intervalProps_)
-    p->SetVisibility(layerVisible(SceneLayer::Intervals) && !light);
+    p->SetVisibility(layerVisible(SceneLayer::Intervals) && !light && whole);
   for (const auto& [layer, p] : sweepProps_)
-    p->SetVisibility(layerVisible(layer) && (layer != SceneLayer::SweepMarkers || !light));
-  labels_->setGroupVisible(LabelGroup::Counts, layerVisible(SceneLayer::Intervals) && !light);
-  labels_->setGroupVisible(LabelGroup::SweepMarkers,
-                           layerVisible(SceneLayer::SweepMarkers) && !light);
+    p->SetVisibility(layerVisible(layer) && (layer != SceneLayer::SweepMarkers || !light) &&
+                     shownBy(layer));
+  labels_->setGroupVisible(LabelGroup::Counts,
+                           layerVisible(SceneLayer::Intervals) && !light && whole);
+  labels_->setGroupVisible(LabelGroup::SweepMarkers, layerVisible(SceneLayer::SweepMarkers) &&
+                                                         !light &&
+                                                         shownBy(SceneLayer::SweepMarkers));
+  labels_->setGroupVisible(LabelGroup::SurfaceOverlay, whole);
+  for (const auto& p : overlayProps_) p->SetVisibility(whole);
+  if (ratioBar_) ratioBar_->SetVisibility(whole);
   labels_->reserve(ReservedFor::Legend,
                    layerVisible(SceneLayer::Legend) ? legendArea_ : std::nullopt);
 }
@@ -260,7 +275,7 @@ void ModelScene::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   arrows->SetColorModeToColorByScalar();
   overlayProps_.push_back(pointColoredActor(arrows));
   labels_->set(LabelGroup::SurfaceOverlay, std::move(texts));
-
+  applyVisibility();
   if (renderer_)
     for (const auto& prop : overlayProps_) renderer_->AddViewProp(prop);
 }
@@ -367,6 +382,7 @@ void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
       text->BoldOff();
     }
     ratioBar_ = bar;
+    ratioBar_->SetVisibility(reveal_ == Reveal::Whole);
     if (renderer_) renderer_->AddViewProp(ratioBar_);
   }
   // The bar and its labels: the bar's box and a little room for the numbers beside it.
@@ -470,19 +486,27 @@ void ModelScene::recolor() {
   auto paint = [&](vtkPolyData* data, EntityKind kind, const Rgb& normal, const Rgb& lit) {
     auto* ids = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray(kEntityIdArray));
     auto* colors = vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars());
+    // A surface's triangles are consecutive: its colour is looked up once, not per triangle
+    // (plate-holes-1000's 172,012 in a map of 3,006 surface colours: 17 ms of a model's opening).
+    Id last = 0;
+    std::array<unsigned char, 3> bytes{};
     for (vtkIdType i = 0; i < data->GetNumberOfCells(); ++i) {
       const Id id = ids->GetValue(i);
-      const bool on = highlight_ && highlight_->kind == kind && highlight_->id == id;
-      Rgb base = normal;
-      if (kind == EntityKind::Surface) {
-        if (assembly) base = volumeTint(model_->surface(id).volume);
-        if (auto it = surfaceColors_.find(id); it != surfaceColors_.end()) base = it->second;
-      } else if (!curveRatios_.empty()) {
-        base = ratioColor(curveRatios_[static_cast<size_t>(id - 1)]);
-      } else if (sharedCurves_.count(id)) {
-        base = style_.sharedCurve;
+      if (id != last || i == 0) {
+        last = id;
+        const bool on = highlight_ && highlight_->kind == kind && highlight_->id == id;
+        Rgb base = normal;
+        if (kind == EntityKind::Surface) {
+          if (assembly) base = volumeTint(model_->surface(id).volume);
+          if (auto it = surfaceColors_.find(id); it != surfaceColors_.end()) base = it->second;
+        } else if (!curveRatios_.empty()) {
+          base = ratioColor(curveRatios_[static_cast<size_t>(id - 1)]);
+        } else if (sharedCurves_.count(id)) {
+          base = style_.sharedCurve;
+        }
+        bytes = colorBytes(on ? lit : base);
       }
-      setColor(colors, i, on ? lit : base);
+      colors->SetTypedTuple(i, bytes.data());
     }
     colors->Modified();
     data->Modified();

@@ -88,6 +88,18 @@ class ModelScene {
   void setInteracting(bool on);
   [[nodiscard]] bool interacting() const { return interacting_; }
   static constexpr size_t kLightCurves = 2000;
+  /// How much of the scene a frame draws while a large model's first frames are drawn in parts,
+  /// each on its own turn of the GUI's event loop (VtkViewWidget): a whole first frame of
+  /// plate-holes-1000 was 127 ms of buffers built on the GUI thread at once.
+  enum class Reveal {
+    Curves,    ///< curves and vertices
+    Surfaces,  ///< and the surfaces
+    Markers,   ///< and the sweeps' markers, ties and legend
+    Paths,     ///< and their paths
+    Whole,     ///< and the node marks and texts
+  };
+  void setReveal(Reveal reveal);
+  [[nodiscard]] Reveal reveal() const { return reveal_; }
   /// Overlay layers the user can switch off (View > Show): the choice holds for overlays drawn
   /// later in this scene as well.
   void setLayerVisible(SceneLayer layer, bool on);
@@ -152,6 +164,7 @@ class ModelScene {
   vtkSmartPointer<vtkProp> ratioBar_;  // the colour bar while coloured by ratio
   SurfaceDisplay surfaceDisplay_ = SurfaceDisplay::Shaded;
   bool interacting_ = false;
+  Reveal reveal_ = Reveal::Whole;
   PickFilter pickFilter_ = PickFilter::CurvesAndSurfaces;
   bool intervalsStale_ = false;
   std::vector<long> intervals_;  // the intervals drawn (redrawn when volumes are hidden)

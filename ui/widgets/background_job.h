@@ -52,7 +52,9 @@ auto runInBackground(QWidget* parent, const QString& label, Job job,
     return std::nullopt;
   }
   progress.reset();
-  Outcome outcome = watcher.result();
+  // Taken, not copied: a model's result is its whole topology and display triangles (copying
+  // plate-holes-1000's was about 20 ms on the GUI thread).
+  Outcome outcome = watcher.future().takeResult();
   if (outcome.error) std::rethrow_exception(outcome.error);
   return std::move(outcome.value);
 }

@@ -34,6 +34,9 @@ ConstraintsPanel::ConstraintsPanel(QWidget* parent) : QWidget(parent) {
   table_->setHorizontalHeaderLabels({tr("#"), tr("kind"), tr("reduction"), tr("row")});
   table_->verticalHeader()->setVisible(false);
   table_->horizontalHeader()->setStretchLastSection(true);
+  // Column widths from the first rows and those in view, not from every one of thousands (the
+  // text column stretches anyway): measuring all was most of a model's table fill.
+  table_->horizontalHeader()->setResizeContentsPrecision(200);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -114,9 +117,9 @@ void ConstraintsPanel::show(std::shared_ptr<const ConstraintSystem> shared) {
                         .arg(r.consistent() ? QString() : tr("; INCONSISTENT")));
   const std::set<int> redundant(r.redundant.begin(), r.redundant.end());
   const std::set<int> conflict(r.conflict.begin(), r.conflict.end());
+  table_->setRowCount(static_cast<int>(system->rows.size()));  // at once, not a row at a time
+  int i = 0;
   for (const ConstraintRow& row : system->rows) {
-    const int i = table_->rowCount();
-    table_->insertRow(i);
     QString status = row.sense == Sense::Equal ? tr("kept") : tr("inequality");
     if (redundant.count(row.id)) status = tr("redundant");
     if (conflict.count(row.id)) status = tr("conflict");
@@ -129,6 +132,7 @@ void ConstraintsPanel::show(std::shared_ptr<const ConstraintSystem> shared) {
       if (conflict.count(row.id)) item->setForeground(QColor(180, 20, 20));
       table_->setItem(i, c, item);
     }
+    ++i;
   }
   table_->resizeColumnsToContents();
   table_->setSortingEnabled(true);

@@ -19,6 +19,7 @@
 #include "framebuffer_blit.h"
 #include "model_scene.h"
 #include "shader_warm_up.h"
+#include "sweep_overlay.h"
 
 namespace iastudio::ui {
 
@@ -33,6 +34,9 @@ struct VtkViewWidget::Vtk {
 
 namespace {
 double ratio(const QWidget* w) { return w->devicePixelRatioF(); }
+// A timer, not a zero-delay one: Qt posts those as events, served before any timer, so the parts
+// of a first frame would run back to back with no turn of the event loop between them.
+constexpr int kRevealDelayMs = 1;
 }  // namespace
 
 VtkViewWidget::VtkViewWidget(QWidget* parent)
@@ -148,6 +152,7 @@ void VtkViewWidget::paintGL() {
     }
   }
   renderIntoFramebuffer(vtk_->window, defaultFramebufferObject());
+  revealMore();
 }
 
 void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
@@ -155,69 +160,111 @@ void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   v.renderer->RemoveAllViewProps();
   box_ = model->boundingBox();
   scene_ = std::make_unique<ModelScene>(std::move(model));
+  overlayPending_ = false;
+  pendingOverlay_.reset();
   scene_->addTo(v.renderer);
   scene_->setPickFilter(pickFilter_);
   for (SceneLayer layer : hiddenLayers_) scene_->setLayerVisible(layer, false);
   scene_->setSurfaceDisplay(surfaceDisplay_);
   fitted_ = CameraView::Iso;
   applyCameraView(v.renderer, CameraView::Iso, *box_);
-  update();
+  // A large model's first frame in parts, each on a turn of its own (ModelScene::Reveal); the
+  // first part waits for the event loop to come round once after the opening's work.
+  const bool large = scene_->model()->curves().size() > ModelScene::kLightCurves;
+  scene_->setReveal(large ? ModelScene::Reveal::Curves : ModelScene::Reveal::Whole);
+  if (!large) {
+    update();
+    return;
+  }
+  revealPending_ = true;
+  QTimer::singleShot(kRevealDelayMs, this, [this, scene = scene_.get()] {
+    if (scene_.get() != scene) return;
+    revealPending_ = false;
+    update();
+  });
+}
+
+void VtkViewWidget::requestFrame() {
+  if (!revealPending_) update();
+}
+
+void VtkViewWidget::revealMore() {
+  if (!scene_ || scene_->reveal() == ModelScene::Reveal::Whole || revealScheduled_) return;
+  revealScheduled_ = true;
+  QTimer::singleShot(kRevealDelayMs, this, [this, scene = scene_.get()] {
+    revealScheduled_ = false;
+    if (scene_.get() != scene) return;
+    scene->setReveal(static_cast<ModelScene::Reveal>(static_cast<int>(scene->reveal()) + 1));
+    if (overlayPending_ && scene->reveal() >= ModelScene::Reveal::Surfaces) {
+      overlayPending_ = false;
+      scene->setSweepOverlay(pendingOverlay_.get());
+      pendingOverlay_.reset();
+    }
+    update();
+  });
 }
 
 void VtkViewWidget::clearModel() {
   vtk_->renderer->RemoveAllViewProps();
   scene_.reset();
   box_.reset();
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setHighlight(std::optional<PickedEntity> entity) {
   if (!scene_) return;
   scene_->setHighlight(entity);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setSurfaceOverlay(const SurfaceOverlay* overlay) {
   if (!scene_) return;
   scene_->setSurfaceOverlay(overlay);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setSweepOverlay(const SweepOverlay* overlay) {
   if (!scene_) return;
+  // While a large model's first frame is drawn in parts, its sweeps wait for the surfaces'
+  // part (their colours and markers were 17 ms of the opening's turn on plate-holes-1000).
+  if (scene_->reveal() < ModelScene::Reveal::Surfaces) {
+    pendingOverlay_ = overlay ? std::make_unique<SweepOverlay>(*overlay) : nullptr;
+    overlayPending_ = true;
+    return;
+  }
   scene_->setSweepOverlay(overlay);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setIntervals(const std::vector<long>* intervals, bool stale) {
   if (!scene_) return;
   scene_->setIntervals(intervals, stale);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setEmphasizedCurves(const std::vector<Id>& curves) {
   if (!scene_) return;
   scene_->setEmphasizedCurves(curves);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setCurveRatios(const std::vector<double>* ratios) {
   if (!scene_) return;
   scene_->setCurveRatios(ratios);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setHiddenVolumes(const std::set<Id>& volumes) {
   if (!scene_) return;
   scene_->setHiddenVolumes(volumes);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setSurfaceDisplay(SurfaceDisplay display) {
   surfaceDisplay_ = display;
   if (!scene_) return;
   scene_->setSurfaceDisplay(display);
-  update();
+  requestFrame();
 }
 
 CameraState VtkViewWidget::cameraState() const { return cameraStateOf(vtk_->renderer); }
@@ -225,14 +272,14 @@ CameraState VtkViewWidget::cameraState() const { return cameraStateOf(vtk_->rend
 void VtkViewWidget::setCameraState(const CameraState& state) {
   applyCameraState(vtk_->renderer, state);
   fitted_.reset();  // no longer one of the standard views: a resize must not refit it
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setCameraView(CameraView view) {
   if (!box_) return;
   fitted_ = view;
   applyCameraView(vtk_->renderer, view, *box_);
-  update();
+  requestFrame();
 }
 
 std::optional<PickedEntity> VtkViewWidget::pickAt(QPoint p) const {
@@ -324,7 +371,7 @@ void VtkViewWidget::setLayerVisible(SceneLayer layer, bool on) {
   else
     hiddenLayers_.insert(layer);
   if (scene_) scene_->setLayerVisible(layer, on);
-  update();
+  requestFrame();
 }
 
 void VtkViewWidget::setPickFilter(PickFilter filter) {

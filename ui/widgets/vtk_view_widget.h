@@ -88,6 +88,10 @@ class VtkViewWidget : public QOpenGLWidget {
   void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
   void showHover();
   void releaseGraphics();
+  /// update(), unless a large model's first frame is waiting for its turn (setModel).
+  void requestFrame();
+  /// After a frame of a model drawn in parts: the next part on the next turn of the event loop.
+  void revealMore();
 
   struct Vtk;
   std::unique_ptr<Vtk> vtk_;
@@ -104,7 +108,12 @@ class VtkViewWidget : public QOpenGLWidget {
   QPoint hoverAt_;
   QString hoverText_;
   bool initialized_ = false;
-  bool warmedUp_ = false;  // the shader programs compiled in this GL context (paintGL)
+  bool warmedUp_ = false;         // the shader programs compiled in this GL context (paintGL)
+  bool revealPending_ = false;    // a new large model's first frame not yet due (setModel)
+  bool revealScheduled_ = false;  // its next part is (revealMore)
+  /// The sweeps set while the surfaces' part is not yet drawn, applied with it.
+  bool overlayPending_ = false;
+  std::unique_ptr<SweepOverlay> pendingOverlay_;
   QMetaObject::Connection contextHook_;
 };
 
