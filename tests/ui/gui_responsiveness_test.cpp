@@ -70,11 +70,14 @@ TEST_F(GuiTest, AThousandHolePlateOpensSolvesAndTakesEditsWithoutFreezingTheWind
   std::cout << "longest wait of the event loop: open " << openGap << " ms, edits";
   for (qint64 g : editGaps) std::cout << " " << g;
   std::cout << " ms\n";
-  // Software rendering draws a frame of this model in about 0.15 s and the scene is built on
-  // the GUI thread (0.1 s); the load, the display triangles, the constraints and the solve run
-  // in the background. Generous for a loaded CI machine, far below the 12 s freeze of old.
-  EXPECT_LT(openGap, 2500) << "the event loop stalled while opening";
-  for (qint64 g : editGaps) EXPECT_LT(g, 1000) << "the event loop stalled on an edit";
+  // The load, the display triangles, the constraints and the solve run in the background; the
+  // opening's turn (scene, tree, tables), each part of the first frame (ModelScene::Reveal) and
+  // each edit's frame over the kept picture stay under 100 ms here (87-91 ms open, 32-44 ms
+  // edits on this machine; 273 and 110 ms before). The bounds leave room for a CI machine
+  // running other tests beside this one; the printed waits are what bench/results-live.md
+  // follows.
+  EXPECT_LT(openGap, 1000) << "the event loop stalled while opening";
+  for (qint64 g : editGaps) EXPECT_LT(g, 500) << "the event loop stalled on an edit";
 }
 
 }  // namespace guitest

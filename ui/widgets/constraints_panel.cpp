@@ -17,6 +17,8 @@ class RowIdItem : public QTableWidgetItem {
  public:
   explicit RowIdItem(int id) : QTableWidgetItem(QString::number(id)), id_(id) {}
   bool operator<(const QTableWidgetItem& other) const override {
+    // Sorting thousands of rows compares ids, not texts read back as numbers.
+    if (const auto* row = dynamic_cast<const RowIdItem*>(&other)) return id_ < row->id_;
     return id_ < other.text().toInt();
   }
 
@@ -99,8 +101,6 @@ void ConstraintsPanel::show(std::shared_ptr<const ConstraintSystem> shared) {
   system_ = std::move(shared);
   const ConstraintSystem* system = system_.get();
   const QSignalBlocker block(table_);
-  const int sortColumn = table_->horizontalHeader()->sortIndicatorSection();
-  const Qt::SortOrder sortOrder = table_->horizontalHeader()->sortIndicatorOrder();
   table_->setSortingEnabled(false);  // rows would move while they are filled
   table_->setRowCount(0);
   remove_->setEnabled(false);
@@ -135,8 +135,8 @@ void ConstraintsPanel::show(std::shared_ptr<const ConstraintSystem> shared) {
     ++i;
   }
   table_->resizeColumnsToContents();
+  // Sorts at once by the order the user chose (the header keeps it): one sort, not two.
   table_->setSortingEnabled(true);
-  table_->sortByColumn(sortColumn, sortOrder);
 }
 
 void ConstraintsPanel::selectRow(int rowId) {

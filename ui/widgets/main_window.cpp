@@ -384,8 +384,10 @@ void MainWindow::refreshModelViews() {
     overlayDrafted_ = !draft_.empty();
   }
   constraints_->show(session_->sharedSystem());
-  curves_->show(&session_->model(), &system, solution_ ? solution_->result.x : std::vector<long>{});
-  histogram_->show(&system, solution_ ? solution_->result.x : std::vector<long>{});
+  static const std::vector<long> none;
+  const std::vector<long>& x = solution_ ? solution_->result.x : none;  // no copy
+  curves_->show(&session_->model(), &system, x);
+  histogram_->show(&system, x);
 }
 
 void MainWindow::refreshSelection() {

@@ -42,11 +42,27 @@ ModelTree::ModelTree(QWidget* parent) : QTreeWidget(parent) {
     emit entitySelected(PickedEntity{static_cast<EntityKind>(kind.toInt()),
                                      items.front()->data(0, kIdRole).toInt()});
   });
+  connect(this, &QTreeWidget::itemExpanded, this, &ModelTree::fillCurves);
+}
+
+void ModelTree::fillCurves(QTreeWidgetItem* item) {
+  if (!model_ || !item || item->childCount() > 0 ||
+      item->data(0, kKindRole).toInt() != static_cast<int>(EntityKind::Surface))
+    return;
+  const Surface& surface = model_->surface(item->data(0, kIdRole).toInt());
+  std::set<Id> seen;
+  for (Id loopId : surface.loops)
+    for (const CurveUse& use : model_->loop(loopId).uses)
+      if (seen.insert(use.curve).second)
+        makeItem(item, EntityKind::Curve, use.curve,
+                 QString::fromStdString(model_->curve(use.curve).geometry));
 }
 
 void ModelTree::setModel(const Model* model) {
   syncing_ = true;
   clear();
+  model_ = model;
+  surfaceItems_.assign(model ? model->surfaces().size() : 0, nullptr);
   if (model) {
     for (const Volume& volume : model->volumes()) {
       auto* v = new QTreeWidgetItem(this);
@@ -57,12 +73,9 @@ void ModelTree::setModel(const Model* model) {
       for (Id s : volume.surfaces) {
         const Surface& surface = model->surface(s);
         auto* item = makeItem(v, EntityKind::Surface, s, QString::fromStdString(surface.geometry));
-        std::set<Id> seen;
-        for (Id loopId : surface.loops)
-          for (const CurveUse& use : model->loop(loopId).uses)
-            if (seen.insert(use.curve).second)
-              makeItem(item, EntityKind::Curve, use.curve,
-                       QString::fromStdString(model->curve(use.curve).geometry));
+        item->setChildIndicatorPolicy(QTreeWidgetItem::ShowIndicator);  // curves on opening
+        if (!surfaceItems_[static_cast<size_t>(s - 1)])
+          surfaceItems_[static_cast<size_t>(s - 1)] = item;
       }
       v->setExpanded(true);
     }
@@ -73,6 +86,13 @@ void ModelTree::setModel(const Model* model) {
 void ModelTree::selectEntity(std::optional<PickedEntity> entity) {
   syncing_ = true;
   clearSelection();
+  // A curve's row is under its first surface's (made there if not yet).
+  if (entity && entity->kind == EntityKind::Curve && model_ && entity->id >= 1 &&
+      static_cast<size_t>(entity->id) <= model_->curves().size())
+    for (Id s : model_->surfacesOfCurve(entity->id)) {
+      fillCurves(surfaceItems_[static_cast<size_t>(s - 1)]);
+      break;
+    }
   if (entity) {
     for (QTreeWidgetItemIterator it(this); *it; ++it) {
       QTreeWidgetItem* item = *it;

@@ -3,6 +3,7 @@
 
 #include <QTreeWidget>
 #include <optional>
+#include <vector>
 
 #include "iastudio/topology.h"
 #include "picked_entity.h"
@@ -22,7 +23,13 @@ class ModelTree : public QTreeWidget {
   void entitySelected(std::optional<iastudio::ui::PickedEntity> entity);
 
  private:
+  /// A surface's curves, made when it is first opened or one of them selected: plate-holes-1000
+  /// has 9,012 curve rows under its 3,006 surfaces, most never looked at.
+  void fillCurves(QTreeWidgetItem* surface);
+
   bool syncing_ = false;
+  const Model* model_ = nullptr;                // the model shown (the session's)
+  std::vector<QTreeWidgetItem*> surfaceItems_;  // by surface id - 1 (owned by the tree)
 };
 
 }  // namespace iastudio::ui

@@ -33,8 +33,11 @@ RatioHistogram::RatioHistogram(QWidget* parent)
 }
 
 void RatioHistogram::show(const ConstraintSystem* system, const std::vector<long>& intervals) {
-  bins_ = ratioHistogram(system ? *system : ConstraintSystem{},
-                         system ? intervals : std::vector<long>{});
+  // Both branches lvalues: `system ? *system : ConstraintSystem{}` copied the whole system
+  // (8 ms of opening plate-holes-1000).
+  static const ConstraintSystem none;
+  static const std::vector<long> noIntervals;
+  bins_ = ratioHistogram(system ? *system : none, system ? intervals : noIntervals);
   total_ = 0;
   for (const RatioBin& b : bins_) total_ += static_cast<int>(b.curves.size());
   update();
