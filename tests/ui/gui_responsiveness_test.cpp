@@ -2,6 +2,8 @@
 // timer measures the longest wait of the event loop (issue: the GUI never freezes).
 
 #include "gui_fixture.h"
+#include "model_scene.h"
+#include "solve_indicator.h"
 
 using namespace iastudio;
 using namespace iastudio::ui;
@@ -78,6 +80,54 @@ TEST_F(GuiTest, AThousandHolePlateOpensSolvesAndTakesEditsWithoutFreezingTheWind
   // follows.
   EXPECT_LT(openGap, 1000) << "the event loop stalled while opening";
   for (qint64 g : editGaps) EXPECT_LT(g, 500) << "the event loop stalled on an edit";
+}
+
+TEST_F(GuiTest, ASlowSolveOnAThousandHolePlateIsCancelledWhileTheViewKeepsPainting) {
+  ASSERT_TRUE(window_->openModel("example:plate-holes-1000"));
+  ASSERT_EQ(waitForSolution(*window_).result.x.size(), 3012u);
+  settle(300);
+  // Two knapsack-like user rows over hole circles (as on plate-holes-16 in the editing tests):
+  // a solve of seconds, which the exact search cannot prove quickly.
+  Settings s = window_->session()->settings();
+  s.constraints = {
+      "97 c13 + 89 c16 + 83 c19 + 79 c22 + 73 c25 + 71 c28 + 67 c31 + 61 c34 + 59 c37 + "
+      "53 c40 = 100007",
+      "91 c43 + 87 c46 + 85 c49 + 77 c52 + 43 c55 = 30001 + c58"};
+  struct PaintCounter : QObject {
+    int paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override {
+      paints += e->type() == QEvent::Paint;
+      return false;
+    }
+  } counter;
+  window_->view()->installEventFilter(&counter);
+  GapProbe probe;
+  probe.start();
+  ASSERT_TRUE(window_->applySettings("Knapsack rows", s));
+  SolveIndicator* indicator = window_->solveIndicator();
+  QElapsedTimer clock;
+  clock.start();
+  // Until Cancel shows and the view has drawn the intervals grey (stale) at least once.
+  while ((!indicator->cancelButton()->isVisible() || counter.paints == 0 ||
+          !window_->view()->scene()->intervalsStale()) &&
+         clock.elapsed() < 10000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  ASSERT_TRUE(indicator->cancelButton()->isVisible()) << "no Cancel while solving";
+  EXPECT_TRUE(window_->view()->scene()->intervalsStale());
+  QTest::mouseClick(indicator->cancelButton(), Qt::LeftButton);
+  const qint64 cancelledAt = clock.elapsed();
+  const ModelSolution& solution = waitForSolution(*window_);
+  EXPECT_LT(clock.elapsed() - cancelledAt, 1000) << "Cancel did not stop the solve at once";
+  settle(300);
+  const qint64 gap = probe.stop();
+  window_->view()->removeEventFilter(&counter);
+  std::cout << "slow solve cancelled after " << cancelledAt << " ms: " << counter.paints
+            << " paints of the view, longest wait of the event loop " << gap << " ms\n";
+  EXPECT_TRUE(solution.result.interrupted);
+  EXPECT_EQ(solution.result.x.size(), 3012u);  // the best point so far, shown
+  EXPECT_FALSE(window_->view()->scene()->intervalsStale());
+  EXPECT_GE(counter.paints, 2) << "the view stopped painting";
+  EXPECT_LT(gap, 1000) << "the event loop stalled while solving";
 }
 
 }  // namespace guitest

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTimer>
+#include <algorithm>
 
 #include "iastudio/model_solve.h"
 #include "solve_runner.h"
@@ -25,6 +26,9 @@ SolveIndicator::SolveIndicator(SolveRunner* runner, QWidget* parent)
   cancel_->setToolTip(tr("Stop the solve; its best point so far is shown"));
   cancel_->hide();
   continue_->hide();
+  // As tall as with a button showing, always: a status bar that grew when Cancel appeared
+  // shrank the view, and the resized view drew everything anew (113 ms on plate-holes-1000).
+  setMinimumHeight(std::max(cancel_->sizeHint().height(), continue_->sizeHint().height()));
   timer_->setInterval(100);
   connect(timer_, &QTimer::timeout, this, &SolveIndicator::tick);
   connect(runner_, &SolveRunner::started, this, [this] {

@@ -170,7 +170,7 @@ void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   applyCameraView(v.renderer, CameraView::Iso, *box_);
   // A large model's first frame in parts, each on a turn of its own (ModelScene::Reveal); the
   // first part waits for the event loop to come round once after the opening's work.
-  const bool large = scene_->model()->curves().size() > ModelScene::kLightCurves;
+  const bool large = drawnInParts();
   scene_->setReveal(large ? ModelScene::Reveal::Curves : ModelScene::Reveal::Whole);
   if (!large) {
     update();
@@ -225,15 +225,31 @@ void VtkViewWidget::setSurfaceOverlay(const SurfaceOverlay* overlay) {
 
 void VtkViewWidget::setSweepOverlay(const SweepOverlay* overlay) {
   if (!scene_) return;
-  // While a large model's first frame is drawn in parts, its sweeps wait for the surfaces'
-  // part (their colours and markers were 17 ms of the opening's turn on plate-holes-1000).
-  if (scene_->reveal() < ModelScene::Reveal::Surfaces) {
+  // On a large model sweeps are drawn in parts, as a first frame is: while the first frame is
+  // drawn they wait for the surfaces' part (their colours and markers were 17 ms of the
+  // opening's turn on plate-holes-1000); new sweeps later (a scheme or row edit) are made on a
+  // turn of their own and shown from the surfaces' part on (made and drawn whole with the
+  // edit, 139 ms).
+  if (scene_->reveal() < ModelScene::Reveal::Surfaces || drawnInParts()) {
     pendingOverlay_ = overlay ? std::make_unique<SweepOverlay>(*overlay) : nullptr;
     overlayPending_ = true;
+    if (scene_->reveal() >= ModelScene::Reveal::Surfaces)
+      QTimer::singleShot(kRevealDelayMs, this, [this, scene = scene_.get()] {
+        if (scene_.get() != scene || !overlayPending_) return;
+        scene->setReveal(ModelScene::Reveal::Surfaces);
+        overlayPending_ = false;
+        scene->setSweepOverlay(pendingOverlay_.get());
+        pendingOverlay_.reset();
+        update();
+      });
     return;
   }
   scene_->setSweepOverlay(overlay);
   requestFrame();
+}
+
+bool VtkViewWidget::drawnInParts() const {
+  return scene_ && scene_->model()->curves().size() > ModelScene::kLightCurves;
 }
 
 void VtkViewWidget::setIntervals(const std::vector<long>* intervals, bool stale) {
