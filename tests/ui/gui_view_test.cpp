@@ -7,6 +7,8 @@
 #include <vtkActor.h>
 #include <vtkProperty.h>
 
+#include <functional>
+
 using namespace iastudio;
 using namespace iastudio::ui;
 using namespace guitest;
@@ -33,6 +35,42 @@ TEST(GuiFramebuffer, CamShaftViewMatchesBaseline) {
   const ImageComparison differs = compareWithBaseline(
       changed, std::string(IASTUDIO_BASELINE_DIR) + "/gui-cam-shaft.png", 0.15, comparisonDir());
   EXPECT_FALSE(differs.passed) << differs.message;
+}
+
+TEST(GuiFramebuffer, ALargeModelIsDrawnInPartsAndAModelSetMeanwhileIsDrawnAsUsual) {
+  VtkViewWidget view;
+  view.resize(400, 300);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  struct PaintCounter : QObject {
+    int paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override {
+      paints += e->type() == QEvent::Paint;
+      return false;
+    }
+  } counter;
+  view.installEventFilter(&counter);
+  const auto runUntil = [](const std::function<bool()>& done, qint64 ms = 10000) {
+    QElapsedTimer clock;
+    clock.start();
+    while (!done() && clock.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 5);
+  };
+  // plate-holes-700: 2,112 curves, past ModelScene::kLightCurves.
+  auto large = std::make_shared<const Model>(buildExample("plate-holes-700"));
+  view.setModel(large);
+  EXPECT_EQ(view.scene()->reveal(), ModelScene::Reveal::Curves);
+  runUntil([&] { return view.scene()->reveal() == ModelScene::Reveal::Whole; });
+  EXPECT_EQ(view.scene()->reveal(), ModelScene::Reveal::Whole);
+  EXPECT_GE(counter.paints, 5) << "one frame per part";
+  // A model set before the last one's parts were drawn: its frames are drawn as usual.
+  view.setModel(large);
+  view.setModel(std::make_shared<const Model>(buildExample("cam-shaft")));
+  EXPECT_EQ(view.scene()->reveal(), ModelScene::Reveal::Whole);
+  runUntil([] { return false; }, 300);  // the first model's timers run out
+  const int before = counter.paints;
+  view.setHighlight(PickedEntity{EntityKind::Curve, 9});
+  runUntil([&] { return counter.paints > before; });
+  EXPECT_GT(counter.paints, before) << "a change after it was not drawn";
 }
 
 TEST_F(GuiTest, ClickOnASurfaceSelectsItEverywhere) {

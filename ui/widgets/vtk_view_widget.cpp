@@ -160,6 +160,8 @@ void VtkViewWidget::setModel(std::shared_ptr<const Model> model) {
   v.renderer->RemoveAllViewProps();
   box_ = model->boundingBox();
   scene_ = std::make_unique<ModelScene>(std::move(model));
+  // Whatever waited for the last model's parts is over: its timers find another scene.
+  revealPending_ = false;
   overlayPending_ = false;
   pendingOverlay_.reset();
   scene_->addTo(v.renderer);
@@ -208,7 +210,10 @@ void VtkViewWidget::clearModel() {
   vtk_->renderer->RemoveAllViewProps();
   scene_.reset();
   box_.reset();
-  requestFrame();
+  revealPending_ = false;
+  overlayPending_ = false;
+  pendingOverlay_.reset();
+  update();
 }
 
 void VtkViewWidget::setHighlight(std::optional<PickedEntity> entity) {
