@@ -24,9 +24,8 @@ ModelTree::ModelTree(QWidget* parent) : QTreeWidget(parent) {
   setColumnCount(2);
   setHeaderLabels({tr("Entity"), tr("Geometry")});
   header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-  // Every row one line high, and the name column sized from a sample of rows: laying out and
-  // measuring plate-holes-1000's 3,006 surfaces (every volume opens expanded) was about 28 ms
-  // of the GUI thread after the model opened.
+  // Every row one line high, and the name column sized from a sample of rows, not by measuring
+  // each of a large model's thousands (every volume opens expanded).
   setUniformRowHeights(true);
   header()->setResizeContentsPrecision(200);
   setSelectionMode(QAbstractItemView::SingleSelection);
