@@ -57,6 +57,8 @@ TEST_F(GuiTest, AThousandHolePlateOpensSolvesAndTakesEditsWithoutFreezingTheWind
   ASSERT_EQ(x.size(), 3012u);
   settle(300);
   const qint64 openGap = probe.stop();
+  window_->grab().save(QString(IASTUDIO_TEST_OUTPUT_DIR) +
+                       "/gui-plate-holes-1000.png");  // to look at
 
   // Goal edits as the curve table makes them; each is solved and drawn before the next.
   std::vector<qint64> editGaps;
