@@ -143,6 +143,10 @@ void StaticLayerPass::Render(const vtkRenderState* s) {
   }
   int w = 0, h = 0, x = 0, y = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  if (w <= 0 || h <= 0) {  // a window with no area yet: nothing to keep
+    renderOrdinary(s);
+    return;
+  }
   double lightTime = 0;
   vtkLightCollection* lights = ren->GetLights();
   lights->InitTraversal();
