@@ -10,6 +10,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -81,5 +82,14 @@ const iastudio::ModelSolution& waitForSolution(iastudio::ui::MainWindow& window)
 std::string comparisonDir();
 /// Everything the engine derived, as text: equal texts mean the same problem for the solver.
 std::string systemText(const iastudio::ConstraintSystem& s);
+
+/// Counts the paint events of the widget it is installed on (installEventFilter).
+struct PaintCounter : QObject {
+  int paints = 0;
+  bool eventFilter(QObject*, QEvent* e) override {
+    paints += e->type() == QEvent::Paint;
+    return false;
+  }
+};
 
 }  // namespace guitest

@@ -95,13 +95,7 @@ TEST_F(GuiTest, ASlowSolveOnAThousandHolePlateIsCancelledWhileTheViewKeepsPainti
       "97 c13 + 89 c16 + 83 c19 + 79 c22 + 73 c25 + 71 c28 + 67 c31 + 61 c34 + 59 c37 + "
       "53 c40 = 100007",
       "91 c43 + 87 c46 + 85 c49 + 77 c52 + 43 c55 = 30001 + c58"};
-  struct PaintCounter : QObject {
-    int paints = 0;
-    bool eventFilter(QObject*, QEvent* e) override {
-      paints += e->type() == QEvent::Paint;
-      return false;
-    }
-  } counter;
+  PaintCounter counter;
   window_->view()->installEventFilter(&counter);
   GapProbe probe;
   probe.start();

@@ -42,13 +42,7 @@ TEST(GuiFramebuffer, ALargeModelIsDrawnInPartsAndAModelSetMeanwhileIsDrawnAsUsua
   view.resize(400, 300);
   view.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-  struct PaintCounter : QObject {
-    int paints = 0;
-    bool eventFilter(QObject*, QEvent* e) override {
-      paints += e->type() == QEvent::Paint;
-      return false;
-    }
-  } counter;
+  PaintCounter counter;
   view.installEventFilter(&counter);
   const auto runUntil = [](const std::function<bool()>& done, qint64 ms = 10000) {
     QElapsedTimer clock;

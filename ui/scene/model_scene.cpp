@@ -382,7 +382,7 @@ void ModelScene::setCurveRatios(const std::vector<double>* ratios) {
       text->BoldOff();
     }
     ratioBar_ = bar;
-    ratioBar_->SetVisibility(reveal_ == Reveal::Whole);
+    applyVisibility();  // the bar waits for the last part of a first frame as the rest does
     if (renderer_) renderer_->AddViewProp(ratioBar_);
   }
   // The bar and its labels: the bar's box and a little room for the numbers beside it.

@@ -118,6 +118,12 @@ void StaticLayerPass::Render(const vtkRenderState* s) {
     renderOrdinary(s);
     return;
   }
+  int w = 0, h = 0, x = 0, y = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  if (w <= 0 || h <= 0) {  // a window with no area yet: nothing to keep
+    renderOrdinary(s);
+    return;
+  }
   lights_->Render(s);
 
   // Still props: opaque 3D actors the scene does not name live. A mapper's input is brought up
@@ -140,12 +146,6 @@ void StaticLayerPass::Render(const vtkRenderState* s) {
       }
     }
     live.push_back(p);
-  }
-  int w = 0, h = 0, x = 0, y = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
-  if (w <= 0 || h <= 0) {  // a window with no area yet: nothing to keep
-    renderOrdinary(s);
-    return;
   }
   double lightTime = 0;
   vtkLightCollection* lights = ren->GetLights();

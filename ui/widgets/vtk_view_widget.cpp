@@ -197,11 +197,7 @@ void VtkViewWidget::revealMore() {
     revealScheduled_ = false;
     if (scene_.get() != scene) return;
     scene->setReveal(static_cast<ModelScene::Reveal>(static_cast<int>(scene->reveal()) + 1));
-    if (overlayPending_ && scene->reveal() >= ModelScene::Reveal::Surfaces) {
-      overlayPending_ = false;
-      scene->setSweepOverlay(pendingOverlay_.get());
-      pendingOverlay_.reset();
-    }
+    if (scene->reveal() >= ModelScene::Reveal::Surfaces) applyPendingOverlay();
     update();
   });
 }
@@ -242,15 +238,20 @@ void VtkViewWidget::setSweepOverlay(const SweepOverlay* overlay) {
       QTimer::singleShot(kRevealDelayMs, this, [this, scene = scene_.get()] {
         if (scene_.get() != scene || !overlayPending_) return;
         scene->setReveal(ModelScene::Reveal::Surfaces);
-        overlayPending_ = false;
-        scene->setSweepOverlay(pendingOverlay_.get());
-        pendingOverlay_.reset();
+        applyPendingOverlay();
         update();
       });
     return;
   }
   scene_->setSweepOverlay(overlay);
   requestFrame();
+}
+
+void VtkViewWidget::applyPendingOverlay() {
+  if (!overlayPending_ || !scene_) return;
+  overlayPending_ = false;
+  scene_->setSweepOverlay(pendingOverlay_.get());
+  pendingOverlay_.reset();
 }
 
 bool VtkViewWidget::drawnInParts() const {

@@ -92,6 +92,8 @@ class VtkViewWidget : public QOpenGLWidget {
   void requestFrame();
   /// After a frame of a model drawn in parts: the next part on the next turn of the event loop.
   void revealMore();
+  /// The sweeps that waited for the surfaces' part, given to the scene now (if any waited).
+  void applyPendingOverlay();
   /// Whether this model's first frame and new sweeps are drawn in parts (large models).
   [[nodiscard]] bool drawnInParts() const;
 
