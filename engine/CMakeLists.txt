@@ -46,6 +46,7 @@ add_library(iastudio_engine STATIC
   src/constraints/settings.cpp
   src/constraints/user_constraint.cpp
   src/solve/component_solver.cpp
+  src/solve/counted_levels.cpp
   src/solve/curve_limits.cpp
   src/solve/domain_propagation.cpp
   src/solve/equality_elimination.cpp
@@ -64,6 +65,7 @@ add_library(iastudio_engine STATIC
   src/solve/model_problem.cpp
   src/solve/model_solve.cpp
   src/solve/neighbourhood_search.cpp
+  src/solve/join_cycles.cpp
   src/solve/parity_join.cpp
   src/solve/presolve.cpp
   src/solve/ratio_histogram.cpp

@@ -30,7 +30,9 @@ add_executable(iastudio_engine_tests
   engine/solve/equality_elimination_test.cpp
   engine/solve/feasibility_jump_test.cpp
   engine/solve/goal_ratios_test.cpp
+  engine/solve/join_cycles_test.cpp
   engine/solve/ilp_test.cpp
+  engine/solve/counted_levels_test.cpp
   engine/solve/curve_limits_test.cpp
   engine/solve/level_search_test.cpp
   engine/solve/least_squares_hints_test.cpp

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "solve/counted_levels.h"
 #include "solve/equality_elimination.h"
 #include "solve/feasibility_dive.h"
 #include "solve/feasibility_jump.h"
@@ -55,6 +56,9 @@ constexpr long kExactNodes = 200'000;
 // bisection's point, on a small budget: from a good point it often proves the optimum at once
 // (96 variables: 4 ms, against 73 ms of neighbourhoods), and when it does not it stops early.
 constexpr size_t kEarlyProofVariables = 150;
+// Counted levels (counted_levels.h) where the level method stops: a question per level and
+// count, each on the part with an indicator per entry and kept level, so small parts only.
+constexpr size_t kCountedLevelVariables = 150;
 constexpr long kEarlyProofNodes = 5000;
 // After the neighbourhood search, components up to this size get the exact search again: from
 // the improved point a proof is cheap (268 variables: 18 ms) where it was not from the first.
@@ -360,15 +364,29 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (bound.value >= largest * (1 - 1e-9)) bound.firstLevelProved = true, bound.value = largest;
   }
   trace.step("capped-dive bisection", largest);
+  LevelSearchState levelsStopped;
+  bool levelsRan = false;
   if (p.vars.size() <= kLevelSearchVariables && !paved && (small || !limits.stop())) {
+    levelsRan = true;
     LevelSearchLimits levels;
     levels.limits = limits;
     levels.lpVariables = kLpVariables;
-    const SearchResult r = levelSearch(p, *point, levels);
+    const SearchResult r = levelSearch(p, *point, levels, &levelsStopped);
     if (r.best) point = r.best;
     trace.step("level search", largestRatio(p, *point));
     if (r.status == SearchStatus::Optimal)
       return optimal(p, std::move(*point), method + " + level search");
+  }
+  if (p.vars.size() <= kCountedLevelVariables && !paved && (small || !limits.stop())) {
+    // Levels the level method could not settle (ties), with each level's count kept as a row.
+    CountedLevelLimits levels;
+    levels.limits = limits;
+    const SearchResult r =
+        countedLevelSearch(p, *point, levels, levelsRan ? &levelsStopped : nullptr);
+    if (r.best) point = r.best;
+    trace.step("counted levels", largestRatio(p, *point));
+    if (r.status == SearchStatus::Optimal)
+      return optimal(p, std::move(*point), method + " + counted levels");
   }
   if (p.vars.size() <= kEarlyProofVariables && (small || !limits.stop())) {
     SearchLimits proof = limits;

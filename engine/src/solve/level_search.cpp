@@ -36,8 +36,9 @@ enum class Check { Found, None, Unknown };
 class LevelSearch {
  public:
   LevelSearch(const SearchProblem& p, const std::vector<long>& start,
-              const LevelSearchLimits& limits)
+              const LevelSearchLimits& limits, LevelSearchState* stopped)
       : p_(p),
+        stopped_(stopped),
         limits_(limits),
         reduced_(eliminateEqualities(p)),
         prop_(reduced_.problem),
@@ -152,7 +153,7 @@ class LevelSearch {
       std::vector<int> still;
       for (int e : open)
         if (forced[static_cast<size_t>(e)])
-          settle(e, t);
+          settle(e, t), ++settledEntries_;
         else
           still.push_back(e);
       for (int e : at) forced[static_cast<size_t>(e)] = 0;
@@ -302,6 +303,7 @@ class LevelSearch {
 
   SearchResult finish(SearchResult& out, const std::vector<long>* point = nullptr) {
     if (point) x_ = *point;
+    if (stopped_) stopped_->domains = domain_, stopped_->settledEntries = settledEntries_;
     out.improved = compareRatioVectors(problemRatios(p_, x_), problemRatios(p_, start())) < 0;
     out.best = out.improved ? x_ : start();
     out.nodes = nodes_;
@@ -310,6 +312,7 @@ class LevelSearch {
   const std::vector<long>& start() const { return start_; }
 
   const SearchProblem& p_;
+  LevelSearchState* stopped_;
   const LevelSearchLimits& limits_;
   Eliminated reduced_;
   Propagator prop_;  ///< over reduced_, at the settled levels
@@ -321,14 +324,15 @@ class LevelSearch {
   std::vector<int> changed_;                   ///< narrow()'s scratch
   std::vector<char> forced_, witnessed_;       ///< per entry: run()'s flags, all 0 between levels
   std::vector<std::pair<long, long>> domain_;  ///< per variable: its bounds and settled caps
+  size_t settledEntries_ = 0;  ///< entries settled at their level (forced), from the top
   long nodes_ = 0;
 };
 
 }  // namespace
 
 SearchResult levelSearch(const SearchProblem& problem, const std::vector<long>& start,
-                         const LevelSearchLimits& limits) {
-  return LevelSearch(problem, start, limits).run();
+                         const LevelSearchLimits& limits, LevelSearchState* stopped) {
+  return LevelSearch(problem, start, limits, stopped).run();
 }
 
 }  // namespace iastudio

@@ -32,9 +32,19 @@ struct LevelSearchLimits {
   size_t lpVariables = 5000;
 };
 
+/// Where a search stopped: domains that every point as good as its best one keeps (the settled
+/// levels and the cap at the level it stopped on), and how many ratio entries, from the top of
+/// the vector, they settle (each forced entry at its level, every other one below it).
+struct LevelSearchState {
+  std::vector<std::pair<long, long>> domains;
+  size_t settledEntries = 0;
+};
+
 /// From `start` (a point of `problem`), the lexicographic optimum: Optimal with the optimum,
-/// or Stopped with the best point found (never worse than `start`). `nodes` counts dive nodes.
+/// or Stopped with the best point found (never worse than `start`) and, with `stopped`, where
+/// it stopped. `nodes` counts dive nodes.
 [[nodiscard]] SearchResult levelSearch(const SearchProblem& problem, const std::vector<long>& start,
-                                       const LevelSearchLimits& limits);
+                                       const LevelSearchLimits& limits,
+                                       LevelSearchState* stopped = nullptr);
 
 }  // namespace iastudio

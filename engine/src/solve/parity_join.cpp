@@ -24,6 +24,7 @@
 
 #include "iastudio/ratio.h"
 #include "solve/goal_ratios.h"
+#include "solve/join_cycles.h"
 
 // LEMON declares dualScale in its classes only; `dualScale * weight` with a multiprecision weight
 // binds it to a reference (an odr-use), which needs these definitions unless the optimiser folds
@@ -254,8 +255,8 @@ class ParityComponent {
   [[nodiscard]] const SearchProblem& problem() const { return p_; }
 
   /// The lexicographic optimum of the parity rows alone within [lo, hi] (ranges left out).
-  [[nodiscard]] Relaxation relax(const std::vector<long>& low,
-                                 const std::vector<long>& high) const {
+  [[nodiscard]] Relaxation relax(const std::vector<long>& low, const std::vector<long>& high,
+                                 const SearchLimits& limits) const {
     const size_t n = p_.vars.size();
     std::vector<Choice> choice(n);
     for (size_t k = 0; k < n; ++k) {
@@ -349,6 +350,9 @@ class ParityComponent {
         // Near neighbours only: an exact pairing of thousands of terminals takes minutes.
         moves = minimumJoin<double>(graph, approx, terminals,
                                     terminals.size() > kNearestTerminals ? kNearestTerminals : 0);
+        // Then the join's improving cycles, cancelled in the exact order: with no tie left to
+        // hide one, the join is the optimum after all (join_cycles.h).
+        if (moves) approximate = !cancelCycles(choice, graph.size(), *moves, limits);
       } else if (completeTooLarge) {
         return {};
       } else if (bits <= 63)
@@ -365,6 +369,29 @@ class ParityComponent {
       return {Relaxation::Kind::Point, std::move(x), approximate};
     }
     return {Relaxation::Kind::Point, std::move(x), false};
+  }
+
+  /// Improving cycles of the join `moves` cancelled: true when it is then proved optimal.
+  bool cancelCycles(const std::vector<Choice>& choice, size_t nodes, std::vector<char>& moves,
+                    const SearchLimits& limits) const {
+    std::vector<JoinEdge> edges;
+    std::vector<size_t> variableOf;
+    std::vector<char> edgeMoves;
+    const int freeNode = static_cast<int>(p_.rows.size());
+    for (size_t k = 0; k < choice.size(); ++k) {
+      const Choice& c = choice[k];
+      if (!c.canMove || oddRows_[k].empty()) continue;
+      JoinEdge e;
+      e.a = oddRows_[k][0];
+      e.b = oddRows_[k].size() == 2 ? oddRows_[k][1] : freeNode;
+      e.stay = c.fBest, e.move = c.fOther;
+      edges.push_back(std::move(e));
+      variableOf.push_back(k);
+      edgeMoves.push_back(moves[k]);
+    }
+    const JoinCycles result = cancelImprovingCycles(edges, nodes, edgeMoves, limits);
+    for (size_t i = 0; i < edges.size(); ++i) moves[variableOf[i]] = edgeMoves[i];
+    return result == JoinCycles::Optimal;
   }
 
   /// A row whose sum leaves its range at x, or -1.
@@ -419,7 +446,7 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
     std::vector<long> lo = rootLo, hi = rootHi;
     for (const auto& [k, l, h] : node.bounds)
       lo[static_cast<size_t>(k)] = l, hi[static_cast<size_t>(k)] = h;
-    Relaxation relaxed = known ? std::move(*known) : c.relax(lo, hi);
+    Relaxation relaxed = known ? std::move(*known) : c.relax(lo, hi, limits);
     if (relaxed.kind == Relaxation::Kind::TooLarge) tooLarge = true;
     approximate = approximate || relaxed.approximate;
     if (relaxed.kind != Relaxation::Kind::Point) return;
@@ -431,7 +458,7 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
     else
       open.push(std::move(node));
   };
-  Relaxation root = c.relax(rootLo, rootHi);
+  Relaxation root = c.relax(rootLo, rootHi, limits);
   if (root.kind == Relaxation::Kind::NoParity) return finished(ParityJoinStatus::Infeasible);
   consider({}, std::move(root));
   for (int explored = 0; !open.empty() && !tooLarge; ++explored) {

@@ -21,8 +21,11 @@
 // algorithm does the matching and stays inside parity_join.cpp. Beyond 512 bits (thousands of
 // distinct ratios, e.g. goals that all differ) the weights become f^a with a chosen so the largest
 // ratio weighs about a million, and each odd row pairs only with its 24 nearest (a maximum
-// matching, leftovers paired greedily): a good first point in a second, reported as Stopped, never
-// as Optimal; the general method then improves it and bounds its largest ratio.
+// matching, leftovers paired greedily): a good first join fast, whose improving cycles are then
+// cancelled in the exact order (join_cycles.h). With no ratio one move adds tied (within the
+// tolerance) to one another move removes, no improving cycle left proves the join optimal;
+// otherwise it is reported as Stopped, and the general method improves it and bounds its
+// largest ratio.
 
 #include <vector>
 

@@ -5,47 +5,18 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <random>
 
 #include "iastudio/ratio.h"
 #include "solve/feasibility_dive.h"
+#include "support/search_enumeration.h"
+#include "support/search_variables.h"
 
 using namespace iastudio;
 
 namespace {
 
-SearchVariable goal(double g, long lo = 1, long hi = 12) {
-  SearchVariable v;
-  v.lo = lo, v.hi = hi;
-  v.goals = {{g, 1, 0}};
-  return v;
-}
-
-struct Enumerated {
-  std::vector<double> best;  ///< the lexicographically smallest ratio vector
-  std::vector<long> worst;   ///< a point with the largest one
-};
-
-/// Every point in the (finite) domains.
-std::optional<Enumerated> enumerate(const SearchProblem& p) {
-  std::vector<long> x(p.vars.size());
-  std::optional<Enumerated> best;
-  std::vector<double> worst;
-  std::function<void(size_t)> walk = [&](size_t j) {
-    if (j == x.size()) {
-      if (!satisfies(p, x)) return;
-      const std::vector<double> f = problemRatios(p, x);
-      if (!best) best = Enumerated{f, x}, worst = f;
-      if (compareRatioVectors(f, best->best) < 0) best->best = f;
-      if (compareRatioVectors(f, worst) > 0) best->worst = x, worst = f;
-      return;
-    }
-    for (long v = p.vars[j].lo; v <= p.vars[j].hi; ++v) x[j] = v, walk(j + 1);
-  };
-  walk(0);
-  return best;
-}
+SearchVariable goal(double g, long lo = 1, long hi = 12) { return test::withGoal(g, lo, hi); }
 
 }  // namespace
 
@@ -86,29 +57,9 @@ TEST(LevelSearch, AgreesWithEnumerationOn300RandomProblems) {
       p.vars.push_back(v);
     }
     for (int r = uniform(1, 4); r > 0; --r) {
-      SearchRow row;
-      for (int j = 0; j < n; ++j)
-        if (uniform(0, 1) && static_cast<int>(row.terms.size()) < 5)
-          row.terms.push_back({j, uniform(1, 3) * (uniform(0, 1) ? 1 : -1)});
-      if (row.terms.size() < 2) continue;
-      const long rhs = uniform(-4, 10);
-      switch (uniform(0, 3)) {
-        case 0:
-          row.lo = row.hi = rhs;
-          break;
-        case 1:
-          row.hi = rhs;
-          break;
-        case 2:
-          row.lo = rhs;
-          break;
-        default:
-          row.lo = rhs, row.even = true, row.residue = static_cast<int>(rhs & 1);
-          break;
-      }
-      p.rows.push_back(row);
+      if (auto row = test::randomSearchRow(uniform, n, 3, -4, 10)) p.rows.push_back(*row);
     }
-    const auto all = enumerate(p);
+    const auto all = test::enumerate(p);
     if (!all) continue;
     const SearchResult r = levelSearch(p, all->worst, LevelSearchLimits{});
     ASSERT_EQ(r.status, SearchStatus::Optimal);

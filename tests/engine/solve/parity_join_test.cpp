@@ -214,23 +214,45 @@ TEST(ParityJoin, CubitPavedProblemsAreOptimalAndNoWorseThanIIA) {
   }
 }
 
-TEST(ParityJoin, ManyDistinctGoalsGetANearPairingJoinWhoseLargestRatioIsProved) {
+TEST(ParityJoin, ManyDistinctGoalsAreProvedOptimalByCancellingTheJoinsImprovingCycles) {
   // Perturbed goals give ~1300 distinct ratios: too many for exact weights, and hundreds of odd
-  // rows, which pair with near neighbours only. The point is not claimed optimal; its largest
-  // ratio is, by the level bound. pave1_CC's part (5,046 classes) is beyond lp_solve's size,
-  // where the first point came from the relaxation instead and the join's was lost (max f 93.6
-  // again, 2.3 s of bisection back to 5, a worse vector from rank 5).
+  // rows, which pair with near neighbours only; cancelling the join's improving cycles then
+  // proves it optimal (join_cycles.h). pave1_CC's part (5,046 classes) is beyond lp_solve's
+  // size, where the first point once came from the relaxation instead and the join's was lost.
   for (const char* name : {"scale_fin_pave4_AA", "scale_fin_pave1_CC"}) {
     SCOPED_TRACE(name);
     const Problem p = bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem(name)), 7);
     SolveOptions o;
     o.timeLimitSeconds = 30;
     const SolveResult r = solveProblem(p, o);
-    ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
+    ASSERT_EQ(r.status, SolveStatus::Optimal) << r.explanation;
     EXPECT_TRUE(checkSolution(p, r.x).none());
     ASSERT_EQ(r.componentReports.size(), 1U);
-    EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
-        << r.componentReports[0].method;
-    EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
+    EXPECT_EQ(r.componentReports[0].method, "parity join");
+    if (std::string(name) == "scale_fin_pave4_AA") {
+      // The general method on its own, given seconds, finds nothing better.
+      SolveOptions general = generalMethodOnly();
+      general.timeLimitSeconds = 5;
+      const SolveResult g = solveProblem(p, general);
+      ASSERT_TRUE(g.status == SolveStatus::Optimal || g.status == SolveStatus::Feasible);
+      EXPECT_LE(compareRatioVectors(r.ratios, g.ratios), 0);
+    }
   }
+}
+
+TEST(ParityJoin, NearTiesLeaveTheJoinUnprovedWithItsLargestRatioProved) {
+  // pave1_DD's perturbed goals put two ratios within the tolerance of each other (1.15417100772
+  // and 1.15417100706) where a cycle could hide behind them: the point is not claimed optimal;
+  // its largest ratio is, by the level bound.
+  const Problem p =
+      bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem("scale_fin_pave1_DD")), 7);
+  SolveOptions o;
+  o.timeLimitSeconds = 30;
+  const SolveResult r = solveProblem(p, o);
+  ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
+  EXPECT_TRUE(checkSolution(p, r.x).none());
+  ASSERT_EQ(r.componentReports.size(), 1U);
+  EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
+      << r.componentReports[0].method;
+  EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
 }
