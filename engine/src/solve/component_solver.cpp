@@ -57,8 +57,12 @@ constexpr long kExactNodes = 200'000;
 // (96 variables: 4 ms, against 73 ms of neighbourhoods), and when it does not it stops early.
 constexpr size_t kEarlyProofVariables = 150;
 // Counted levels (counted_levels.h) where the level method stops: a question per level and
-// count, each on the part with an indicator per entry and kept level, so small parts only.
-constexpr size_t kCountedLevelVariables = 150;
+// count, each on the part with an indicator per entry and kept level, so small parts only
+// (Top.brep's 256-variable part needs it: IIA's vector was better from rank 9), on a budget by
+// size: where its questions stay undecided the neighbourhoods after it do better with the
+// time, and a goal edit re-solves such a part each time.
+constexpr size_t kCountedLevelVariables = 400;
+constexpr double kCountedSeconds = 0.1, kCountedSecondsPerVariable = 0.004;
 constexpr long kEarlyProofNodes = 5000;
 // After the neighbourhood search, components up to this size get the exact search again: from
 // the improved point a proof is cheap (268 variables: 18 ms) where it was not from the first.
@@ -381,6 +385,14 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     // Levels the level method could not settle (ties), with each level's count kept as a row.
     CountedLevelLimits levels;
     levels.limits = limits;
+    // A budget by size: where its questions stay undecided, the neighbourhoods after it do
+    // better with the time (and a goal edit on such a part is re-solved each time).
+    levels.limits.deadline =
+        std::min(limits.deadline,
+                 SolveClock::now() +
+                     std::chrono::duration_cast<SolveClock::duration>(std::chrono::duration<double>(
+                         kCountedSeconds +
+                         kCountedSecondsPerVariable * static_cast<double>(p.vars.size()))));
     const SearchResult r =
         countedLevelSearch(p, *point, levels, levelsRan ? &levelsStopped : nullptr);
     if (r.best) point = r.best;

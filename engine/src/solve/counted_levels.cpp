@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
+#include <tuple>
 #include <utility>
 
 #include "iastudio/ratio.h"
@@ -173,16 +175,24 @@ class CountedLevels {
     std::vector<long> hints = x_;
     auto count = [&](const Level& l) {
       if (l.count == 0) return true;
-      std::vector<int> indicators;
-      size_t above = 0;  // entries above the level in every point of their domain
+      // One indicator per variable and range under the level, weighted by the entries it
+      // stands for (an equality class often carries several curves of one length).
+      std::map<std::tuple<int, long, long>, size_t> shared;
+      std::vector<std::pair<int, long>> indicators;  // (variable, weight)
+      size_t above = 0, couldBe = 0;  // entries above the level at every value; that may be
       for (const Entry& e : entries_) {
-        // Copied: the indicators pushed below move q.vars.
         const long lo = q.vars[static_cast<size_t>(e.var)].lo;
         const long hi = q.vars[static_cast<size_t>(e.var)].hi;
         const auto [a, b] = valuesUnderCap(e.alone, l.level);
         if (a <= lo && hi <= b) continue;  // never above
         if (a > b || b < lo || a > hi) {
           ++above;
+          continue;
+        }
+        ++couldBe;
+        const auto [at, added] = shared.try_emplace({e.var, a, b}, indicators.size());
+        if (!added) {
+          ++indicators[at->second].second;
           continue;
         }
         const int y = static_cast<int>(q.vars.size());
@@ -204,12 +214,12 @@ class CountedLevels {
           r.hi = b;
           q.rows.push_back(std::move(r));
         }
-        indicators.push_back(y);
+        indicators.push_back({y, 1});
       }
       if (above > l.count) return false;
-      if (above + indicators.size() <= l.count) return true;  // no point can break it
+      if (above + couldBe <= l.count) return true;  // no point can break it
       SearchRow r;
-      for (int y : indicators) r.terms.push_back({y, 1});
+      for (const auto& [y, weight] : indicators) r.terms.push_back({y, weight});
       r.hi = static_cast<long>(l.count - above);
       q.rows.push_back(std::move(r));
       return true;

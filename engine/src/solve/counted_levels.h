@@ -30,7 +30,7 @@ struct CountedLevelLimits {
   SearchLimits limits;         ///< the whole search's deadline and interrupt
   long nodesPerCheck = 20000;  ///< each question's dive
   int diveMilliseconds = 100;  ///< and its time
-  int lpMilliseconds = 200;    ///< each question's lp_solve, when the dive cannot decide
+  int lpMilliseconds = 1000;   ///< each question's lp_solve, when the dive cannot decide
 };
 
 /// From `start` (a point of `problem`): Optimal with the lexicographic optimum, or Stopped with
