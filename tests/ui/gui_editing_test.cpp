@@ -417,16 +417,17 @@ TEST_F(GuiTest, AnEditMakesANewSystemAndLeavesTheOneOthersHoldIntact) {
 }
 
 TEST_F(GuiTest, ARunningSolveShowsItsTimeAndCancelKeepsItsBestPointSoFar) {
-  // Two knapsack-like user rows over hole circles make a solve of seconds (the exact search
-  // cannot prove it quickly): the status bar counts it, Cancel stops it, its best point so far
-  // is shown with what it means, and the window handled events all the while.
+  // Two knapsack-like user rows over hole circles make a solve of a second or more (the exact
+  // search cannot prove it; rows of two-digit primes are proved optimal in 0.05 s since counted
+  // levels): the status bar counts it, Cancel stops it, its best point so far is shown with what
+  // it means, and the window handled events all the while.
   ASSERT_TRUE(window_->openModel("example:plate-holes-16"));
   waitForSolution(*window_);
   Settings s = window_->session()->settings();
   s.constraints = {
-      "97 c13 + 89 c16 + 83 c19 + 79 c22 + 73 c25 + 71 c28 + 67 c31 + 61 c34 + 59 c37 + "
-      "53 c40 = 100007",
-      "91 c43 + 87 c46 + 85 c49 + 77 c52 + 43 c55 = 30001 + c58"};
+      "997 c13 + 991 c16 + 983 c19 + 977 c22 + 971 c25 + 967 c28 + 953 c31 + 947 c34 + "
+      "941 c37 + 937 c40 = 1000003",
+      "991 c43 + 887 c46 + 857 c49 + 773 c52 + 743 c55 = 300007 + c58"};
   ASSERT_FALSE(window_->session()->edit("Knapsack rows", s).has_value());
   SolveIndicator* indicator = window_->solveIndicator();
   QElapsedTimer clock;
