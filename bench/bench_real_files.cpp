@@ -17,7 +17,9 @@
 #include "iastudio/error.h"
 #include "iastudio/gmsh_check.h"
 #include "iastudio/model_io.h"
+#include "iastudio/model_problem.h"
 #include "iastudio/model_solve.h"
+#include "iastudio/problem_json.h"
 #include "timing.h"
 
 using namespace iastudio;
@@ -79,6 +81,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-gmsh", noGmsh, "skip the Gmsh check");
   app.add_option("--output", output, "write the Markdown table here");
   app.add_option("--root", root, "folder searched when no file is given");
+  std::string problems;
+  app.add_option("--write-problems", problems,
+                 "also write each model's interval problem (ia-problem/1) here, for "
+                 "iastudio-bench-solver --set files");
   app.add_option("FILE", files, "model files");
   CLI11_PARSE(app, argc, argv);
   if (files.empty()) {
@@ -130,6 +136,12 @@ int main(int argc, char** argv) {
             << " volumes; first unswept: " << cell(firstLine(system.unswept.front())) << " | ";
     }
     const std::string how = swept == 0 ? "surface schemes" : "sweeps";
+    if (!problems.empty()) {
+      fs::create_directories(problems);
+      Problem problem = problemFromSystem(model, system);
+      problem.name = fs::path(file).filename().string();
+      std::ofstream(fs::path(problems) / (problem.name + ".json")) << problemToJson(problem);
+    }
     const ModelSolution s = solveModel(model, system, limit);
     const SolveStatus st = s.result.status;
     solved += st == SolveStatus::Optimal || st == SolveStatus::Feasible;

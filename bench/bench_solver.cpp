@@ -40,8 +40,24 @@ struct Case {
   Problem problem;
 };
 
-std::vector<Case> cases(const std::string& set, const fs::path& problems, int seeds) {
+std::vector<Case> cases(const std::string& set, const fs::path& problems, int seeds,
+                        const std::string& folder) {
   std::vector<Case> out;
+  if (set == "files") {
+    // Every ia-problem/1 file of a folder (e.g. the real files' problems that
+    // iastudio-bench-real-files --write-problems wrote).
+    std::vector<fs::path> found;
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.path().extension() == ".json" || e.path().extension() == ".gz")
+        found.push_back(e.path());
+    std::sort(found.begin(), found.end());
+    for (const fs::path& f : found) {
+      Problem p = readProblemFile(f.string());
+      if (p.name.empty()) p.name = f.stem().string();
+      out.push_back({"files", p.name, std::move(p)});
+    }
+    return out;
+  }
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(problems / "cubit")) files.push_back(e.path());
   std::sort(files.begin(), files.end());
@@ -191,8 +207,10 @@ int main(int argc, char** argv) {
   int runs = 3, seeds = 1;
   double limit = 60;
   std::string problems = IASTUDIO_BENCH_PROBLEMS_DIR;
-  app.add_option("--set", set, "all, cubit, perturbed, mixed or random")
-      ->check(CLI::IsMember({"all", "cubit", "perturbed", "mixed", "random"}));
+  std::string folder;
+  app.add_option("--set", set, "all, cubit, perturbed, mixed, random, or files (--files)")
+      ->check(CLI::IsMember({"all", "cubit", "perturbed", "mixed", "random", "files"}));
+  app.add_option("--files", folder, "the folder of ia-problem/1 files of --set files");
   app.add_option("--runs", runs, "runs per problem and solver (median)")->check(CLI::Range(1, 99));
   app.add_option("--time-limit", limit, "our time limit per solve, seconds")
       ->check(CLI::PositiveNumber);
@@ -214,7 +232,11 @@ int main(int argc, char** argv) {
            "presolve |\n"
         << "| --- | --- | ---: | ---: | --- | ---: | ---: | --- | --- | --- | ---: | ---: | ---: | "
            "--- |\n";
-  for (const Case& c : cases(set, problems, seeds)) {
+  if (set == "files" && folder.empty()) {
+    std::cerr << "--set files needs --files DIR\n";
+    return 2;
+  }
+  for (const Case& c : cases(set, problems, seeds, folder)) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     const fs::path file = scratch / (c.name + ".json");
     { std::ofstream(file) << problemToJson(c.problem); }
