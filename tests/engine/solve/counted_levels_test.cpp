@@ -60,8 +60,9 @@ TEST(CountedLevels, FewestCurvesOfGoalOneAtTwoWhereParityForcesSome) {
 
 TEST(CountedLevels, AgreesWithEnumerationOn800TieHeavyRandomProblems) {
   // Rows of every kind over 2 to 5 of 2 to 7 variables, goals mostly from {1, 2, 3} (ties at
-  // every level), some variables with two goals, some without; half start from the worst
-  // point, half from where a level method with no fallback budget stopped.
+  // every level), some variables with two goals (one of them sometimes mirrored), some without;
+  // half start from the worst point, half from where a level method with no fallback budget
+  // stopped.
   std::mt19937 rng(20261224);
   auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
   int solved = 0, proved = 0, fromLevels = 0, levelsStopped = 0;
@@ -73,9 +74,13 @@ TEST(CountedLevels, AgreesWithEnumerationOn800TieHeavyRandomProblems) {
       SearchVariable v;
       v.lo = uniform(0, 1), v.hi = v.lo + uniform(3, n <= 5 ? 6 : 4);
       const int goals = uniform(0, 5) == 0 ? 0 : uniform(0, 4) == 0 ? 2 : 1;
-      for (int g = 0; g < goals; ++g)
+      for (int g = 0; g < goals; ++g) {
+        // A second member is sometimes mirrored (an equality class x_b = 10 - x_a).
+        const int scale = g == 1 && uniform(0, 1) ? -1 : 1;
         v.goals.push_back(
-            {uniform(0, 9) < 7 ? static_cast<double>(uniform(1, 3)) : uniform(4, 40) / 4.0, 1, 0});
+            {uniform(0, 9) < 7 ? static_cast<double>(uniform(1, 3)) : uniform(4, 40) / 4.0, scale,
+             scale < 0 ? 10 : 0});
+      }
       p.vars.push_back(v);
     }
     for (int r = uniform(1, 4); r > 0; --r) {
