@@ -385,6 +385,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     // Levels the level method could not settle (ties), with each level's count kept as a row.
     CountedLevelLimits levels;
     levels.limits = limits;
+    levels.lpVariables = kLpVariables;
     // A budget by size: where its questions stay undecided, the neighbourhoods after it do
     // better with the time (and a goal edit on such a part is re-solved each time).
     levels.limits.deadline =

@@ -15,26 +15,16 @@
 #include "solve/feasibility_dive.h"
 #include "solve/goal_ratios.h"
 #include "solve/lp_feasibility.h"
+#include "solve/ratio_entries.h"
 
 namespace iastudio {
 
 namespace {
 
-// "Below t": ratios within compareRatios' tolerance of t count as t (as in the level method).
-constexpr double kBelow = 1 - 2e-9;
-// Below an infinite ratio (a goal's curve at x <= 0): any finite one.
-constexpr double kFinite = 1e12;
-// "At most t": the same tolerance on the other side.
+// "At most t": compareRatios' tolerance on the other side of belowLevel's.
 constexpr double kAtMost = 1 + 2e-9;
-// Bisect while the point's value is this far above the floor; closer, step below it.
-constexpr double kBisectAbove = 1.02;
-// lp_solve answers questions on problems up to this size only (component_solver.cpp's reason).
-constexpr size_t kLpVariables = 5000;
 
-struct Entry {
-  int var;
-  SearchVariable alone;  ///< the variable's domain-free copy with this one goal member
-};
+using Entry = RatioEntry;
 
 /// "At most `count` entries above `level`."
 struct Level {
@@ -56,12 +46,7 @@ class CountedLevels {
                     std::min(base_[k].second, from->domains[k].second)};
       settledFrom_ = from->settledEntries;
     }
-    for (size_t k = 0; k < p.vars.size(); ++k)
-      for (const GoalMember& m : p.vars[k].goals) {
-        Entry e{static_cast<int>(k), {}};
-        e.alone.goals = {m};
-        entries_.push_back(std::move(e));
-      }
+    entries_ = ratioEntries(p);
   }
 
   SearchResult run() {
@@ -115,7 +100,7 @@ class CountedLevels {
   }
 
  private:
-  static double below(double t) { return std::isinf(t) ? kFinite : t * kBelow; }
+  static double below(double t) { return belowLevel(t); }
   [[nodiscard]] double ratio(const Entry& e, const std::vector<long>& x) const {
     const GoalMember& m = e.alone.goals[0];
     return goalRatio(m.goal, m.scale * x[static_cast<size_t>(e.var)] + m.offset);
@@ -236,7 +221,7 @@ class CountedLevels {
     // lp_solve, whose relaxation sums the indicators where propagation sees each row alone.
     const Answer a = dive(q, hints);
     if (a != Answer::Unknown) return a;
-    if (q.vars.size() > kLpVariables || limits_.limits.stop()) return Answer::Unknown;
+    if (q.vars.size() > limits_.lpVariables || limits_.limits.stop()) return Answer::Unknown;
     SearchLimits lpLimits = limits_.limits;
     lpLimits.deadline = std::min(
         lpLimits.deadline, SolveClock::now() + std::chrono::milliseconds(limits_.lpMilliseconds));

@@ -31,6 +31,8 @@ struct CountedLevelLimits {
   long nodesPerCheck = 20000;  ///< each question's dive
   int diveMilliseconds = 100;  ///< and its time
   int lpMilliseconds = 1000;   ///< each question's lp_solve, when the dive cannot decide
+  /// lp_solve answers questions up to this size only (component_solver.cpp's kLpVariables).
+  size_t lpVariables = 5000;
 };
 
 /// From `start` (a point of `problem`): Optimal with the lexicographic optimum, or Stopped with

@@ -11,25 +11,17 @@
 #include "solve/feasibility_dive.h"
 #include "solve/goal_ratios.h"
 #include "solve/lp_feasibility.h"
+#include "solve/ratio_entries.h"
 
 namespace iastudio {
 
 namespace {
 
-// "Below t" as a cap: ratios within compareRatios' tolerance of t count as t.
-constexpr double kBelow = 1 - 2e-9;
-// Below an infinite ratio (a goal's curve at x <= 0): any finite one.
-constexpr double kFinite = 1e12;
-// Bisect while the point's level is this far above the proved floor; closer, step below it.
-constexpr double kBisectAbove = 1.02;
 // lp_solve decides a box the dive could not within this fraction of the time left.
 constexpr int kLpShare = 8;
 constexpr int kLpMilliseconds = 200;
 
-struct Entry {
-  int var;
-  SearchVariable alone;  ///< the variable's domain-free copy with this one goal member
-};
+using Entry = RatioEntry;
 
 enum class Check { Found, None, Unknown };
 
@@ -43,16 +35,11 @@ class LevelSearch {
         reduced_(eliminateEqualities(p)),
         prop_(reduced_.problem),
         x_(start) {
+    entries_ = ratioEntries(p);
     entriesOf_.resize(p.vars.size());
-    for (size_t k = 0; k < p.vars.size(); ++k) {
-      domain_.push_back({p.vars[k].lo, p.vars[k].hi});
-      for (const GoalMember& m : p.vars[k].goals) {
-        Entry e{static_cast<int>(k), {}};
-        e.alone.goals = {m};
-        entriesOf_[k].push_back(static_cast<int>(entries_.size()));
-        entries_.push_back(std::move(e));
-      }
-    }
+    for (const SearchVariable& v : p.vars) domain_.push_back({v.lo, v.hi});
+    for (size_t e = 0; e < entries_.size(); ++e)
+      entriesOf_[static_cast<size_t>(entries_[e].var)].push_back(static_cast<int>(e));
     least_.assign(entries_.size(), 0);
     forced_.assign(entries_.size(), 0);
     witnessed_.assign(entries_.size(), 0);
@@ -164,7 +151,7 @@ class LevelSearch {
   }
 
  private:
-  static double below(double t) { return std::isinf(t) ? kFinite : t * kBelow; }
+  static double below(double t) { return belowLevel(t); }
   double ratio(int e, const std::vector<long>& x) const {
     const Entry& en = entries_[static_cast<size_t>(e)];
     const GoalMember& m = en.alone.goals[0];

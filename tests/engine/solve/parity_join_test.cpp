@@ -214,6 +214,26 @@ TEST(ParityJoin, CubitPavedProblemsAreOptimalAndNoWorseThanIIA) {
   }
 }
 
+namespace {
+
+/// A Cubit problem with goals from a seeded random length and size (seed 7), solved in 30 s at
+/// most: every row kept, one part, and the parity join its method.
+std::pair<Problem, SolveResult> solvedPerturbed(const char* name) {
+  Problem p = bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem(name)), 7);
+  SolveOptions o;
+  o.timeLimitSeconds = 30;
+  SolveResult r = solveProblem(p, o);
+  EXPECT_TRUE(checkSolution(p, r.x).none());
+  EXPECT_EQ(r.componentReports.size(), 1U);
+  if (!r.componentReports.empty()) {
+    EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
+        << r.componentReports[0].method;
+  }
+  return {std::move(p), std::move(r)};
+}
+
+}  // namespace
+
 TEST(ParityJoin, ManyDistinctGoalsAreProvedOptimalByCancellingTheJoinsImprovingCycles) {
   // Perturbed goals give ~1300 distinct ratios: too many for exact weights, and hundreds of odd
   // rows, which pair with near neighbours only; cancelling the join's improving cycles then
@@ -221,12 +241,8 @@ TEST(ParityJoin, ManyDistinctGoalsAreProvedOptimalByCancellingTheJoinsImprovingC
   // size, where the first point once came from the relaxation instead and the join's was lost.
   for (const char* name : {"scale_fin_pave4_AA", "scale_fin_pave1_CC"}) {
     SCOPED_TRACE(name);
-    const Problem p = bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem(name)), 7);
-    SolveOptions o;
-    o.timeLimitSeconds = 30;
-    const SolveResult r = solveProblem(p, o);
+    const auto [p, r] = solvedPerturbed(name);
     ASSERT_EQ(r.status, SolveStatus::Optimal) << r.explanation;
-    EXPECT_TRUE(checkSolution(p, r.x).none());
     ASSERT_EQ(r.componentReports.size(), 1U);
     EXPECT_EQ(r.componentReports[0].method, "parity join");
     if (std::string(name) == "scale_fin_pave4_AA") {
@@ -244,15 +260,7 @@ TEST(ParityJoin, NearTiesLeaveTheJoinUnprovedWithItsLargestRatioProved) {
   // pave1_DD's perturbed goals put two ratios within the tolerance of each other (1.15417100772
   // and 1.15417100706) where a cycle could hide behind them: the point is not claimed optimal;
   // its largest ratio is, by the level bound.
-  const Problem p =
-      bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem("scale_fin_pave1_DD")), 7);
-  SolveOptions o;
-  o.timeLimitSeconds = 30;
-  const SolveResult r = solveProblem(p, o);
+  const auto [p, r] = solvedPerturbed("scale_fin_pave1_DD");
   ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
-  EXPECT_TRUE(checkSolution(p, r.x).none());
-  ASSERT_EQ(r.componentReports.size(), 1U);
-  EXPECT_EQ(r.componentReports[0].method.rfind("parity join", 0), 0U)
-      << r.componentReports[0].method;
   EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
 }
