@@ -1,7 +1,8 @@
 // The solver against the anchor (Sandia's IIA), side by side on three sets, and a Markdown table:
 //   cubit      Cubit's own problems (bench/problems/cubit);
 //   perturbed  the same with goals from a seeded random length and size (problem_generators.h);
-//   mixed      generated assemblies of swept, mapped and paved blocks (problem_generators.h);
+//   mixed      generated assemblies of swept, mapped and paved blocks (problem_generators.h),
+//              with some curves fixed and bounded, and larger ones with none;
 //   random     random sparse rows of every sense with a planted point (problem_generators.h).
 // For each problem: our status, largest ratio, the sorted ratio vector against IIA's (first
 // differing rank), violations by the independent check (ours and IIA's), median seconds of
@@ -83,6 +84,19 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems, int se
       bench::AssemblyShape shape;
       shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = seed++;
       bench::GeneratedProblem g = bench::assemblyProblem(shape);
+      out.push_back({"mixed", g.problem.name, std::move(g.problem)});
+    }
+    // The same kind with no curve fixed or bounded (a model before the user pins anything):
+    // every row homogeneous, so twice any point of the equalities keeps every paved face.
+    seed = 61;
+    for (const auto& [blocks, layers] :
+         std::vector<std::pair<int, int>>{{60, 4}, {250, 8}, {500, 10}, {800, 16}}) {
+      bench::AssemblyShape shape;
+      shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = seed++;
+      shape.fixed = shape.bounded = 0;
+      bench::GeneratedProblem g = bench::assemblyProblem(shape);
+      g.problem.name = "assembly-free-" + std::to_string(blocks) + "x" + std::to_string(layers) +
+                       "-" + std::to_string(shape.seed);
       out.push_back({"mixed", g.problem.name, std::move(g.problem)});
     }
   }

@@ -67,10 +67,13 @@ add_library(iastudio_engine STATIC
   src/solve/neighbourhood_search.cpp
   src/solve/join_cycles.cpp
   src/solve/parity_join.cpp
+  src/solve/parity_lift.cpp
+  src/solve/parity_lift_dive.cpp
   src/solve/presolve.cpp
   src/solve/ratio_histogram.cpp
   src/solve/problem.cpp
   src/solve/refutation.cpp
+  src/solve/row_components.cpp
   src/solve/solve_cache.cpp
   src/solve/solver.cpp
   src/io/constraint_json.cpp

@@ -33,6 +33,9 @@ add_executable(iastudio_engine_tests
   engine/solve/join_cycles_test.cpp
   engine/solve/ilp_test.cpp
   engine/solve/counted_levels_test.cpp
+  engine/solve/parity_lift_test.cpp
+  engine/solve/parity_lift_dive_test.cpp
+  engine/solve/row_components_test.cpp
   engine/solve/curve_limits_test.cpp
   engine/solve/level_search_test.cpp
   engine/solve/least_squares_hints_test.cpp

@@ -22,6 +22,7 @@
 #include "solve/lp_feasibility.h"
 #include "solve/neighbourhood_search.h"
 #include "solve/parity_join.h"
+#include "solve/parity_lift_dive.h"
 #include "solve/relaxation_dive.h"
 #include "solve/relaxation_point.h"
 
@@ -124,11 +125,11 @@ ComponentOutcome optimal(const SearchProblem& p, std::vector<long> x, std::strin
   return out;
 }
 
-/// The same limits with a deadline a quarter of the time left away.
-SearchLimits quarterOfTimeLeft(const SearchLimits& limits) {
+/// The same limits with a deadline 1 / parts of the time left away.
+SearchLimits shareOfTimeLeft(const SearchLimits& limits, int parts) {
   SearchLimits out = limits;
   const auto now = SolveClock::now();
-  if (limits.deadline > now) out.deadline = now + (limits.deadline - now) / 4;
+  if (limits.deadline > now) out.deadline = now + (limits.deadline - now) / parts;
   return out;
 }
 
@@ -217,6 +218,15 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (r.best) point = r.best, method = how;
     return std::isinf(cap) && r.status == SearchStatus::Infeasible;
   };
+  // Where parity rows make dives thrash: the points of one residue mod 2, a parity-free problem.
+  const bool hasParity =
+      std::any_of(p.rows.begin(), p.rows.end(), [](const SearchRow& r) { return r.even; });
+  std::unique_ptr<ParityLiftDive> lifter;  // made when first needed
+  auto liftedDive = [&](double cap, const std::vector<long>& reference,
+                        const std::vector<double>* relaxedPoint, const SearchLimits& attempt) {
+    if (!lifter) lifter = std::make_unique<ParityLiftDive>(p);
+    return lifter->dive(cap, reference, relaxedPoint, attempt, kDiveNodesPerVariable);
+  };
   // The relaxation, made when first needed and where its factorisation fits the time left.
   std::unique_ptr<RelaxationPoint> relaxation;
   bool relaxationTried = false;
@@ -242,7 +252,15 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (!r) return std::nullopt;
     const std::vector<double> x = r->solve(cap, attempt);
     if (x.empty()) return std::nullopt;
-    std::optional<std::vector<long>> found = relaxationDive(p, reduced, x, cap, attempt);
+    if (hasParity) {
+      // The relaxation drops parities: its rounded point breaks paved faces by the thousand,
+      // and the dives near it thrash (assembly-500x10's 17,800 variables: 4 s, no point).
+      std::vector<long> rounded(x.size());
+      for (size_t k = 0; k < x.size(); ++k) rounded[k] = std::lround(x[k]);
+      ParityLiftDive::Outcome lifted = liftedDive(cap, rounded, &x, attempt);
+      if (lifted.x) return lifted.x;
+    }
+    std::optional<std::vector<long>> found = relaxationDive(p, x, cap, attempt);
     if (found && !satisfies(p, *found)) found.reset();
     return found;
   };
@@ -253,16 +271,23 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // its point of max f 5 was replaced, the bisection took 2.3 s to get back to 5 and the vector
   // ended worse from rank 5).
   if (!lpFits && !point) {
-    if ((point = nearRelaxation(INFINITY, quarterOfTimeLeft(limits))))
+    if ((point = nearRelaxation(INFINITY, shareOfTimeLeft(limits, 4))))
       method = "near the relaxation";
     trace.step("near the relaxation", point ? largestRatio(p, *point) : 0);
   }
   if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
   trace.step("dive", point ? largestRatio(p, *point) : 0);
+  if (!point && hasParity && !(limits.stop() && !small)) {
+    const ParityLiftDive::Outcome lifted =
+        liftedDive(INFINITY, ideal, nullptr, shareOfTimeLeft(limits, 5));
+    if (lifted.refuted) return infeasible("parity lift");
+    if (lifted.x) point = lifted.x, method = "dive on the parity lift";
+    trace.step("parity lift", point ? largestRatio(p, *point) : 0);
+  }
   if (!point && !limits.stop() && lpFits) {
     // lp_solve on a large part can take most of the time (15.8 s of 20 on 6,821 variables):
     // a quarter of what is left, so the dives after it keep the rest.
-    const LpRelaxation lp = lpRelaxation(p, quarterOfTimeLeft(limits));
+    const LpRelaxation lp = lpRelaxation(p, shareOfTimeLeft(limits, 4));
     trace.step("LP relaxation");
     if (lp.infeasible) return infeasible("LP relaxation");
     if (!lp.hints.empty())
@@ -284,7 +309,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     // The dive thrashed (and lp_solve, where it runs, neither refuted nor led to a point): local
     // search over whole points, then a dive from where it got to. Steps are budgeted by size as
     // well, so a part with no point does not spend a quarter of the time here.
-    SearchLimits jumpLimits = quarterOfTimeLeft(limits);
+    SearchLimits jumpLimits = shareOfTimeLeft(limits, 4);
     jumpLimits.nodes = kJumpStepsPerVariable * static_cast<long>(p.vars.size()) + 20000;
     const JumpResult jump = feasibilityJump(
         jumpSystem(), leastSquares.empty() ? idealHints : leastSquares, INFINITY, jumpLimits);
@@ -306,7 +331,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     trace.step("exact search (stopped)", point ? largestRatio(p, *point) : 0);
   }
   if (!point && !limits.stop() && lpFits) {
-    LpPoint lp = lpSolvePoint(p, quarterOfTimeLeft(limits));
+    LpPoint lp = lpSolvePoint(p, shareOfTimeLeft(limits, 4));
     if (lp.provedInfeasible) return infeasible("lp_solve");
     if (lp.x) point = std::move(lp.x), method = "lp_solve";
   }

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solve/equality_elimination.h"
 #include "solve/feasibility_dive.h"
+#include "solve/row_components.h"
 
 namespace iastudio {
 
@@ -20,39 +22,60 @@ constexpr double kLargest = 1e15;
 }  // namespace
 
 std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
-                                                const Eliminated& reduced,
                                                 const std::vector<double>& relaxed, double cap,
                                                 const SearchLimits& limits) {
-  const size_t n = std::min(relaxed.size(), reduced.originalVariables);
-  Eliminated boxed = reduced;
-  std::vector<long> rounded(n);
-  for (size_t k = 0; k < n; ++k) {
-    const SearchVariable& v = reduced.problem.vars[k];
-    rounded[k] = std::abs(relaxed[k]) < kLargest ? std::clamp(std::lround(relaxed[k]), v.lo, v.hi)
-                                                 : std::clamp(0L, v.lo, v.hi);
+  const size_t n = std::min(relaxed.size(), problem.vars.size());
+  std::vector<long> rounded(problem.vars.size());
+  for (size_t k = 0; k < problem.vars.size(); ++k) {
+    const SearchVariable& v = problem.vars[k];
+    rounded[k] = k < n && std::abs(relaxed[k]) < kLargest
+                     ? std::clamp(std::lround(relaxed[k]), v.lo, v.hi)
+                     : std::clamp(0L, v.lo, v.hi);
   }
-  // Each parity row's helper at the value its row then asks (the dive's own hints do the same).
-  const std::vector<long> hints = extendPoint(problem, rounded);
+  SearchProblem boxed = problem;
   for (size_t w = 0; w < std::size(kWidths); ++w) {
     if (limits.stop()) return std::nullopt;
     for (size_t k = 0; k < n; ++k) {
-      const SearchVariable& v = reduced.problem.vars[k];
+      const SearchVariable& v = problem.vars[k];
       if (!(std::abs(relaxed[k]) < kLargest)) continue;  // its own domain
       const long width = kWidths[w];
       const long lo = static_cast<long>(std::floor(relaxed[k] + kNear)) - width;
       const long hi = static_cast<long>(std::ceil(relaxed[k] - kNear)) + width;
-      boxed.problem.vars[k].lo = std::max(v.lo, std::min(lo, hi));
-      boxed.problem.vars[k].hi = std::min(v.hi, std::max(lo, hi));
-      if (boxed.problem.vars[k].lo > boxed.problem.vars[k].hi)
-        boxed.problem.vars[k].lo = v.lo, boxed.problem.vars[k].hi = v.hi;
+      boxed.vars[k].lo = std::max(v.lo, std::min(lo, hi));
+      boxed.vars[k].hi = std::min(v.hi, std::max(lo, hi));
+      if (boxed.vars[k].lo > boxed.vars[k].hi) boxed.vars[k].lo = v.lo, boxed.vars[k].hi = v.hi;
     }
-    SearchLimits attempt = limits;
-    const auto now = SolveClock::now();
-    if (limits.deadline > now)
-      attempt.deadline = now + (limits.deadline - now) / static_cast<long>(std::size(kWidths) - w);
-    attempt.nodes = kNodes + kNodesPerVariable * static_cast<long>(n);
-    const SearchResult r = feasibilityDive(boxed, cap, attempt, &hints);
-    if (r.best) return r.best;
+    // Rows no point of the box can break are left out, and what is left falls apart into
+    // pieces that dive one by one: in one dive over all of them, a conflict in one corner
+    // backtracks through choices made everywhere else (17,800 variables: no point in 4 s).
+    std::vector<long> x(problem.vars.size());
+    size_t left = problem.vars.size();
+    bool found = true;
+    for (const RowComponent& piece : rowComponents(withoutUnbreakableRows(boxed))) {
+      const size_t size = piece.problem.vars.size();
+      SearchLimits attempt = limits;
+      const auto now = SolveClock::now();
+      // This width's share of the time left, and the piece's share of that by size.
+      if (limits.deadline > now)
+        attempt.deadline = now + (limits.deadline - now) /
+                                     static_cast<long>(left * (std::size(kWidths) - w)) *
+                                     static_cast<long>(size);  // divided first: no overflow
+      left -= size;
+      attempt.nodes = kNodes + kNodesPerVariable * static_cast<long>(size);
+      std::vector<long> pieceRounded;
+      for (int k : piece.vars) pieceRounded.push_back(rounded[static_cast<size_t>(k)]);
+      // Each parity row's helper at the value its row then asks (the dive's own hints do too).
+      const std::vector<long> hints = extendPoint(piece.problem, pieceRounded);
+      const SearchResult r =
+          feasibilityDive(eliminateEqualities(piece.problem), cap, attempt, &hints);
+      if (!r.best) {
+        found = false;
+        break;
+      }
+      for (size_t i = 0; i < piece.vars.size(); ++i)
+        x[static_cast<size_t>(piece.vars[i])] = (*r.best)[i];
+    }
+    if (found) return x;
   }
   return std::nullopt;
 }

@@ -10,15 +10,15 @@
 #include <optional>
 #include <vector>
 
-#include "solve/equality_elimination.h"
 #include "solve/search_limits.h"
+#include "solve/search_problem.h"
 
 namespace iastudio {
 
-/// A point of `problem` with every goal's ratio at most `cap`, or none. `reduced` is `problem`
-/// eliminated (equality_elimination.h); `relaxed` has a value per variable of `problem`.
+/// A point of `problem` with every goal's ratio at most `cap`, or none. `relaxed` has a value
+/// per variable of `problem`. Rows that no point of the box can break are left out of the
+/// dives, and the rest cut into pieces by rows, each piece eliminated and searched alone.
 [[nodiscard]] std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
-                                                              const Eliminated& reduced,
                                                               const std::vector<double>& relaxed,
                                                               double cap,
                                                               const SearchLimits& limits);

@@ -88,8 +88,7 @@ TEST(RelaxationDive, AGeneratedAssemblyHasAnIntegerPointNearItsRelaxationThatKee
   ASSERT_TRUE(relaxation.ready());
   const std::vector<double> x = relaxation.solve(INFINITY, SearchLimits{});
   ASSERT_EQ(x.size(), pre.problem.vars.size());
-  const Eliminated reduced = eliminateEqualities(pre.problem);
-  const auto point = relaxationDive(pre.problem, reduced, x, INFINITY, SearchLimits{});
+  const auto point = relaxationDive(pre.problem, x, INFINITY, SearchLimits{});
   ASSERT_TRUE(point.has_value());
   EXPECT_TRUE(satisfies(pre.problem, *point));
   // Near it: every variable within the widest box's reach of its relaxed value.
@@ -101,9 +100,8 @@ TEST(RelaxationDive, ValuesBeyondAnyBoxLeaveTheirVariablesTheirOwnDomains) {
   SearchProblem p;
   p.vars = {withGoal(3), withGoal(7)};
   p.rows = {row({{0, 1}, {1, 1}}, 10, 10)};
-  const Eliminated reduced = eliminateEqualities(p);
   for (const double odd : {static_cast<double>(NAN), static_cast<double>(INFINITY), 1e300}) {
-    const auto point = relaxationDive(p, reduced, {odd, 7.0}, INFINITY, SearchLimits{});
+    const auto point = relaxationDive(p, {odd, 7.0}, INFINITY, SearchLimits{});
     ASSERT_TRUE(point.has_value());
     EXPECT_TRUE(satisfies(p, *point));
   }
