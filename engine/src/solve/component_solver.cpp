@@ -254,7 +254,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (x.empty()) return std::nullopt;
     if (hasParity) {
       // The relaxation drops parities: its rounded point breaks paved faces by the thousand,
-      // and the dives near it thrash (assembly-500x10's 17,800 variables: 4 s, no point).
+      // and the dives near it thrash (assembly-free-500x10's 21,269 classes: no point in 20 s).
       std::vector<long> rounded(x.size());
       for (size_t k = 0; k < x.size(); ++k) rounded[k] = std::lround(x[k]);
       ParityLiftDive::Outcome lifted = liftedDive(cap, rounded, &x, attempt);

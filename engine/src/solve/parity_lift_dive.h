@@ -4,8 +4,8 @@
 // searched: with a relaxation's point, by the dives in boxes around it halved
 // (relaxation_dive.h); without, by a dive on each piece the coarse rows still join (a paved
 // face's "at least 4" no longer joins anything once its curves are at least 1). On a generated
-// assembly of 500 blocks in 10 layers with no curve fixed (21,660 classes) it gives the first
-// point where the dives on the problem itself found none in 20 s.
+// assembly of 500 blocks in 10 layers with no curve fixed (a part of 21,269 classes) it gives
+// the first point where the dives on the problem itself found none in 20 s.
 
 #include <optional>
 #include <vector>

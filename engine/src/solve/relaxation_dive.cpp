@@ -47,7 +47,8 @@ std::optional<std::vector<long>> relaxationDive(const SearchProblem& problem,
     }
     // Rows no point of the box can break are left out, and what is left falls apart into
     // pieces that dive one by one: in one dive over all of them, a conflict in one corner
-    // backtracks through choices made everywhere else (17,800 variables: no point in 4 s).
+    // backtracks through choices made everywhere else (assembly-free-250x8 optimal in 8.9 s
+    // this way, 11.5 s with one dive over the whole box).
     std::vector<long> x(problem.vars.size());
     size_t left = problem.vars.size();
     bool found = true;
