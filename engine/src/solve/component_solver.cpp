@@ -255,8 +255,9 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (hasParity) {
       // The relaxation drops parities: its rounded point breaks paved faces by the thousand,
       // and the dives near it thrash (assembly-free-500x10's 21,269 classes: no point in 20 s).
-      std::vector<long> rounded(x.size());
-      for (size_t k = 0; k < x.size(); ++k) rounded[k] = std::lround(x[k]);
+      std::vector<long> rounded(x.size(), 0);  // a value far out (or not a number): 0
+      for (size_t k = 0; k < x.size(); ++k)
+        if (std::abs(x[k]) < 1e15) rounded[k] = std::lround(x[k]);
       ParityLiftDive::Outcome lifted = liftedDive(cap, rounded, &x, attempt);
       if (lifted.x) return lifted.x;
     }
