@@ -20,12 +20,15 @@ std::vector<RowComponent> rowComponents(const SearchProblem& p) {
     out[static_cast<size_t>(c)].vars.push_back(static_cast<int>(k));
     out[static_cast<size_t>(c)].problem.vars.push_back(p.vars[k]);
   }
-  for (const SearchRow& r : p.rows) {
+  for (size_t i = 0; i < p.rows.size(); ++i) {
+    const SearchRow& r = p.rows[i];
     if (r.terms.empty()) continue;
     SearchRow row = r;
     for (auto& [k, a] : row.terms) k = local[static_cast<size_t>(k)];
-    const int c = componentOfRoot[byRows.find(static_cast<size_t>(r.terms.front().first))];
-    out[static_cast<size_t>(c)].problem.rows.push_back(std::move(row));
+    RowComponent& c = out[static_cast<size_t>(
+        componentOfRoot[byRows.find(static_cast<size_t>(r.terms.front().first))])];
+    c.rows.push_back(static_cast<int>(i));
+    c.problem.rows.push_back(std::move(row));
   }
   return out;
 }

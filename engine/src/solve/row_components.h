@@ -11,6 +11,7 @@ namespace iastudio {
 
 struct RowComponent {
   std::vector<int> vars;  ///< the problem's variables, in order; local variable i is vars[i]
+  std::vector<int> rows;  ///< the problem's rows, in order; local row i is rows[i]
   SearchProblem problem;  ///< the piece over its local variables
 };
 

@@ -16,6 +16,7 @@
 #include "solve/goal_ratios.h"
 #include "solve/infeasibility.h"
 #include "solve/presolve.h"
+#include "solve/row_components.h"
 
 namespace iastudio {
 
@@ -223,38 +224,19 @@ class Solver {
   void split(size_t index) {
     const Piece& piece = pieces_[index];
     const SearchProblem& sp = piece.pre.problem;
-    UnionFind byRows(sp.vars.size());
-    for (const SearchRow& r : sp.rows)
-      for (size_t t = 1; t < r.terms.size(); ++t)
-        byRows.join(static_cast<size_t>(r.terms[0].first), static_cast<size_t>(r.terms[t].first));
-    const size_t first = parts_.size();
-    std::map<size_t, size_t> partOf;
-    for (size_t k = 0; k < sp.vars.size(); ++k) {
-      const size_t root = byRows.find(k);
-      if (!partOf.count(root)) partOf[root] = parts_.size(), parts_.emplace_back();
-      parts_[partOf[root]].vars.push_back(static_cast<int>(k));
-    }
-    for (size_t r = 0; r < sp.rows.size(); ++r)
-      parts_[partOf[byRows.find(static_cast<size_t>(sp.rows[r].terms.front().first))]]
-          .rows.push_back(static_cast<int>(r));
-    std::vector<int> localOf(sp.vars.size(), -1);
-    for (size_t i = first; i < parts_.size(); ++i) {
-      Part& part = parts_[i];
+    for (RowComponent& component : rowComponents(sp)) {
+      Part& part = parts_.emplace_back();
       part.piece = index;
-      std::vector<int> problemRows;
-      for (size_t v = 0; v < part.vars.size(); ++v) {
-        const int k = part.vars[v];
-        localOf[static_cast<size_t>(k)] = static_cast<int>(v);
-        part.local.vars.push_back(sp.vars[static_cast<size_t>(k)]);
+      part.vars = std::move(component.vars);
+      part.rows = std::move(component.rows);
+      part.local = std::move(component.problem);
+      for (int k : part.vars)
         for (int col : piece.pre.varColumns[static_cast<size_t>(k)])
           part.columns.push_back(piece.columns[static_cast<size_t>(col)]);
-      }
-      for (int r : part.rows) {
-        SearchRow row = sp.rows[static_cast<size_t>(r)];
-        for (auto& [k, a] : row.terms) k = localOf[static_cast<size_t>(k)];
-        part.size += row.terms.size();
-        part.local.rows.push_back(std::move(row));
-        for (int origin : piece.pre.rowOrigins[static_cast<size_t>(r)])
+      std::vector<int> problemRows;
+      for (size_t i = 0; i < part.rows.size(); ++i) {
+        part.size += part.local.rows[i].terms.size();
+        for (int origin : piece.pre.rowOrigins[static_cast<size_t>(part.rows[i])])
           problemRows.push_back(piece.rows[static_cast<size_t>(origin)]);
       }
       part.size += part.vars.size();

@@ -22,6 +22,8 @@ TEST(RowComponents, PiecesKeepTheirRowsInTheirOwnNumbering) {
   ASSERT_EQ(pieces[0].problem.rows.size(), 1u);
   EXPECT_EQ(pieces[0].problem.rows[0].terms, (std::vector<std::pair<int, long>>{{0, 1}, {1, -1}}));
   EXPECT_EQ(pieces[1].problem.rows[0].hi, 5);
+  EXPECT_EQ(pieces[0].rows, (std::vector<int>{0}));
+  EXPECT_EQ(pieces[1].rows, (std::vector<int>{1}));
   EXPECT_DOUBLE_EQ(pieces[1].problem.vars[1].goals[0].goal, 5.0);
   EXPECT_TRUE(pieces[2].problem.rows.empty());
 }
