@@ -28,6 +28,7 @@ add_executable(iastudio_engine_tests
   engine/constraints/settings_test.cpp
   engine/solve/domain_propagation_test.cpp
   engine/solve/equality_elimination_test.cpp
+  engine/solve/feasibility_dive_test.cpp
   engine/solve/feasibility_jump_test.cpp
   engine/solve/goal_ratios_test.cpp
   engine/solve/join_cycles_test.cpp

@@ -401,6 +401,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     LevelSearchLimits levels;
     levels.limits = limits;
     levels.lpVariables = kLpVariables;
+    levels.relaxation = RelaxationPoint::productEntries(p) <= kRelaxationEntries;
     const SearchResult r = levelSearch(p, *point, levels, &levelsStopped);
     if (r.best) point = r.best;
     trace.step("level search", largestRatio(p, *point));

@@ -63,7 +63,7 @@ SearchResult feasibilityDive(const SearchProblem& p, const SearchLimits& limits)
 }
 
 SearchResult feasibilityDive(const Eliminated& reduced, double cap, const SearchLimits& limits,
-                             const std::vector<long>* hints) {
+                             const std::vector<long>* hints, const DivePause* pause) {
   SearchResult result;
   const SearchProblem& p = reduced.problem;
   Propagator prop(p);
@@ -126,7 +126,8 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
   bool entering = true;
   for (;;) {
     if (entering) {
-      if (++result.nodes > limits.nodes || limits.stopAtStep(result.nodes, n)) {
+      if (++result.nodes > limits.nodes || limits.stopAtStep(result.nodes, n) ||
+          (pause && result.nodes == pause->after && pause->then())) {
         result.status = SearchStatus::Stopped;
         return result;
       }

@@ -6,6 +6,7 @@
 // variable costs one pass over its rows, so a search that never backtracks is linear; the
 // backtrack budget bounds the rest. A search that exhausts its tree proves there is no point.
 
+#include <functional>
 #include <utility>
 
 #include "solve/equality_elimination.h"
@@ -21,8 +22,16 @@ namespace iastudio {
 /// `cap` (infinity: no cap): the dive for a point whose largest ratio is at most `cap`.
 /// With `hints` (a value per variable of the problem, e.g. a rounded LP point), each variable
 /// first tries the value nearest its hint instead of its best value for its goals.
+/// With `pause`, once the dive has taken `pause->after` nodes without an answer it calls
+/// `pause->then` (once); true stops it there, Stopped (the caller found its point another way),
+/// false goes on where it was: a long dive need not be started again after a try elsewhere.
+struct DivePause {
+  long after = 0;
+  std::function<bool()> then;
+};
 [[nodiscard]] SearchResult feasibilityDive(const Eliminated& problem, double cap,
                                            const SearchLimits& limits,
-                                           const std::vector<long>* hints = nullptr);
+                                           const std::vector<long>* hints = nullptr,
+                                           const DivePause* pause = nullptr);
 
 }  // namespace iastudio

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <utility>
 
 #include "iastudio/ratio.h"
@@ -12,6 +14,8 @@
 #include "solve/goal_ratios.h"
 #include "solve/lp_feasibility.h"
 #include "solve/ratio_entries.h"
+#include "solve/relaxation_dive.h"
+#include "solve/relaxation_point.h"
 
 namespace iastudio {
 
@@ -20,6 +24,8 @@ namespace {
 // lp_solve decides a box the dive could not within this fraction of the time left.
 constexpr int kLpShare = 8;
 constexpr int kLpMilliseconds = 200;
+// The relaxation is factorised only with this many times its expected cost left.
+constexpr double kFactorRoom = 4;
 
 using Entry = RatioEntry;
 
@@ -55,6 +61,7 @@ class LevelSearch {
     for (size_t e = 0; e < open.size(); ++e) open[e] = static_cast<int>(e);
     while (!open.empty()) {
       if (limits_.limits.stop()) return finish(out);
+      bool again = false;  // the point changed without settling a level: start it afresh
       // The level: the least t such that some point keeps every open entry at or under t. An
       // entry at its least ratio in its settled domain is there in every point: t is proved.
       double t = top(open), floor = 1;
@@ -90,7 +97,11 @@ class LevelSearch {
             bisect = false;
             continue;
           }
-          return fallback(out);
+          if (proved_) {
+            if (giveUpProof()) return finish(SearchStatus::Optimal, out);
+            again = true;
+          }
+          break;  // without proof: t is taken as the level
         }
         floor = std::max(floor, cap);
         if (cap == strict) break;
@@ -107,18 +118,29 @@ class LevelSearch {
       std::vector<char>& forced = forced_;
       std::vector<char>& witnessed = witnessed_;
       for (int e : at) forced[static_cast<size_t>(e)] = 1;
+      if (again) {
+        for (int e : at) forced[static_cast<size_t>(e)] = 0;
+        continue;
+      }
       if (!trying.empty()) {
         size_t freed = 0;
         for (int e : trying) {
           if (witnessed[static_cast<size_t>(e)]) continue;
           const std::vector<long> keep = x_;
           const Check c = check(domain_, {{e, below(t)}});
-          if (c == Check::Unknown) return fallback(out);
-          if (c == Check::None) continue;
+          if (c == Check::Unknown && proved_) {
+            for (int o : trying) witnessed[static_cast<size_t>(o)] = 0;
+            for (int o : at) forced[static_cast<size_t>(o)] = 0;
+            if (giveUpProof()) return finish(SearchStatus::Optimal, out);
+            again = true;
+            break;
+          }
+          if (c != Check::Found) continue;  // without proof, undecided counts as forced
           for (int o : trying)
             if (compareRatios(ratio(o, x_), t) < 0) witnessed[static_cast<size_t>(o)] = 1;
           x_ = keep;  // a witness only: not necessarily better
         }
+        if (again) continue;
         for (int e : trying)
           if (witnessed[static_cast<size_t>(e)]) {
             forced[static_cast<size_t>(e)] = 0, ++freed;
@@ -130,10 +152,22 @@ class LevelSearch {
           for (int e : open)
             if (!forced[static_cast<size_t>(e)]) caps.push_back({e, below(t)});
           const Check c = check(domain_, caps);
-          if (c != Check::Found) return fallback(out);
+          if (c != Check::Found && proved_) {
+            for (int e : at) forced[static_cast<size_t>(e)] = 0;
+            if (giveUpProof()) return finish(SearchStatus::Optimal, out);
+            continue;
+          }
+          // Without proof, entries that could not all leave t together stay there.
+          if (c != Check::Found)
+            for (int e : at) forced[static_cast<size_t>(e)] = 1;
+          else if (freed == at.size()) {
+            // A forced entry always exists when the level is proved; without proof the point
+            // found has every open entry below t: a better point, and the level starts again.
+            for (int e : at) forced[static_cast<size_t>(e)] = 0;
+            if (proved_ && giveUpProof()) return finish(SearchStatus::Optimal, out);
+            continue;
+          }
         }
-        // A forced entry always exists when the level is proved; none would mean no progress.
-        if (freed == at.size()) return fallback(out);
       }
       // The forced entries stay at t for good; every other open entry is below t in the point,
       // and every later level caps it lower still.
@@ -146,7 +180,7 @@ class LevelSearch {
       for (int e : at) forced[static_cast<size_t>(e)] = 0;
       open = std::move(still);
     }
-    out.status = SearchStatus::Optimal;
+    out.status = proved_ ? SearchStatus::Optimal : SearchStatus::Stopped;
     return finish(out);
   }
 
@@ -240,42 +274,108 @@ class LevelSearch {
     const bool open = constrain(d);
     prop_.undo(mark);
     if (!open) return Check::None;
-    std::vector<SearchVariable>& vars = reduced_.problem.vars;
-    for (size_t k = 0; k < d.size(); ++k) vars[k].lo = d[k].first, vars[k].hi = d[k].second;
-    SearchLimits limits = limits_.limits;
-    limits.nodes = limits_.nodesPerCheck;
     const std::vector<long> hints = extendPoint(p_, x_);
-    const SearchResult r = feasibilityDive(reduced_, INFINITY, limits, &hints);
-    for (size_t k = 0; k < d.size(); ++k) vars[k].lo = p_.vars[k].lo, vars[k].hi = p_.vars[k].hi;
-    nodes_ += r.nodes;
-    if (r.best && satisfies(p_, *r.best)) {
-      x_ = *r.best;
+    std::optional<SearchProblem> boxed;
+    auto inBox = [&]() -> const SearchProblem& {
+      if (!boxed) {
+        boxed = p_;
+        for (size_t k = 0; k < d.size(); ++k)
+          boxed->vars[k].lo = d[k].first, boxed->vars[k].hi = d[k].second;
+      }
+      return *boxed;
+    };
+    // Where the dive has neither found a point nor refuted the box after a short while, the
+    // relaxation's neighbourhood usually has one (random parts of 793 variables: 15 ms, where
+    // 20,000 dive nodes took 0.15-0.28 s and found none); where it has not, the dive goes on
+    // (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
+    bool paused = false, near = false;
+    const DivePause pause{quickNodes(), [&] {
+                            paused = true;
+                            return near = nearRelaxation(inBox(), d);
+                          }};
+    const Check c = dive(d, hints, limits_.relaxation ? &pause : nullptr);
+    if (near) return Check::Found;
+    if (c != Check::Unknown) return c;
+    if (limits_.relaxation && !paused && !limits_.limits.stop() && nearRelaxation(inBox(), d))
       return Check::Found;
-    }
-    if (r.status == SearchStatus::Infeasible) return Check::None;
-    if (p_.vars.size() > limits_.lpVariables) return Check::Unknown;
+    // lp_solve proves; without proof its branch and bound costs more than the box is worth
+    // (random parts of 793 variables: 19 s to the same vector as 8.4 s without it).
+    if (p_.vars.size() > limits_.lpVariables || !proved_) return Check::Unknown;
     // The dive could not decide: lp_solve's branch and bound, complete, and bounded by the
     // relaxation, which sees combinations of rows that propagation does not.
-    SearchProblem boxed = p_;
-    for (size_t k = 0; k < d.size(); ++k)
-      boxed.vars[k].lo = d[k].first, boxed.vars[k].hi = d[k].second;
-    SearchLimits lpLimits = limits_.limits;
-    const auto now = SolveClock::now();
-    if (lpLimits.deadline > now)
-      lpLimits.deadline = std::min(now + (lpLimits.deadline - now) / kLpShare,
-                                   now + std::chrono::milliseconds(kLpMilliseconds));
-    const LpPoint lp = lpSolvePoint(boxed, lpLimits, true);
+    const LpPoint lp = lpSolvePoint(inBox(), shareOfTimeLeft(), true);
     if (lp.provedInfeasible) return Check::None;
-    if (lp.x && satisfies(boxed, *lp.x)) {
+    if (lp.x && satisfies(inBox(), *lp.x)) {
       x_ = *lp.x;
       return Check::Found;
     }
     return Check::Unknown;
   }
 
-  /// The branch and bound inside the settled domains, where narrow() already keeps the open
-  /// entries at or under the current level: every point as good as the current one lies there.
-  SearchResult fallback(SearchResult& out) {
+  long quickNodes() const { return limits_.quickNodes + static_cast<long>(p_.vars.size()); }
+
+  /// A complete dive in domains `d` on the budget of nodes per check: Found, None when it
+  /// exhausts its tree, Unknown when it stops.
+  Check dive(const std::vector<std::pair<long, long>>& d, const std::vector<long>& hints,
+             const DivePause* pause) {
+    std::vector<SearchVariable>& vars = reduced_.problem.vars;
+    for (size_t k = 0; k < d.size(); ++k) vars[k].lo = d[k].first, vars[k].hi = d[k].second;
+    SearchLimits limits = limits_.limits;
+    // Without proof a dive only looks for a point, and the relaxation has had its try by then.
+    limits.nodes =
+        proved_ ? limits_.nodesPerCheck : std::min(limits_.nodesPerCheck, quickNodes() + 1);
+    const SearchResult r = feasibilityDive(reduced_, INFINITY, limits, &hints, pause);
+    for (size_t k = 0; k < d.size(); ++k) vars[k].lo = p_.vars[k].lo, vars[k].hi = p_.vars[k].hi;
+    nodes_ += r.nodes;
+    if (r.best && satisfies(p_, *r.best)) {
+      x_ = *r.best;
+      return Check::Found;
+    }
+    return r.status == SearchStatus::Infeasible ? Check::None : Check::Unknown;
+  }
+
+  /// An integer point of `boxed` (the problem in domains `d`) near its continuous relaxation,
+  /// made the current point; the relaxation is factorised when first needed, where its
+  /// expected cost fits the time.
+  bool nearRelaxation(const SearchProblem& boxed, const std::vector<std::pair<long, long>>& d) {
+    if (!relaxationTried_) {
+      relaxationTried_ = true;
+      const double left =
+          std::chrono::duration<double>(limits_.limits.deadline - SolveClock::now()).count();
+      if (left > kFactorRoom * RelaxationPoint::factorSeconds(p_.vars.size())) {
+        relaxation_ = std::make_unique<RelaxationPoint>(p_);
+        if (!relaxation_->ready()) relaxation_.reset();
+      }
+    }
+    if (!relaxation_) return false;
+    const SearchLimits limits = shareOfTimeLeft();
+    const std::vector<double> relaxed = relaxation_->solve(d, limits);
+    if (relaxed.empty()) return false;
+    const std::optional<std::vector<long>> x = relaxationDive(boxed, relaxed, INFINITY, limits);
+    if (!x || !satisfies(boxed, *x)) return false;
+    x_ = *x;
+    return true;
+  }
+
+  /// The search's limits with a deadline kLpShare of the time left away, at most kLpMilliseconds.
+  SearchLimits shareOfTimeLeft() const {
+    SearchLimits out = limits_.limits;
+    const auto now = SolveClock::now();
+    if (out.deadline > now)
+      out.deadline = std::min(now + (out.deadline - now) / kLpShare,
+                              now + std::chrono::milliseconds(kLpMilliseconds));
+    return out;
+  }
+
+  /// A box no check decided, the first time: the branch and bound inside the settled domains
+  /// (where narrow() keeps the open entries at or under the current level, so every point as
+  /// good as the current one lies there) may still prove the optimum (true). When it does not,
+  /// the search goes on without proof from its best point: an undecided box counts as empty,
+  /// so each level is kept where no check could lower it and the next one starts. The vector
+  /// still improves level by level (on random parts of 800 variables, from the second level on
+  /// it had stayed where the first point left it: 3.76 where IIA's was 3.14); what was settled
+  /// with proof is kept for `stopped`.
+  bool giveUpProof() {
     SearchProblem q = p_;
     for (size_t k = 0; k < q.vars.size(); ++k)
       q.vars[k].lo = domain_[k].first, q.vars[k].hi = domain_[k].second;
@@ -284,13 +384,19 @@ class LevelSearch {
     const SearchResult r = lexicographicSearch(q, limits, &x_);
     nodes_ += r.nodes;
     if (r.best && satisfies(p_, *r.best)) x_ = *r.best;
-    out.status = r.status == SearchStatus::Optimal ? SearchStatus::Optimal : SearchStatus::Stopped;
-    return finish(out);
+    if (r.status == SearchStatus::Optimal) return true;
+    proved_ = false;
+    if (stopped_) stopped_->domains = domain_, stopped_->settledEntries = settledEntries_;
+    return false;
   }
 
-  SearchResult finish(SearchResult& out, const std::vector<long>* point = nullptr) {
-    if (point) x_ = *point;
-    if (stopped_) stopped_->domains = domain_, stopped_->settledEntries = settledEntries_;
+  SearchResult finish(SearchStatus status, SearchResult& out) {
+    out.status = status;
+    return finish(out);
+  }
+  SearchResult finish(SearchResult& out) {
+    if (stopped_ && proved_)
+      stopped_->domains = domain_, stopped_->settledEntries = settledEntries_;
     out.improved = compareRatioVectors(problemRatios(p_, x_), problemRatios(p_, start())) < 0;
     out.best = out.improved ? x_ : start();
     out.nodes = nodes_;
@@ -312,7 +418,10 @@ class LevelSearch {
   std::vector<char> forced_, witnessed_;       ///< per entry: run()'s flags, all 0 between levels
   std::vector<std::pair<long, long>> domain_;  ///< per variable: its bounds and settled caps
   size_t settledEntries_ = 0;  ///< entries settled at their level (forced), from the top
+  bool proved_ = true;         ///< every level so far settled with proof
   long nodes_ = 0;
+  std::unique_ptr<RelaxationPoint> relaxation_;  ///< over p_, made when first needed
+  bool relaxationTried_ = false;
 };
 
 }  // namespace

@@ -13,6 +13,11 @@
 // a choice later levels decide), the lexicographic branch and bound finishes the search inside
 // the levels settled so far, where its bound is far tighter than on the whole problem.
 //
+// A box no check decides (a dive, then the box's continuous relaxation and dives near it, then
+// lp_solve) ends the proof, not the search: after the branch and bound, an undecided box counts
+// as empty, so a level stays where no check could lower it and the next one starts, as IIA's
+// own heuristic levels do. Stopped then reports the levels settled with proof.
+//
 // Every capped box is a finite domain per entry, which is what makes propagation strong there;
 // the branch and bound's bound (each variable's best ratio alone) is weak on rows that couple
 // goals against each other, where it proved nothing on 24 variables in 200,000 nodes.
@@ -30,6 +35,11 @@ struct LevelSearchLimits {
   /// lp_solve decides boxes the dive cannot on parts up to this size only: on larger ones its
   /// model takes longer to build than a box's share of the time (component_solver.cpp).
   size_t lpVariables = 5000;
+  /// A box the dive leaves undecided after `quickNodes` (plus one per variable) is tried at the
+  /// integer points near its continuous relaxation (relaxation_point.h, relaxation_dive.h)
+  /// before the dive goes on, where the caller found the relaxation worth factorising.
+  bool relaxation = false;
+  long quickNodes = 2000;
 };
 
 /// Where a search stopped: domains that every point as good as its best one keeps (the settled

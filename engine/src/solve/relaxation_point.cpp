@@ -85,6 +85,25 @@ struct RelaxationPoint::Impl {
         u[rows + k] = std::min(u[rows + k], domainSide(chi));
         if (l[rows + k] > u[rows + k]) return {};
       }
+    return iterate(l, u, limits);
+  }
+
+  std::vector<double> solve(const std::vector<std::pair<long, long>>& domains,
+                            const SearchLimits& limits) {
+    if (!ready || domains.size() != static_cast<size_t>(n)) return {};
+    Eigen::VectorXd l = lo, u = hi;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const auto [dlo, dhi] = domains[static_cast<size_t>(k)];
+      l[rows + k] = std::max(l[rows + k], domainSide(dlo));
+      u[rows + k] = std::min(u[rows + k], domainSide(dhi));
+      if (l[rows + k] > u[rows + k]) return {};
+    }
+    return iterate(l, u, limits);
+  }
+
+  /// ADMM from the kept iterate with the rows' and domains' ranges [l, u].
+  std::vector<double> iterate(const Eigen::VectorXd& l, const Eigen::VectorXd& u,
+                              const SearchLimits& limits) {
     for (int it = 1; it <= kIterations; ++it) {
       const Eigen::VectorXd rhs = kSigma * x - q + C.transpose() * (rho.cwiseProduct(z) - y).eval();
       const Eigen::VectorXd xt = ldlt.solve(rhs);
@@ -115,6 +134,11 @@ bool RelaxationPoint::ready() const { return impl_->ready; }
 
 std::vector<double> RelaxationPoint::solve(double cap, const SearchLimits& limits) {
   return impl_->solve(cap, limits);
+}
+
+std::vector<double> RelaxationPoint::solve(const std::vector<std::pair<long, long>>& domains,
+                                           const SearchLimits& limits) {
+  return impl_->solve(domains, limits);
 }
 
 size_t RelaxationPoint::productEntries(const SearchProblem& problem) {

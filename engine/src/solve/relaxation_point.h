@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "solve/search_limits.h"
@@ -38,6 +39,10 @@ class RelaxationPoint {
   /// the last call ended (a warm start). Empty when the limits stopped it or its domains are
   /// empty under the cap.
   [[nodiscard]] std::vector<double> solve(double cap, const SearchLimits& limits);
+  /// The same with each variable's domain narrowed to `domains` (one per variable: a level
+  /// search's box); the matrix is the same, so one factorisation serves every box.
+  [[nodiscard]] std::vector<double> solve(const std::vector<std::pair<long, long>>& domains,
+                                          const SearchLimits& limits);
 
   /// A guess of the factorisation's seconds for a problem of this many variables (measured on
   /// the generated assemblies; fill grows faster than the size).

@@ -89,3 +89,73 @@ TEST(LevelSearch, ANodeLimitStopsItWithAPointNoWorseThanItsStart) {
   ASSERT_TRUE(satisfies(p, *r.best));
   EXPECT_LE(compareRatioVectors(problemRatios(p, *r.best), problemRatios(p, *first.best)), 0);
 }
+
+TEST(LevelSearch, GoesOnBelowALevelItCouldNotSettleAndSaysSo) {
+  // Two blocks in one problem: a + b = 7 with goals 3.5 and 3.5 (either a or b stays at 3, ratio
+  // 7/6, but not both leave it: which one only the branch and bound decides, here on a budget
+  // of one node), and d + e = 20 with goals 10 and 10, started at 9 and 11, whose ratios (1.11,
+  // 1.1) lie below that level. Without proof the search still settles the lower levels: d and
+  // e reach 10.
+  SearchProblem p;
+  p.vars = {goal(3.5), goal(3.5), goal(10, 1, 30), goal(10, 1, 30)};
+  p.rows.push_back({{{0, 1}, {1, 1}}, 7, 7, false, 0});
+  p.rows.push_back({{{2, 1}, {3, 1}}, 20, 20, false, 0});
+  const std::vector<long> start = {6, 1, 9, 11};
+  LevelSearchLimits limits;
+  limits.fallbackNodes = 1;
+  LevelSearchState stopped;
+  const SearchResult r = levelSearch(p, start, limits, &stopped);
+  EXPECT_EQ(r.status, SearchStatus::Stopped);
+  ASSERT_TRUE(r.best.has_value());
+  ASSERT_TRUE(satisfies(p, *r.best));
+  EXPECT_EQ((*r.best)[0] + (*r.best)[1], 7);
+  EXPECT_EQ(std::max((*r.best)[0], (*r.best)[1]), 4);
+  EXPECT_EQ((*r.best)[2], 10);
+  EXPECT_EQ((*r.best)[3], 10);
+  // What `stopped` reports is what was proved: no entry settled before the undecided level.
+  EXPECT_EQ(stopped.settledEntries, 0u);
+  // With the branch and bound's full budget the same problem is proved optimal.
+  const SearchResult full = levelSearch(p, start, LevelSearchLimits{});
+  ASSERT_EQ(full.status, SearchStatus::Optimal);
+  EXPECT_EQ(compareRatioVectors(problemRatios(p, *full.best), problemRatios(p, *r.best)), 0);
+}
+
+TEST(LevelSearch, WithoutProofItNeverSaysOptimalOn300RandomProblems) {
+  // Every check starved (four dive nodes, no lp_solve, one branch-and-bound node), so that
+  // many boxes stay undecided and the search goes on without proof. Whatever it returns is a
+  // point no worse than its start, and Optimal only where enumeration agrees.
+  std::mt19937 rng(977);
+  auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  int optimal = 0, stoppedButImproved = 0, undecided = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    SearchProblem p;
+    const int n = uniform(3, 6);
+    for (int j = 0; j < n; ++j) p.vars.push_back(goal(uniform(4, 40) / 4.0, 1, 9));
+    for (int r = uniform(2, 4); r > 0; --r) {
+      if (auto row = test::randomSearchRow(uniform, n, 2, -4, 12)) p.rows.push_back(*row);
+    }
+    const auto all = test::enumerate(p);
+    if (!all) continue;
+    LevelSearchLimits starved;
+    starved.nodesPerCheck = 4, starved.fallbackNodes = 1, starved.lpVariables = 0;
+    starved.relaxation = uniform(0, 1) == 1;
+    const SearchResult r = levelSearch(p, all->worst, starved);
+    ASSERT_TRUE(r.best.has_value());
+    ASSERT_TRUE(satisfies(p, *r.best));
+    const std::vector<double> f = problemRatios(p, *r.best);
+    EXPECT_LE(compareRatioVectors(f, problemRatios(p, all->worst)), 0);
+    if (r.status == SearchStatus::Optimal) {
+      EXPECT_EQ(compareRatioVectors(f, all->best), 0);
+      ++optimal;
+    } else {
+      ++undecided;
+      stoppedButImproved += r.improved;
+    }
+  }
+  EXPECT_GT(optimal, 80);
+  EXPECT_GT(undecided, 15);
+  EXPECT_GT(stoppedButImproved, 4);
+  std::cout << optimal << " proved, " << undecided << " stopped (" << stoppedButImproved
+            << " of them improved)\n";
+}

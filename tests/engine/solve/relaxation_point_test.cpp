@@ -69,6 +69,25 @@ TEST(RelaxationPoint, ACapNarrowsTheDomainsAndAnEmptyOneHasNoPoint) {
   EXPECT_FALSE(s.solve(INFINITY, SearchLimits{}).empty());
 }
 
+TEST(RelaxationPoint, DomainsOfABoxNarrowTheSameFactorisation) {
+  // x0 + x1 = 10 with goals 3 and 7; in the box x0 in [5, 6] the row still holds and x0 sits at
+  // the box's side nearest its goal; a box with an empty domain, or of the wrong size, has none.
+  SearchProblem p;
+  p.vars = {withGoal(3), withGoal(7)};
+  p.rows = {row({{0, 1}, {1, 1}}, 10, 10)};
+  RelaxationPoint r(p);
+  ASSERT_TRUE(r.ready());
+  const std::vector<double> x = r.solve({{5, 6}, {1, kNoBound}}, SearchLimits{});
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0] + x[1], 10, 2e-2);
+  EXPECT_NEAR(x[0], 5, 2e-2);
+  // The box is not kept: the whole domain again gives the goals.
+  const std::vector<double> y = r.solve(INFINITY, SearchLimits{});
+  EXPECT_LT(y[0], 4);
+  EXPECT_TRUE(r.solve({{5, 4}, {1, 9}}, SearchLimits{}).empty());
+  EXPECT_TRUE(r.solve({{5, 6}}, SearchLimits{}).empty());
+}
+
 TEST(RelaxationPoint, TheLimitsStopIt) {
   SearchProblem p;
   for (int k = 0; k < 50; ++k) p.vars.push_back(withGoal(2 + k % 7));
