@@ -74,6 +74,9 @@ constexpr long kProofNodes = 20000;
 // neighbourhoods reach the same vectors 2-9x sooner (perturbed pave1 AA-CC: 0.15-0.36 s
 // against 0.95-3.4 s).
 constexpr size_t kLevelSearchVariables = 10000;
+// After the level method went through every level without proof, the neighbourhoods get as
+// long as it took, and at least this long.
+constexpr std::chrono::milliseconds kNeighbourhoodsAfterLevels{50};
 // Of those, how many times at most the neighbourhood search stops for a proof when it stalls.
 constexpr int kStallProofs = 4;
 // The dive's budget of nodes, per variable.
@@ -396,13 +399,16 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   trace.step("capped-dive bisection", largest);
   LevelSearchState levelsStopped;
   bool levelsRan = false;
+  SolveClock::duration levelSeconds{};
   if (p.vars.size() <= kLevelSearchVariables && !paved && (small || !limits.stop())) {
     levelsRan = true;
     LevelSearchLimits levels;
     levels.limits = limits;
     levels.lpVariables = kLpVariables;
     levels.relaxation = RelaxationPoint::productEntries(p) <= kRelaxationEntries;
+    const auto started = SolveClock::now();
     const SearchResult r = levelSearch(p, *point, levels, &levelsStopped);
+    levelSeconds = SolveClock::now() - started;
     if (r.best) point = r.best;
     trace.step("level search", largestRatio(p, *point));
     if (r.status == SearchStatus::Optimal)
@@ -452,8 +458,16 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     proved = std::move(r.best);
     return true;
   };
+  // After levels settled one by one to the last (past where their proof ended), neighbourhoods
+  // rarely find more: on random parts of 300-800 variables 1.2-4.2 s of them changed nothing
+  // or an entry beyond rank 100. They get as long as the levels took.
+  SearchLimits neighbourhoods = limits;
+  if (levelsStopped.throughEveryLevel)
+    neighbourhoods.deadline = std::min(
+        limits.deadline, SolveClock::now() + std::max<SolveClock::duration>(
+                                                 levelSeconds, kNeighbourhoodsAfterLevels));
   improveByNeighbourhoods(
-      p, *point, limits,
+      p, *point, neighbourhoods,
       p.vars.size() <= kProofVariables ? StallCheck(proveAtStall) : StallCheck());
   trace.step("neighbourhoods", largestRatio(p, proved ? *proved : *point));
   if (proved) return optimal(p, std::move(*proved), method + " + neighbourhoods + exact proof");

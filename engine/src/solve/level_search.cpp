@@ -181,6 +181,7 @@ class LevelSearch {
       open = std::move(still);
     }
     out.status = proved_ ? SearchStatus::Optimal : SearchStatus::Stopped;
+    if (stopped_) stopped_->throughEveryLevel = !proved_;
     return finish(out);
   }
 

@@ -48,6 +48,9 @@ struct LevelSearchLimits {
 struct LevelSearchState {
   std::vector<std::pair<long, long>> domains;
   size_t settledEntries = 0;
+  /// The search went through every level, past where its proof ended: its point is settled
+  /// level by level as far as the checks could tell.
+  bool throughEveryLevel = false;
 };
 
 /// From `start` (a point of `problem`), the lexicographic optimum: Optimal with the optimum,

@@ -84,8 +84,10 @@ TEST(LevelSearch, ANodeLimitStopsItWithAPointNoWorseThanItsStart) {
   LevelSearchLimits tight;
   tight.nodesPerCheck = 1, tight.fallbackNodes = 1;
   tight.limits.deadline = SolveClock::now();
-  const SearchResult r = levelSearch(p, *first.best, tight);
+  LevelSearchState stopped;
+  const SearchResult r = levelSearch(p, *first.best, tight, &stopped);
   EXPECT_EQ(r.status, SearchStatus::Stopped);
+  EXPECT_FALSE(stopped.throughEveryLevel);  // the time stopped it
   ASSERT_TRUE(satisfies(p, *r.best));
   EXPECT_LE(compareRatioVectors(problemRatios(p, *r.best), problemRatios(p, *first.best)), 0);
 }
@@ -112,8 +114,10 @@ TEST(LevelSearch, GoesOnBelowALevelItCouldNotSettleAndSaysSo) {
   EXPECT_EQ(std::max((*r.best)[0], (*r.best)[1]), 4);
   EXPECT_EQ((*r.best)[2], 10);
   EXPECT_EQ((*r.best)[3], 10);
-  // What `stopped` reports is what was proved: no entry settled before the undecided level.
+  // What `stopped` reports is what was proved: no entry settled before the undecided level;
+  // and that the search went on through every level after it.
   EXPECT_EQ(stopped.settledEntries, 0u);
+  EXPECT_TRUE(stopped.throughEveryLevel);
   // With the branch and bound's full budget the same problem is proved optimal.
   const SearchResult full = levelSearch(p, start, LevelSearchLimits{});
   ASSERT_EQ(full.status, SearchStatus::Optimal);
