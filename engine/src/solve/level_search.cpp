@@ -299,8 +299,8 @@ class LevelSearch {
     if (c != Check::Unknown) return c;
     if (limits_.relaxation && !paused && !limits_.limits.stop() && nearRelaxation(inBox(), d))
       return Check::Found;
-    // lp_solve proves; without proof its branch and bound costs more than the box is worth
-    // (random parts of 793 variables: 19 s to the same vector as 8.4 s without it).
+    // lp_solve proves; without proof it and the dive's full budget cost more than the box is
+    // worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without them).
     if (p_.vars.size() > limits_.lpVariables || !proved_) return Check::Unknown;
     // The dive could not decide: lp_solve's branch and bound, complete, and bounded by the
     // relaxation, which sees combinations of rows that propagation does not.
