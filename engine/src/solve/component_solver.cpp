@@ -96,8 +96,6 @@ constexpr size_t kRelaxationVariables = 25000;
 // Nor where a long row makes the factorisation dense: C^T C at most this many entries before
 // fill (assembly-250x8's part: 0.2 million; a cap of 3,000 holes paved: 81 million).
 constexpr size_t kRelaxationEntries = 2'000'000;
-// The relaxation is factorised only with this many times its expected cost left.
-constexpr double kRelaxationRoom = 4;
 // The local search eliminates rows up to this long (feasibility_jump.h).
 constexpr size_t kLongPivotRow = 64;
 // The first local search: at most this many steps per variable (6,821 variables needed 2,900).
@@ -239,7 +237,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
       relaxationTried = true;
       const double left =
           std::chrono::duration<double>(limits.deadline - SolveClock::now()).count();
-      if (left > kRelaxationRoom * RelaxationPoint::factorSeconds(p.vars.size()) &&
+      if (RelaxationPoint::worthFactorising(p.vars.size(), left) &&
           RelaxationPoint::productEntries(p) <= kRelaxationEntries) {
         relaxation = std::make_unique<RelaxationPoint>(p);
         if (!relaxation->ready()) relaxation.reset();

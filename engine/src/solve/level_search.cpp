@@ -24,8 +24,6 @@ namespace {
 // lp_solve decides a box the dive could not within this fraction of the time left.
 constexpr int kLpShare = 8;
 constexpr int kLpMilliseconds = 200;
-// The relaxation is factorised only with this many times its expected cost left.
-constexpr double kFactorRoom = 4;
 
 using Entry = RatioEntry;
 
@@ -343,7 +341,7 @@ class LevelSearch {
       relaxationTried_ = true;
       const double left =
           std::chrono::duration<double>(limits_.limits.deadline - SolveClock::now()).count();
-      if (left > kFactorRoom * RelaxationPoint::factorSeconds(p_.vars.size())) {
+      if (RelaxationPoint::worthFactorising(p_.vars.size(), left)) {
         relaxation_ = std::make_unique<RelaxationPoint>(p_);
         if (!relaxation_->ready()) relaxation_.reset();
       }

@@ -17,6 +17,8 @@ constexpr double kFreeWeight = 1e-4;
 constexpr int kIterations = 300;
 constexpr int kCheckEvery = 25;
 constexpr double kPrimalTolerance = 5e-3, kDualTolerance = 5e-2;
+// The factorisation is made only with this many times its expected cost left.
+constexpr double kFactorRoom = 4;
 
 // Finite stand-ins for infinity: the projection on a range clamps to them.
 double rowSide(long b) { return realRowBound(b, kInfinite); }
@@ -81,9 +83,7 @@ struct RelaxationPoint::Impl {
         const SearchVariable& v = p.vars[static_cast<size_t>(k)];
         if (v.goals.empty()) continue;
         const auto [clo, chi] = valuesUnderCap(v, cap);
-        l[rows + k] = std::max(l[rows + k], domainSide(clo));
-        u[rows + k] = std::min(u[rows + k], domainSide(chi));
-        if (l[rows + k] > u[rows + k]) return {};
+        if (!narrow(l, u, k, clo, chi)) return {};
       }
     return iterate(l, u, limits);
   }
@@ -94,11 +94,16 @@ struct RelaxationPoint::Impl {
     Eigen::VectorXd l = lo, u = hi;
     for (Eigen::Index k = 0; k < n; ++k) {
       const auto [dlo, dhi] = domains[static_cast<size_t>(k)];
-      l[rows + k] = std::max(l[rows + k], domainSide(dlo));
-      u[rows + k] = std::min(u[rows + k], domainSide(dhi));
-      if (l[rows + k] > u[rows + k]) return {};
+      if (!narrow(l, u, k, dlo, dhi)) return {};
     }
     return iterate(l, u, limits);
+  }
+
+  /// Variable k's domain row narrowed to [dlo, dhi]; false when that leaves it empty.
+  bool narrow(Eigen::VectorXd& l, Eigen::VectorXd& u, Eigen::Index k, long dlo, long dhi) const {
+    l[rows + k] = std::max(l[rows + k], domainSide(dlo));
+    u[rows + k] = std::min(u[rows + k], domainSide(dhi));
+    return l[rows + k] <= u[rows + k];
   }
 
   /// ADMM from the kept iterate with the rows' and domains' ranges [l, u].
@@ -145,6 +150,10 @@ size_t RelaxationPoint::productEntries(const SearchProblem& problem) {
   size_t out = 0;
   for (const SearchRow& r : problem.rows) out += r.terms.size() * r.terms.size();
   return out;
+}
+
+bool RelaxationPoint::worthFactorising(size_t variables, double secondsLeft) {
+  return secondsLeft > kFactorRoom * factorSeconds(variables);
 }
 
 double RelaxationPoint::factorSeconds(size_t variables) {

@@ -47,6 +47,9 @@ class RelaxationPoint {
   /// A guess of the factorisation's seconds for a problem of this many variables (measured on
   /// the generated assemblies; fill grows faster than the size).
   [[nodiscard]] static double factorSeconds(size_t variables);
+  /// Whether a factorisation of that many variables is worth starting with this much time left
+  /// (four times its expected cost).
+  [[nodiscard]] static bool worthFactorising(size_t variables, double secondsLeft);
   /// The entries of C^T C before fill, the sum of the squared row lengths: a paved face's parity
   /// row over thousands of curves alone makes millions, and the factorisation a dense block.
   [[nodiscard]] static size_t productEntries(const SearchProblem& problem);
