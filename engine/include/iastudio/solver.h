@@ -68,6 +68,7 @@ struct ComponentReport {
 struct PresolveReport {
   size_t variables = 0, rows = 0, classes = 0, rowsLeft = 0;
   size_t merged = 0, fixed = 0, slacks = 0, rowsToBounds = 0, duplicateRows = 0, satisfiedRows = 0;
+  size_t capped = 0;  ///< goal-less variables bounded where larger values only help their rows
   [[nodiscard]] std::string text() const;  ///< one line
 };
 

@@ -22,7 +22,8 @@ std::string solveReportJson(const SolveResult& r) {
                      {"slacks", p.slacks},
                      {"rows_to_bounds", p.rowsToBounds},
                      {"duplicate_rows", p.duplicateRows},
-                     {"satisfied_rows", p.satisfiedRows}};
+                     {"satisfied_rows", p.satisfiedRows},
+                     {"goalless_capped", p.capped}};
   json components = json::array();
   for (const ComponentReport& c : r.componentReports)
     components.push_back({{"name", c.name},

@@ -9,8 +9,12 @@
 //    with coefficient +-2 and an equality (Cubit's "-x1 - ... - xk + 2e = 0, e >= 2") into a
 //    parity row "even, at least 2 lo(e)"; the slack's value is read back from its row at the end;
 //  - duplicate rows are merged (their ranges intersected) and rows that the bounds already satisfy
-//    are dropped.
-// Every step keeps exactly the same integer points (mapped through the classes), so optima and
+//    are dropped;
+//  - a goal-less variable that only helps its rows on its unbounded side (a lower-bounded row at a
+//    positive coefficient, say) gets a bound there, past what every row needs at the others'
+//    extremes.
+// Every step but the last keeps exactly the same integer points (mapped through the classes); the
+// last keeps a point under the bound for every point above it (its value two less), so optima and
 // infeasibility carry over. What is left is split into components by the rows.
 
 #include <optional>
@@ -37,6 +41,7 @@ struct PresolveSizes {
   size_t variables = 0, rows = 0;    ///< before
   size_t classes = 0, rowsLeft = 0;  ///< after
   size_t fixed = 0, merged = 0, slacks = 0, singletonRows = 0, duplicateRows = 0, satisfiedRows = 0;
+  size_t capped = 0;  ///< goal-less variables given a bound on their free side
 };
 
 struct Presolved {

@@ -40,7 +40,7 @@ std::string PresolveReport::text() const {
   PresolveSizes s;
   s.variables = variables, s.rows = rows, s.classes = classes, s.rowsLeft = rowsLeft;
   s.merged = merged, s.fixed = fixed, s.slacks = slacks, s.singletonRows = rowsToBounds;
-  s.duplicateRows = duplicateRows, s.satisfiedRows = satisfiedRows;
+  s.duplicateRows = duplicateRows, s.satisfiedRows = satisfiedRows, s.capped = capped;
   return describe(s);
 }
 
@@ -202,7 +202,7 @@ class Solver {
     r.variables += s.variables, r.rows += s.rows, r.classes += s.classes, r.rowsLeft += s.rowsLeft;
     r.merged += s.merged, r.fixed += s.fixed, r.slacks += s.slacks,
         r.rowsToBounds += s.singletonRows;
-    r.duplicateRows += s.duplicateRows, r.satisfiedRows += s.satisfiedRows;
+    r.duplicateRows += s.duplicateRows, r.satisfiedRows += s.satisfiedRows, r.capped += s.capped;
   }
 
   /// A piece whose presolve ran out of time: one part without a point, named in the answer.

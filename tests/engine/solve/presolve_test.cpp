@@ -112,3 +112,29 @@ TEST(Presolve, StopsWhenItsLimitsSayStopAndOtherwiseRunsToTheEnd) {
   EXPECT_EQ(whole.sizes.classes, 1u);
   EXPECT_EQ(whole.problem.vars.front().goals.size(), 3001u);
 }
+
+TEST(Presolve, AGoallessColumnGetsABoundOnlyWhereLargerValuesOnlyHelpItsRows) {
+  // s (no goal, >= 1) in x0 + s even >= 4 (needs s >= 3 at x0 = 1) and x1 + s >= 6 (s >= 5 at
+  // x1 = 1): s <= 69, 64 past the larger need (both parities stay). t (no goal) in a >= row
+  // and in x1 - t <= 2, where a larger t helps too; u (no goal) in two <= rows, where it does
+  // not.
+  Problem p;
+  p.variables = {var(1, 4, 2.0), var(1, 4, 3.0), var(1, {}, {}), var(1, {}, {}), var(1, {}, {})};
+  p.rows = {row({{0, 1}, {2, 1}}, Sense::Even, 0),
+            row({{1, 1}, {2, 1}}, Sense::GreaterEqual, 6),
+            row({{1, 1}, {3, 1}, {0, 1}}, Sense::GreaterEqual, 3),
+            row({{1, 1}, {3, -1}}, Sense::LessEqual, 2),
+            row({{0, 1}, {4, 1}}, Sense::LessEqual, 9),
+            row({{1, 1}, {4, 1}}, Sense::LessEqual, 8)};
+  const Presolved pre = presolve(p);
+  ASSERT_FALSE(pre.infeasible);
+  auto domainOf = [&](int column) {
+    const ColumnSource& s = pre.columns[static_cast<size_t>(column)];
+    EXPECT_EQ(s.kind, ColumnSource::Kind::Class);
+    return pre.problem.vars[static_cast<size_t>(s.var)];
+  };
+  EXPECT_EQ(domainOf(2).hi, 5 + 64);
+  EXPECT_EQ(domainOf(3).hi, 2 + 64);  // x1 - t <= 2 needs t >= 2 at x1 = 4, the >= row 1
+  EXPECT_TRUE(isUnbounded(domainOf(4).hi));
+  EXPECT_EQ(pre.sizes.capped, 2u);
+}

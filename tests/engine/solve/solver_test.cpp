@@ -14,6 +14,7 @@
 #include "iastudio/problem.h"
 #include "iastudio/problem_json.h"
 #include "iastudio/solver.h"
+#include "solve/presolve.h"
 
 using namespace iastudio;
 
@@ -311,6 +312,51 @@ TEST(Solver, AgreesWithBruteForceOn500RandomMixedProblems) {
   EXPECT_GT(evenRows, 200);
   std::cout << feasible << " feasible, " << infeasible << " infeasible, " << fixedSeen
             << " fixed variables, " << evenRows << " even rows\n";
+}
+
+TEST(Solver, AGoallessColumnUnboundedWhereItHelpsItsRowsIsProvedAsBruteForceFindsIt) {
+  // A curve with no goal and no upper bound in rows it only helps by growing (a lower-bounded or
+  // paved face's row) left the exact searches an endless branch: random-unit-local-30-1006 was
+  // unproved after 0.6 s. Presolve caps it; here every answer against enumeration with the
+  // column cut at 60, beyond any row's need (rows over three columns in [1, 4]).
+  std::mt19937 rng(29);
+  auto uniform = [&](long a, long b) { return std::uniform_int_distribution<long>(a, b)(rng); };
+  int capped = 0, feasible = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Problem p;
+    for (int j = 0; j < 3; ++j) p.variables.push_back(var(1, 4, 0.5 + 0.5 * uniform(1, 8)));
+    p.variables.push_back(var(1, std::nullopt, std::nullopt));
+    for (long k = uniform(1, 3); k > 0; --k) {
+      std::vector<std::pair<int, long>> terms;
+      for (int j = 0; j < 3; ++j)
+        if (uniform(0, 1)) terms.push_back({j, uniform(1, 2) * (uniform(0, 1) ? 1 : -1)});
+      terms.push_back({3, uniform(0, 3) ? 1 : -1});
+      const long pick = uniform(0, 5);
+      const Sense sense = pick == 0   ? Sense::Equal
+                          : pick == 1 ? Sense::LessEqual
+                          : pick <= 3 ? Sense::GreaterEqual
+                                      : Sense::Even;
+      p.rows.push_back(row(terms, sense, sense == Sense::Even ? uniform(0, 1) : uniform(-6, 12)));
+    }
+    capped += presolve(p).sizes.capped > 0;
+    Problem cut = p;
+    cut.variables[3].hi = 60;
+    const auto brute = bruteForce(cut);
+    SolveOptions o;
+    o.timeLimitSeconds = 5;
+    const SolveResult r = solveProblem(p, o);
+    if (!brute) {
+      EXPECT_EQ(r.status, SolveStatus::Infeasible) << problemToJson(p);
+      continue;
+    }
+    ++feasible;
+    ASSERT_EQ(r.status, SolveStatus::Optimal) << problemToJson(p);
+    EXPECT_TRUE(checkSolution(p, r.x).none());
+    EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0) << problemToJson(p);
+  }
+  EXPECT_GT(capped, 50);
+  EXPECT_GT(feasible, 200);
+  std::cout << capped << " capped, " << feasible << " feasible of 400\n";
 }
 
 TEST(Solver, ProvesTheOptimumOfRandomSparseRowsNoWorseThanTheirPlantedPoint) {
