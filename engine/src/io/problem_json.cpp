@@ -2,8 +2,10 @@
 
 #include "iastudio/problem_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "common/json_input.h"
 #include "iastudio/error.h"
@@ -83,6 +85,7 @@ class ProblemReader {
       if (!rows[r].contains("terms") || !rows[r]["terms"].is_array())
         fail(f + ".terms", "expected an array");
       const json& terms = rows[r]["terms"];
+      std::set<long> seen;
       for (size_t t = 0; t < terms.size(); ++t) {
         const std::string tf = f + ".terms[" + std::to_string(t) + "]";
         if (!terms[t].is_array() || terms[t].size() != 2)
@@ -92,10 +95,12 @@ class ProblemReader {
         if (column < 0 || column >= static_cast<long>(p.variables.size()))
           fail(tf, "column " + std::to_string(column) + " out of range (" +
                        std::to_string(p.variables.size()) + " variables)");
-        if (!row.terms.empty() && column <= row.terms.back().first)
-          fail(tf, "columns must increase, each at most once");
+        if (!seen.insert(column).second)
+          fail(tf, "column " + std::to_string(column) + " appears twice in the row");
         if (coefficient != 0) row.terms.push_back({static_cast<int>(column), coefficient});
       }
+      // Any order is read; the rows keep their columns ascending.
+      std::sort(row.terms.begin(), row.terms.end());
       p.rows.push_back(row);
     }
     return p;

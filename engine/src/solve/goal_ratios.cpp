@@ -92,29 +92,63 @@ long bestValue(const SearchVariable& v, long lo, long hi, int parity) {
     if (above > hi) return below;
     return better(v, above, below, static_cast<double>(x)) ? above : below;
   }
-  // Where the goals sit in X, and where every member's column value is at least 1.
-  double goalLo = INFINITY, goalHi = -INFINITY;
-  long positiveLo = lo, positiveHi = hi;
+  // A member's ratio is infinite where its column value is below 1 (X below 1 - offset at scale
+  // +1, above offset - 1 at -1), and fewer infinite entries come first in the sorted vector: the
+  // best X lies in a region of [lo, hi] where the most members are finite. The regions change
+  // only at those thresholds; in each such region the best X lies within its finite members'
+  // goals, where their largest ratio falls then rises: ternary search its valley, then every
+  // value around it is compared exactly. (Usually one region holds every member finite; a class
+  // whose domain keeps some member at 0 or below is the case this looks for the others in.)
+  double everyLo = INFINITY, everyHi = -INFINITY;  // where all the goals sit in X
   for (const GoalMember& m : v.goals) {
     const double at = m.scale * (m.goal - static_cast<double>(m.offset));
-    goalLo = std::min(goalLo, at), goalHi = std::max(goalHi, at);
-    // scale * X + offset >= 1
-    if (m.scale > 0)
-      positiveLo = std::max(positiveLo, 1 - m.offset);
-    else
-      positiveHi = std::min(positiveHi, m.offset - 1);
+    everyLo = std::min(everyLo, at), everyHi = std::max(everyHi, at);
   }
-  const double middle = 0.5 * (goalLo + goalHi);
-  std::vector<long> candidates;
-  if (positiveLo <= positiveHi) {
-    // The maximum ratio falls then rises over the positive range: ternary search its valley,
-    // within the goals' span (outside it every ratio moves the same way).
-    long a = std::max(positiveLo, static_cast<long>(std::floor(std::max(goalLo, -1e15))) - 1);
-    long b = std::min(positiveHi, static_cast<long>(std::ceil(std::min(goalHi, 1e15))) + 1);
-    a = std::min(a, positiveHi), b = std::max(b, positiveLo);
+  const double middle = 0.5 * (everyLo + everyHi);
+  // Reused: the dives ask for a class's best value at every node.
+  thread_local std::vector<long> starts, candidates;
+  thread_local std::vector<size_t> counts;
+  starts.assign(1, lo);
+  for (const GoalMember& m : v.goals) {
+    const long t = m.scale > 0 ? 1 - m.offset : m.offset;  // a region starts at t
+    if (t > lo && t <= hi) starts.push_back(t);
+  }
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  auto finite = [&](const GoalMember& m, long x) { return columnValue(m, x) >= 1; };
+  auto regionEnd = [&](size_t k) { return k + 1 < starts.size() ? starts[k + 1] - 1 : hi; };
+  // A region of one value of the other parity holds no value the parity allows.
+  auto allowed = [&](size_t k) {
+    return parity < 0 || regionEnd(k) > starts[k] || (starts[k] & 1L) == parity;
+  };
+  size_t most = 0;
+  counts.assign(starts.size(), 0);
+  for (size_t k = 0; k < starts.size(); ++k) {
+    for (const GoalMember& m : v.goals) counts[k] += finite(m, starts[k]);
+    if (allowed(k)) most = std::max(most, counts[k]);
+  }
+  candidates.clear();
+  for (size_t k = 0; k < starts.size() && most > 0; ++k) {
+    if (counts[k] != most || !allowed(k)) continue;
+    const long rLo = starts[k], rHi = regionEnd(k);
+    double goalLo = INFINITY, goalHi = -INFINITY;
+    for (const GoalMember& m : v.goals)
+      if (finite(m, rLo)) {
+        const double at = m.scale * (m.goal - static_cast<double>(m.offset));
+        goalLo = std::min(goalLo, at), goalHi = std::max(goalHi, at);
+      }
+    auto largest = [&](long x) {
+      double f = 0;
+      for (const GoalMember& m : v.goals)
+        if (finite(m, rLo)) f = std::max(f, goalRatio(m.goal, columnValue(m, x)));
+      return f;
+    };
+    long a = std::max(rLo, static_cast<long>(std::floor(std::max(goalLo, -1e15))) - 1);
+    long b = std::min(rHi, static_cast<long>(std::ceil(std::min(goalHi, 1e15))) + 1);
+    a = std::min(a, rHi), b = std::max(b, rLo);
     while (b - a > 3) {
       const long m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
-      const double f1 = maxRatio(v, m1), f2 = maxRatio(v, m2);
+      const double f1 = largest(m1), f2 = largest(m2);
       if (f1 < f2)
         b = m2;
       else if (f2 < f1)
@@ -122,7 +156,8 @@ long bestValue(const SearchVariable& v, long lo, long hi, int parity) {
       else
         a = m1, b = m2;
     }
-    for (long x = a - 1; x <= b + 1; ++x) candidates.push_back(x);
+    for (long x = std::max(a - 1, rLo); x <= std::min(b + 1, rHi); ++x) candidates.push_back(x);
+    candidates.push_back(rLo), candidates.push_back(rHi);
   }
   candidates.push_back(lo), candidates.push_back(hi);
   long best = nearest(candidates.front(), lo, hi, parity);

@@ -108,13 +108,26 @@ TEST(Problem, MalformedFilesAreRefusedNamingTheField) {
             "p.json: constraints[0].terms[1]: column 2 out of range (2 variables)");
   EXPECT_EQ(readFailure(
                 vars + R"("constraints": [{"sense": "=", "terms": [[1, 1], [1, -1]], "rhs": 0}]})"),
-            "p.json: constraints[0].terms[1]: columns must increase, each at most once");
+            "p.json: constraints[0].terms[1]: column 1 appears twice in the row");
   EXPECT_EQ(readFailure(vars + R"("constraints": [{"sense": "<", "terms": [], "rhs": 0}]})"),
             "p.json: constraints[0].sense: expected \"=\", \"<=\", \">=\" or \"even\"");
   EXPECT_EQ(
       readFailure(vars + R"("constraints": [{"sense": "=", "terms": [[0, 1]], "rhs": 0.5}]})"),
       "p.json: constraints[0].rhs: expected an integer, got 0.5");
   EXPECT_THROW((void)readProblemFile("/nonexistent/p.json"), InputError);
+}
+
+TEST(Problem, TermsInAnyOrderAreReadWithTheirColumnsAscending) {
+  // The format asks for distinct columns, not sorted ones: a hand-written or generated file may
+  // list them in any order; the rows keep theirs ascending (what the solver's rows rely on).
+  const Problem p = parseProblemJson(
+      R"({"format": "ia-problem/1", "variables": [{"lo": 1, "goal": 2}, {"lo": 1, "goal": 3},
+          {"lo": 1, "goal": 4}],
+          "constraints": [{"sense": "=", "terms": [[2, 1], [0, -1], [1, 2]], "rhs": 3}]})",
+      "p.json");
+  ASSERT_EQ(p.rows.size(), 1u);
+  const std::vector<std::pair<int, long>> ascending = {{0, -1}, {1, 2}, {2, 1}};
+  EXPECT_EQ(p.rows[0].terms, ascending);
 }
 
 TEST(Problem, NamesSurviveAWriteAndReadAndDefaultsStayImplicit) {

@@ -314,6 +314,25 @@ TEST(Solver, AgreesWithBruteForceOn500RandomMixedProblems) {
             << " fixed variables, " << evenRows << " even rows\n";
 }
 
+TEST(Solver, AClassThatKeepsAMemberAtZeroOrBelowStillBalancesItsOtherGoals) {
+  // Found by a campaign of random files against enumeration: 3 x0 + 3 x1 - 2 x2 = 5 with x2 = 2
+  // makes x0 = 3 - x1, one class; x1 in [-2, 0] keeps its ratio infinite in every point, and the
+  // best point balances x0 alone (x0 = 4 for goal 4.121). It was reported optimal at x0 = 5.
+  Problem p;
+  p.variables = {var(0, std::nullopt, 4.121), var(-2, 0, 5.75), var(1, 4, 3.515)};
+  p.rows = {row({{0, 3}, {1, 3}, {2, -2}}, Sense::Equal, 5), row({{2, 2}}, Sense::Equal, 4),
+            row({{2, -1}}, Sense::LessEqual, 1),
+            row({{0, -2}, {1, 1}, {2, -1}}, Sense::GreaterEqual, -16)};
+  const SolveResult r = solveProblem(p);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(r.x, (std::vector<long>{4, -1, 2}));
+  Problem cut = p;
+  cut.variables[0].hi = 40;
+  const auto brute = bruteForce(cut);
+  ASSERT_TRUE(brute.has_value());
+  EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0);
+}
+
 TEST(Solver, AGoallessColumnUnboundedWhereItHelpsItsRowsIsProvedAsBruteForceFindsIt) {
   // A curve with no goal and no upper bound in rows it only helps by growing (a lower-bounded or
   // paved face's row) left the exact searches an endless branch: random-unit-local-30-1006 was
