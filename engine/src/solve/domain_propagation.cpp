@@ -59,8 +59,10 @@ void Propagator::account(int row, long a, const Domain& d, int sign) {
   else
     s.maxFinite += sign * static_cast<__int128>(a) * forMax;
   if (a % 2 != 0) {
-    if (d.lo == d.hi)
-      s.fixedOddParity ^= static_cast<int>(d.lo & 1L);  // XOR adds and removes alike
+    // A term's parity is known where its domain is one value or carries a parity.
+    const int known = d.lo == d.hi ? static_cast<int>(d.lo & 1L) : d.parity;
+    if (known >= 0)
+      s.fixedOddParity ^= known;  // XOR adds and removes alike
     else
       s.openOdd += sign;
   }
@@ -143,9 +145,14 @@ bool Propagator::propagateRow(int row) {
   const RowState& s = rows_[static_cast<size_t>(row)];
   if (s.minInfinite == 0 && s.minFinite > r.hi) return false;
   if (s.maxInfinite == 0 && s.maxFinite < r.lo) return false;
-  if (r.even && s.openOdd == 0) {
+  // A parity row's sum has its residue mod 2, and so has an equality's (its right-hand side):
+  // after elimination a paved face's row is an equality with a helper of coefficient 2, where a
+  // curve's own parity (a one-curve paved row) still decides the others' mod 2.
+  const bool parityKnown = r.even || r.lo == r.hi;
+  const int residue = r.even ? r.residue : static_cast<int>(r.lo & 1L);
+  if (parityKnown && s.openOdd == 0) {
     // Only even-coefficient terms are open: the sum's parity is known.
-    if (s.fixedOddParity != r.residue) return false;
+    if (s.fixedOddParity != residue) return false;
   }
   const bool upperUsable = r.hi < kOpenRow && s.minInfinite <= 1;
   const bool lowerUsable = r.lo > -kOpenRow && s.maxInfinite <= 1;
@@ -177,10 +184,10 @@ bool Propagator::propagateRow(int row) {
       if ((newLo > d.lo || newHi < d.hi) && !restrict(v, newLo, newHi)) return false;
     }
   }
-  if (r.even && s.openOdd == 1) {
+  if (parityKnown && s.openOdd == 1) {
     for (const auto& [v, a] : r.terms) {
-      if (a % 2 == 0 || fixed(v)) continue;
-      if (!restrict(v, -kNoBound, kNoBound, r.residue ^ s.fixedOddParity)) return false;
+      if (a % 2 == 0 || fixed(v) || parity(v) >= 0) continue;
+      if (!restrict(v, -kNoBound, kNoBound, residue ^ s.fixedOddParity)) return false;
       break;
     }
   }

@@ -62,8 +62,8 @@ class Propagator {
   struct RowState {
     __int128 minFinite = 0, maxFinite = 0;  ///< sums over terms with a finite contribution
     int minInfinite = 0, maxInfinite = 0;   ///< terms whose contribution is unbounded
-    int openOdd = 0;                        ///< unfixed variables with an odd coefficient
-    int fixedOddParity = 0;                 ///< parity of the fixed odd-coefficient terms
+    int openOdd = 0;                        ///< odd-coefficient terms of unknown parity
+    int fixedOddParity = 0;  ///< parity of the odd-coefficient terms whose parity is known
     bool queued = false;
   };
   struct Entry {

@@ -91,3 +91,30 @@ TEST(DomainPropagation, AWatchedPropagationStopsShortWhenTheTimeIsUp) {
   EXPECT_TRUE(watched.propagate());  // stopped short: proves nothing either way
   EXPECT_TRUE(watched.stalled());
 }
+
+TEST(DomainPropagation, AnEqualityDecidesParitiesAndVariablesOfKnownParityCount) {
+  // 2 a - b - c - 2 k = 0 (a paved face's row after elimination: k its helper) with b even but
+  // not fixed: c is even too, so c = 1 is refuted at once. Before, only parity rows were read
+  // mod 2 and only fixed terms counted as known: a box with c = 1 and k unbounded was left to
+  // a dive that could not exhaust it (a 4-variable file left unproved after 0.6 s).
+  SearchProblem p;
+  p.vars = {domain(1, 4), domain(4, kNoBound, 0), domain(-2, 1), domain(-kNoBound, kNoBound)};
+  p.rows.push_back({{{0, 2}, {1, -1}, {2, -1}, {3, -2}}, 0, 0, false, 0});
+  Propagator prop(p);
+  prop.queueAll();
+  ASSERT_TRUE(prop.propagate());
+  EXPECT_EQ(prop.parity(2), 0);
+  EXPECT_EQ(prop.lo(2), -2);
+  EXPECT_EQ(prop.hi(2), 0);
+  const size_t mark = prop.mark();
+  EXPECT_FALSE(prop.restrict(2, 1, 1));
+  prop.undo(mark);
+  // An odd right-hand side asks for the other parity.
+  p.rows[0].lo = p.rows[0].hi = 3;
+  Propagator odd(p);
+  odd.queueAll();
+  ASSERT_TRUE(odd.propagate());
+  EXPECT_EQ(odd.parity(2), 1);
+  EXPECT_EQ(odd.lo(2), -1);
+  EXPECT_EQ(odd.hi(2), 1);
+}

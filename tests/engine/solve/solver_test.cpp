@@ -333,6 +333,28 @@ TEST(Solver, AClassThatKeepsAMemberAtZeroOrBelowStillBalancesItsOtherGoals) {
   EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0);
 }
 
+TEST(Solver, ACurveInfiniteInEveryPointLeavesTheOthersProvedOptimal) {
+  // Found by the campaign of random files: x2 = 0 and, through the paved rows' parities (x1 is
+  // even, so x3 is), x3 <= 0: two infinite ratios in every point. Proving the rest optimal needs
+  // x3 = 1 refuted, which takes the parity of x1 (known, not fixed) through a row that
+  // elimination has made an equality; it was left unproved after 0.6 s.
+  Problem p;
+  p.variables = {var(1, 4, 8.73), var(1, std::nullopt, 1.146), var(0, 0, 2.11), var(-2, 1, 8.532)};
+  p.rows = {row({{1, 1}}, Sense::Even, 0), row({{0, 1}, {1, 2}, {2, -1}, {3, -1}}, Sense::Even, 13),
+            row({{0, -2}, {1, 1}, {2, 1}, {3, 1}}, Sense::Even, -6),
+            row({{0, -1}, {1, -1}, {2, 3}, {3, -2}}, Sense::LessEqual, -6)};
+  SolveOptions o;
+  o.timeLimitSeconds = 5;
+  const SolveResult r = solveProblem(p, o);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_TRUE(checkSolution(p, r.x).none());
+  Problem cut = p;
+  cut.variables[1].hi = 40;
+  const auto brute = bruteForce(cut);
+  ASSERT_TRUE(brute.has_value());
+  EXPECT_EQ(compareRatioVectors(r.ratios, *brute), 0);
+}
+
 TEST(Solver, AGoallessColumnUnboundedWhereItHelpsItsRowsIsProvedAsBruteForceFindsIt) {
   // A curve with no goal and no upper bound in rows it only helps by growing (a lower-bounded or
   // paved face's row) left the exact searches an endless branch: random-unit-local-30-1006 was
