@@ -53,6 +53,7 @@ add_library(iastudio_engine STATIC
   src/solve/feasibility_dive.cpp
   src/solve/feasibility_jump.cpp
   src/solve/goal_ratios.cpp
+  src/solve/goalless_bounds.cpp
   src/solve/ilp.cpp
   src/solve/infeasibility.cpp
   src/solve/level_bound.cpp
