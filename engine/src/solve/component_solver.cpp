@@ -84,6 +84,10 @@ constexpr long kDiveNodesPerVariable = 1;
 // A first dive's time: fixed, plus per variable.
 constexpr double kDiveSeconds = 0.25;
 constexpr double kDiveSecondsPerVariable = 2.5e-4;
+// Parts with parity rows this large try the parity lift before the dive from the goals.
+constexpr size_t kLiftFirstVariables = 100;
+// The first dive's budget of nodes per variable on a part with parity rows.
+constexpr long kParityDiveNodesPerVariable = 2;
 // lp_solve runs on parts up to this size only: beyond it, building its model and its first
 // factorisation take seconds before it first looks at the time (10.8 s past a 1.3 s share on
 // 46,897 variables), and its relaxation alone takes 20 s on 6,821 (bench/results-solver.md).
@@ -277,15 +281,31 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
       method = "near the relaxation";
     trace.step("near the relaxation", point ? largestRatio(p, *point) : 0);
   }
-  if (tryDive(INFINITY, idealHints, "dive")) return infeasible("feasibility dive");
-  trace.step("dive", point ? largestRatio(p, *point) : 0);
-  if (!point && hasParity && !(limits.stop() && !small)) {
+  // On a larger part with parity rows the dive from the goals mostly thrashes where the parity
+  // lift finds a point in milliseconds (assembly-30x3's part of 268 classes: a dive of 1,268
+  // nodes took 79 ms without a point, the lift 1.8 ms): the lift first there. On smaller parts
+  // the lift's set-up costs more than a dive that succeeds (the mixed set's assemblies of 75 to
+  // 346 variables, lift first everywhere: 12-22 % slower).
+  const bool liftFirst = hasParity && p.vars.size() >= kLiftFirstVariables;
+  auto tryLift = [&](const char* step) {
+    if (point || (limits.stop() && !small)) return false;
     const ParityLiftDive::Outcome lifted =
         liftedDive(INFINITY, ideal, nullptr, shareOfTimeLeft(limits, 5));
-    if (lifted.refuted) return infeasible("parity lift");
     if (lifted.x) point = lifted.x, method = "dive on the parity lift";
-    trace.step("parity lift", point ? largestRatio(p, *point) : 0);
-  }
+    trace.step(step, point ? largestRatio(p, *point) : 0);
+    return lifted.refuted;
+  };
+  if (liftFirst && tryLift("parity lift")) return infeasible("parity lift");
+  // With parity rows the dive from the goals succeeds in under a node per variable or thrashes
+  // (a random part of 23 classes: 1,023 nodes and 10 ms without a point, where the lift then
+  // took 0.2 ms): a short first dive there.
+  const long diveNodes = dive.nodes;
+  if (hasParity) dive.nodes = kParityDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 50;
+  const bool diveRefuted = tryDive(INFINITY, idealHints, "dive");
+  dive.nodes = diveNodes;
+  if (diveRefuted) return infeasible("feasibility dive");
+  trace.step("dive", point ? largestRatio(p, *point) : 0);
+  if (hasParity && !liftFirst && tryLift("parity lift")) return infeasible("parity lift");
   if (!point && !limits.stop() && lpFits) {
     // lp_solve on a large part can take most of the time (15.8 s of 20 on 6,821 variables):
     // a quarter of what is left, so the dives after it keep the rest.

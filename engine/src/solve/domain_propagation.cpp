@@ -33,16 +33,21 @@ long ceilBound(__int128 room, long a) { return -floorBound(-room, a); }
 Propagator::Propagator(const SearchProblem& problem)
     : p_(problem),
       rows_(problem.rows.size()),
-      rowsOf_(problem.vars.size()),
+      rowsStart_(problem.vars.size() + 1, 0),
       stepLimit_(64 * (problem.vars.size() + problem.rows.size()) + 1000),
       tightenings_(problem.vars.size(), 0) {
   for (const SearchVariable& v : problem.vars) {
     const auto [lo, hi] = withParity(v.lo, v.hi, v.parity);
     domains_.push_back({lo, hi, v.parity});
   }
+  for (const SearchRow& row : problem.rows)
+    for (const auto& term : row.terms) ++rowsStart_[static_cast<size_t>(term.first) + 1];
+  for (size_t k = 1; k < rowsStart_.size(); ++k) rowsStart_[k] += rowsStart_[k - 1];
+  occurrences_.resize(rowsStart_.back());
+  std::vector<size_t> next(rowsStart_.begin(), rowsStart_.end() - 1);
   for (size_t r = 0; r < problem.rows.size(); ++r)
     for (const auto& [v, a] : problem.rows[r].terms) {
-      rowsOf_[static_cast<size_t>(v)].push_back({static_cast<int>(r), a});
+      occurrences_[next[static_cast<size_t>(v)]++] = {static_cast<int>(r), a};
       account(static_cast<int>(r), a, domains_[static_cast<size_t>(v)], +1);
     }
 }
@@ -71,7 +76,7 @@ void Propagator::account(int row, long a, const Domain& d, int sign) {
 void Propagator::apply(int v, Domain next, bool record) {
   Domain& d = domains_[static_cast<size_t>(v)];
   if (record) trail_.push_back({v, d});
-  for (const auto& [row, a] : rowsOf_[static_cast<size_t>(v)]) {
+  for (const auto& [row, a] : rowsOf(v)) {
     account(row, a, d, -1);
     account(row, a, next, +1);
     if (record && !rows_[static_cast<size_t>(row)].queued) {

@@ -12,6 +12,7 @@
 // running on.
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "solve/search_limits.h"
@@ -51,6 +52,19 @@ class Propagator {
   [[nodiscard]] size_t mark() const { return trail_.size(); }
   void undo(size_t mark);
 
+  /// The rows holding a variable, as (row, coefficient) pairs in row order.
+  struct Occurrences {
+    const std::pair<int, long>* first;
+    const std::pair<int, long>* last;
+    [[nodiscard]] const std::pair<int, long>* begin() const { return first; }
+    [[nodiscard]] const std::pair<int, long>* end() const { return last; }
+    [[nodiscard]] size_t size() const { return static_cast<size_t>(last - first); }
+  };
+  [[nodiscard]] Occurrences rowsOf(int v) const {
+    const size_t k = static_cast<size_t>(v);
+    return {occurrences_.data() + rowsStart_[k], occurrences_.data() + rowsStart_[k + 1]};
+  }
+
   /// Steps done over the object's life (bound changes), for budgets.
   [[nodiscard]] size_t steps() const { return steps_; }
 
@@ -78,7 +92,10 @@ class Propagator {
   const SearchProblem& p_;
   std::vector<Domain> domains_;
   std::vector<RowState> rows_;
-  std::vector<std::vector<std::pair<int, long>>> rowsOf_;  ///< per variable: (row, coefficient)
+  // Per variable, rowsOf(v): one array for all (a propagator is made for every dive, and a
+  // vector per variable was most of its cost).
+  std::vector<size_t> rowsStart_;
+  std::vector<std::pair<int, long>> occurrences_;
   std::vector<Entry> trail_;
   std::vector<int> queue_;
   size_t steps_ = 0;

@@ -15,17 +15,13 @@ namespace {
 
 /// Breadth-first over the rows from the variable in the most rows; dependent variables (their
 /// values follow) after the free ones.
-std::vector<int> rowGraphOrder(const SearchProblem& p, const std::vector<char>& dependent) {
+std::vector<int> rowGraphOrder(const SearchProblem& p, const std::vector<char>& dependent,
+                               const Propagator& prop) {
   const size_t n = p.vars.size();
-  std::vector<std::vector<int>> rowsOf(n);
-  for (size_t r = 0; r < p.rows.size(); ++r)
-    for (const auto& [v, a] : p.rows[r].terms)
-      rowsOf[static_cast<size_t>(v)].push_back(static_cast<int>(r));
   std::vector<int> byDegree(n);
   for (size_t k = 0; k < n; ++k) byDegree[k] = static_cast<int>(k);
-  std::stable_sort(byDegree.begin(), byDegree.end(), [&](int a, int b) {
-    return rowsOf[static_cast<size_t>(a)].size() > rowsOf[static_cast<size_t>(b)].size();
-  });
+  std::stable_sort(byDegree.begin(), byDegree.end(),
+                   [&](int a, int b) { return prop.rowsOf(a).size() > prop.rowsOf(b).size(); });
   std::vector<char> seen(n, 0), rowSeen(p.rows.size(), 0);
   std::vector<int> order;
   for (int start : byDegree) {
@@ -36,7 +32,7 @@ std::vector<int> rowGraphOrder(const SearchProblem& p, const std::vector<char>& 
       const int v = queue.front();
       queue.pop_front();
       order.push_back(v);
-      for (int r : rowsOf[static_cast<size_t>(v)]) {
+      for (const auto& [r, a] : prop.rowsOf(v)) {
         if (rowSeen[static_cast<size_t>(r)]) continue;
         rowSeen[static_cast<size_t>(r)] = 1;
         for (const auto& [w, a] : p.rows[static_cast<size_t>(r)].terms)
@@ -88,30 +84,42 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
   const size_t n = p.vars.size();
   // Conflict weights (dom/wdeg): a row that failed weighs more, and the variables in heavy rows
   // with narrow domains are decided first; restarts keep the weights.
-  std::vector<std::vector<int>> rowsOf(n);
-  for (size_t r = 0; r < p.rows.size(); ++r)
-    for (const auto& [v, a] : p.rows[r].terms)
-      rowsOf[static_cast<size_t>(v)].push_back(static_cast<int>(r));
   std::vector<double> weight(n, 0);
-  for (size_t v = 0; v < n; ++v) weight[v] = static_cast<double>(rowsOf[v].size());
-  const std::vector<int> order = rowGraphOrder(reduced.problem, reduced.dependent);
+  for (size_t v = 0; v < n; ++v)
+    weight[v] = static_cast<double>(prop.rowsOf(static_cast<int>(v)).size());
+  const std::vector<int> order = rowGraphOrder(reduced.problem, reduced.dependent, prop);
   // Variables with goals first, free before dependent; goal-less helpers last (deciding the
-  // others mostly settles them, and their domains are often unbounded).
+  // others mostly settles them, and their domains are often unbounded). Each class in the
+  // breadth-first order; a class's list drops the variables found fixed while the dive only goes
+  // deeper (domains only narrow) and is made again after an undo: the choice is the same as a
+  // scan of every variable, at a fraction of its cost (a scan per node was a fifth of the level
+  // search's time on random parts of 800 variables).
+  std::vector<int> classOrder[4];
+  for (int v : order) {
+    const bool dependent = reduced.dependent[static_cast<size_t>(v)] != 0;
+    const bool goalless = p.vars[static_cast<size_t>(v)].goals.empty();
+    classOrder[(goalless ? 2 : 0) + (dependent ? 1 : 0)].push_back(v);
+  }
+  std::vector<int> undecided[4];
+  bool stale = true;
   auto choose = [&]() -> int {
-    for (const bool goals : {true, false})
-      for (const bool dependents : {false, true}) {
-        int best = -1;
-        double score = -1;
-        for (int v : order) {
-          if (prop.fixed(v) || (reduced.dependent[static_cast<size_t>(v)] != 0) != dependents ||
-              p.vars[static_cast<size_t>(v)].goals.empty() == goals)
-            continue;
-          const double s =
-              weight[static_cast<size_t>(v)] / (1.0 + static_cast<double>(prop.hi(v) - prop.lo(v)));
-          if (s > score) best = v, score = s;
-        }
-        if (best >= 0) return best;
+    if (stale)
+      for (int c = 0; c < 4; ++c) undecided[c] = classOrder[c];
+    stale = false;
+    for (std::vector<int>& list : undecided) {
+      int best = -1;
+      double score = -1;
+      size_t kept = 0;
+      for (const int v : list) {
+        if (prop.fixed(v)) continue;
+        list[kept++] = v;
+        const double s =
+            weight[static_cast<size_t>(v)] / (1.0 + static_cast<double>(prop.hi(v) - prop.lo(v)));
+        if (s > score) best = v, score = s;
       }
+      list.resize(kept);
+      if (best >= 0) return best;
+    }
     return -1;
   };
   struct Frame {
@@ -164,6 +172,7 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
     entering = false;
     while (!stack.empty() && !entering) {
       Frame& f = stack.back();
+      if (prop.mark() != f.mark) stale = true;  // domains widen again
       prop.undo(f.mark);
       if (f.next == f.count) {
         stack.pop_back();
@@ -180,6 +189,7 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
           weight[static_cast<size_t>(f.var)] += 1;
         if (failures >= restartAt) {  // start again from the root with what the weights learned
           prop.undo(root);
+          stale = true;
           stack.clear();
           restartAt =
               failures + static_cast<long>(static_cast<double>(restartAt) * 0.5) + kFirstRestart;
