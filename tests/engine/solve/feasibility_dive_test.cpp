@@ -1,12 +1,15 @@
 // The propagating dive (solve/feasibility_dive.h): its pause, where a caller tries another way
-// to a point part way through a dive and the dive goes on where it was.
+// to a point part way through a dive and the dive goes on where it was; its points and its
+// exhausted trees against enumeration.
 
 #include "solve/feasibility_dive.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
+#include "support/search_enumeration.h"
 #include "support/search_variables.h"
 
 using namespace iastudio;
@@ -50,4 +53,58 @@ TEST(FeasibilityDive, APauseIsCalledOnceAndEitherStopsTheDiveOrLetsItGoOn) {
   const DivePause late{plain.nodes + 1, [&] { return ++calls, true; }};
   EXPECT_TRUE(feasibilityDive(reduced, INFINITY, SearchLimits{}, nullptr, &late).best.has_value());
   EXPECT_EQ(calls, 2);
+}
+
+// The dive keeps, per class of variables, only those still undecided while it goes deeper, and
+// makes the lists again after an undo (a failed choice, a backtrack, a restart). A variable
+// dropped there as fixed and freed again by the undo must be decided again: otherwise the dive
+// would return its lower bound as a value and a point that breaks rows. On random problems
+// whose dives backtrack: every point keeps every row, every exhausted tree is a problem with no
+// point, and where one exists the dive finds it.
+TEST(FeasibilityDive, AfterBacktracksItsPointsHoldAndItsExhaustedTreesHaveNoPoint) {
+  std::mt19937 rng(20261224);
+  auto uniform = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  int backtracked = 0, refuted = 0, found = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    SearchProblem p;
+    const int n = uniform(4, 5);
+    for (int k = 0; k < n; ++k) {
+      SearchVariable v = test::withGoal(uniform(1, 8), uniform(0, 1), uniform(5, 7));
+      if (uniform(0, 4) == 0) v.goals.clear();  // a helper without a goal
+      p.vars.push_back(v);
+    }
+    // Equalities with coefficients 2 to 5 over most of the variables: bounds propagation sees
+    // little of what they exclude, so dives choose, fail deeper and take choices back.
+    for (int k = 0; k < 2; ++k) {
+      SearchRow row;
+      for (int j = 0; j < n; ++j)
+        if (uniform(0, 3) > 0) row.terms.push_back({j, uniform(2, 5) * (uniform(0, 3) ? 1 : -1)});
+      if (row.terms.size() < 2) continue;
+      row.lo = row.hi = uniform(0, 30);
+      p.rows.push_back(row);
+    }
+    if (auto row = test::randomSearchRow(uniform, n, 3, -4, 14)) p.rows.push_back(*row);
+    const std::optional<test::Enumerated> points = test::enumerate(p);
+    const Eliminated reduced = eliminateEqualities(p, true);
+    std::vector<long> hints(p.vars.size());
+    for (long& h : hints) h = uniform(0, 7);
+    const SearchResult r = feasibilityDive(reduced, INFINITY, SearchLimits{}, &hints);
+    ASSERT_NE(r.status, SearchStatus::Stopped) << "trial " << trial;
+    // A dive that decides each variable once takes a node per variable and one more; a refuted
+    // one that chose anything took choices back.
+    if (r.best ? r.nodes > static_cast<long>(reduced.problem.vars.size()) + 1 : r.nodes > 1)
+      ++backtracked;
+    if (r.best) {
+      ++found;
+      ASSERT_TRUE(satisfies(p, *r.best)) << "trial " << trial;
+    } else {
+      ++refuted;
+      ASSERT_EQ(r.status, SearchStatus::Infeasible) << "trial " << trial;
+      ASSERT_FALSE(points.has_value()) << "trial " << trial << ": a point exists";
+    }
+  }
+  // The draws exercise what they are meant to: backtracking dives, points and refutations.
+  EXPECT_GT(backtracked, 100) << found << " found, " << refuted << " refuted";
+  EXPECT_GT(found, 200);
+  EXPECT_GT(refuted, 200);
 }

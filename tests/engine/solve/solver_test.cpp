@@ -421,3 +421,23 @@ TEST(Solver, ProvesTheOptimumOfRandomSparseRowsNoWorseThanTheirPlantedPoint) {
   }
   EXPECT_EQ(proved, 8);
 }
+
+TEST(Solver, GeneratedAssembliesWithPavedPartsOfHundredsOfClassesAreProvedOptimal) {
+  // Assemblies of 30 blocks in 3 layers with pinned curves (bench --set mixed): their paved
+  // parts of a few hundred classes get their first point from the parity lift, tried before the
+  // dive from the goals at that size. Each answer checked, proved, and no worse than the planted
+  // point.
+  for (uint32_t seed = 15; seed < 18; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    bench::AssemblyShape shape;
+    shape.blocksPerLayer = 30, shape.layers = 3, shape.seed = seed;
+    const bench::GeneratedProblem g = bench::assemblyProblem(shape);
+    ASSERT_TRUE(checkSolution(g.problem, g.planted).none());
+    SolveOptions o;
+    o.timeLimitSeconds = 30;
+    const SolveResult r = solveProblem(g.problem, o);
+    ASSERT_EQ(r.status, SolveStatus::Optimal);
+    EXPECT_TRUE(checkSolution(g.problem, r.x).none());
+    EXPECT_LE(compareRatioVectors(r.ratios, ratioVector(g.problem, g.planted)), 0);
+  }
+}
