@@ -47,6 +47,7 @@ class Propagator {
   /// From now on propagate() also stops short (stalled()) when `limits` says stop: a first
   /// propagation of a large system can take longer than a short time limit allows.
   void watch(const SearchLimits& limits) { limits_ = &limits; }
+  void unwatch() { limits_ = nullptr; }
 
   /// A point to come back to, and the way back.
   [[nodiscard]] size_t mark() const { return trail_.size(); }

@@ -52,6 +52,10 @@ struct Interval {
 // Failures before the first restart; each run then gets half as many again, plus this.
 constexpr long kFirstRestart = 64;
 
+/// The dive from `prop`'s state, its root (restricted and propagated).
+SearchResult diveFrom(const Eliminated& reduced, Propagator& prop, const SearchLimits& limits,
+                      const std::vector<long>* hints, const DivePause* pause);
+
 }  // namespace
 
 SearchResult feasibilityDive(const SearchProblem& p, const SearchLimits& limits) {
@@ -80,6 +84,31 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
     result.status = SearchStatus::Stopped;
     return result;
   }
+  return diveFrom(reduced, prop, limits, hints, pause);
+}
+
+SearchResult feasibilityDive(const Eliminated& reduced, Propagator& root,
+                             const SearchLimits& limits, const std::vector<long>* hints,
+                             const DivePause* pause) {
+  if (reduced.infeasible) {
+    SearchResult result;
+    result.status = SearchStatus::Infeasible;
+    return result;
+  }
+  const size_t mark = root.mark();
+  root.watch(limits);
+  SearchResult result = diveFrom(reduced, root, limits, hints, pause);
+  root.unwatch();
+  root.undo(mark);
+  return result;
+}
+
+namespace {
+
+SearchResult diveFrom(const Eliminated& reduced, Propagator& prop, const SearchLimits& limits,
+                      const std::vector<long>* hints, const DivePause* pause) {
+  SearchResult result;
+  const SearchProblem& p = reduced.problem;
   const size_t root = prop.mark();
   const size_t n = p.vars.size();
   // Conflict weights (dom/wdeg): a row that failed weighs more, and the variables in heavy rows
@@ -209,5 +238,7 @@ SearchResult feasibilityDive(const Eliminated& reduced, double cap, const Search
     }
   }
 }
+
+}  // namespace
 
 }  // namespace iastudio

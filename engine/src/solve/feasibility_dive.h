@@ -9,6 +9,7 @@
 #include <functional>
 #include <utility>
 
+#include "solve/domain_propagation.h"
 #include "solve/equality_elimination.h"
 #include "solve/lexicographic_search.h"
 
@@ -30,6 +31,15 @@ struct DivePause {
   std::function<bool()> then;
 };
 [[nodiscard]] SearchResult feasibilityDive(const Eliminated& problem, double cap,
+                                           const SearchLimits& limits,
+                                           const std::vector<long>* hints = nullptr,
+                                           const DivePause* pause = nullptr);
+
+/// The same (uncapped) from `root`, a propagator over `problem.problem` that the caller has
+/// restricted to its box and propagated: a search that keeps one propagator for many boxes
+/// (level_search.h) saves making and propagating one anew per dive, a fifth of a dive's time on
+/// random parts of 800 variables. The propagator is back at its state on return.
+[[nodiscard]] SearchResult feasibilityDive(const Eliminated& problem, Propagator& root,
                                            const SearchLimits& limits,
                                            const std::vector<long>* hints = nullptr,
                                            const DivePause* pause = nullptr);

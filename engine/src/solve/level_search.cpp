@@ -267,11 +267,12 @@ class LevelSearch {
     for (const auto& [e, cap] : caps) intersect(d, e, cap);
     for (const auto& [lo, hi] : d)
       if (lo > hi) return Check::None;
-    // Most boxes are refuted by propagation alone: try that on the kept propagator before
-    // setting up a dive (which propagates every row from scratch).
+    // Most boxes are refuted by propagation alone: that on the kept propagator, which the dive
+    // then starts from (where the propagation stopped short, a dive propagates afresh).
     const size_t mark = prop_.mark();
     const bool open = constrain(d);
-    prop_.undo(mark);
+    const bool warm = open && !prop_.stalled();
+    if (!warm) prop_.undo(mark);
     if (!open) return Check::None;
     const std::vector<long> hints = extendPoint(p_, x_);
     std::optional<SearchProblem> boxed;
@@ -292,7 +293,8 @@ class LevelSearch {
                             paused = true;
                             return near = nearRelaxation(inBox(), d);
                           }};
-    const Check c = dive(d, hints, limits_.relaxation ? &pause : nullptr);
+    const Check c = dive(d, hints, limits_.relaxation ? &pause : nullptr, warm);
+    if (warm) prop_.undo(mark);
     if (near) return Check::Found;
     if (c != Check::Unknown) return c;
     if (limits_.relaxation && !paused && !limits_.limits.stop() && nearRelaxation(inBox(), d))
@@ -316,14 +318,15 @@ class LevelSearch {
   /// A complete dive in domains `d` on the budget of nodes per check: Found, None when it
   /// exhausts its tree, Unknown when it stops.
   Check dive(const std::vector<std::pair<long, long>>& d, const std::vector<long>& hints,
-             const DivePause* pause) {
+             const DivePause* pause, bool warm) {
     std::vector<SearchVariable>& vars = reduced_.problem.vars;
     for (size_t k = 0; k < d.size(); ++k) vars[k].lo = d[k].first, vars[k].hi = d[k].second;
     SearchLimits limits = limits_.limits;
     // Without proof a dive only looks for a point, and the relaxation has had its try by then.
     limits.nodes =
         proved_ ? limits_.nodesPerCheck : std::min(limits_.nodesPerCheck, quickNodes() + 1);
-    const SearchResult r = feasibilityDive(reduced_, INFINITY, limits, &hints, pause);
+    const SearchResult r = warm ? feasibilityDive(reduced_, prop_, limits, &hints, pause)
+                                : feasibilityDive(reduced_, INFINITY, limits, &hints, pause);
     for (size_t k = 0; k < d.size(); ++k) vars[k].lo = p_.vars[k].lo, vars[k].hi = p_.vars[k].hi;
     nodes_ += r.nodes;
     if (r.best && satisfies(p_, *r.best)) {
