@@ -56,7 +56,8 @@ TEST(FeasibilityDive, APauseIsCalledOnceAndEitherStopsTheDiveOrLetsItGoOn) {
 }
 
 // The dive keeps, per class of variables, only those still undecided while it goes deeper, and
-// makes the lists again after an undo (a failed choice, a backtrack, a restart). A variable
+// makes the lists again after an undo (a failed choice, a backtrack, a restart). It starts from
+// a new propagator, or from one the caller keeps, which it must leave as it found it. A variable
 // dropped there as fixed and freed again by the undo must be decided again: otherwise the dive
 // would return its lower bound as a value and a point that breaks rows. On random problems
 // whose dives backtrack: every point keeps every row, every exhausted tree is a problem with no
@@ -90,6 +91,23 @@ TEST(FeasibilityDive, AfterBacktracksItsPointsHoldAndItsExhaustedTreesHaveNoPoin
     for (long& h : hints) h = uniform(0, 7);
     const SearchResult r = feasibilityDive(reduced, INFINITY, SearchLimits{}, &hints);
     ASSERT_NE(r.status, SearchStatus::Stopped) << "trial " << trial;
+    // From a propagator the caller keeps (at its propagated root): the same dive, and the
+    // propagator as it was afterwards.
+    Propagator kept(reduced.problem);
+    kept.queueAll();
+    if (!reduced.infeasible && kept.propagate()) {
+      std::vector<std::pair<long, long>> before;
+      for (size_t k = 0; k < kept.size(); ++k)
+        before.push_back({kept.lo(static_cast<int>(k)), kept.hi(static_cast<int>(k))});
+      const SearchResult warm = feasibilityDive(reduced, kept, SearchLimits{}, &hints);
+      ASSERT_EQ(warm.status, r.status) << "trial " << trial;
+      ASSERT_EQ(warm.nodes, r.nodes) << "trial " << trial;
+      ASSERT_EQ(warm.best, r.best) << "trial " << trial;
+      for (size_t k = 0; k < kept.size(); ++k)
+        ASSERT_EQ(before[k],
+                  std::make_pair(kept.lo(static_cast<int>(k)), kept.hi(static_cast<int>(k))))
+            << "trial " << trial;
+    }
     // A dive that decides each variable once takes a node per variable and one more; a refuted
     // one that chose anything took choices back.
     if (r.best ? r.nodes > static_cast<long>(reduced.problem.vars.size()) + 1 : r.nodes > 1)
