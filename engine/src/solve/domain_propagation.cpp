@@ -73,12 +73,51 @@ void Propagator::account(int row, long a, const Domain& d, int sign) {
   }
 }
 
+void Propagator::reaccount(int row, long a, const Domain& from, const Domain& to) {
+  // account(from, -1) then account(to, +1), in one pass: a bound that stays finite moves the
+  // row's sum by the difference (most changes), the rest as account does.
+  RowState& s = rows_[static_cast<size_t>(row)];
+  const bool up = a > 0;
+  const long fromMin = up ? from.lo : from.hi, toMin = up ? to.lo : to.hi;
+  const long fromMax = up ? from.hi : from.lo, toMax = up ? to.hi : to.lo;
+  if (!isUnbounded(fromMin) && !isUnbounded(toMin)) {
+    s.minFinite += static_cast<__int128>(a) * (toMin - fromMin);
+  } else {
+    if (isUnbounded(fromMin))
+      --s.minInfinite;
+    else
+      s.minFinite -= static_cast<__int128>(a) * fromMin;
+    if (isUnbounded(toMin))
+      ++s.minInfinite;
+    else
+      s.minFinite += static_cast<__int128>(a) * toMin;
+  }
+  if (!isUnbounded(fromMax) && !isUnbounded(toMax)) {
+    s.maxFinite += static_cast<__int128>(a) * (toMax - fromMax);
+  } else {
+    if (isUnbounded(fromMax))
+      --s.maxInfinite;
+    else
+      s.maxFinite -= static_cast<__int128>(a) * fromMax;
+    if (isUnbounded(toMax))
+      ++s.maxInfinite;
+    else
+      s.maxFinite += static_cast<__int128>(a) * toMax;
+  }
+  if (a % 2 != 0) {
+    const int before = from.lo == from.hi ? static_cast<int>(from.lo & 1L) : from.parity;
+    const int after = to.lo == to.hi ? static_cast<int>(to.lo & 1L) : to.parity;
+    if (before >= 0) s.fixedOddParity ^= before;
+    if (after >= 0) s.fixedOddParity ^= after;
+    s.openOdd += (after < 0) - (before < 0);
+  }
+}
+
 void Propagator::apply(int v, Domain next, bool record) {
   Domain& d = domains_[static_cast<size_t>(v)];
   if (record) trail_.push_back({v, d});
   for (const auto& [row, a] : rowsOf(v)) {
-    account(row, a, d, -1);
-    account(row, a, next, +1);
+    reaccount(row, a, d, next);
     if (record && !rows_[static_cast<size_t>(row)].queued) {
       rows_[static_cast<size_t>(row)].queued = true;
       queue_.push_back(row);

@@ -88,6 +88,7 @@ class Propagator {
 
   void apply(int v, Domain next, bool record);
   void account(int row, long a, const Domain& d, int sign);
+  void reaccount(int row, long a, const Domain& from, const Domain& to);
   bool propagateRow(int row);
 
   const SearchProblem& p_;
