@@ -80,30 +80,22 @@ void Propagator::reaccount(int row, long a, const Domain& from, const Domain& to
   const bool up = a > 0;
   const long fromMin = up ? from.lo : from.hi, toMin = up ? to.lo : to.hi;
   const long fromMax = up ? from.hi : from.lo, toMax = up ? to.hi : to.lo;
-  if (!isUnbounded(fromMin) && !isUnbounded(toMin)) {
-    s.minFinite += static_cast<__int128>(a) * (toMin - fromMin);
-  } else {
-    if (isUnbounded(fromMin))
-      --s.minInfinite;
+  auto shift = [a](__int128& finite, int& infinite, long was, long is) {
+    if (!isUnbounded(was) && !isUnbounded(is)) {
+      finite += static_cast<__int128>(a) * (is - was);
+      return;
+    }
+    if (isUnbounded(was))
+      --infinite;
     else
-      s.minFinite -= static_cast<__int128>(a) * fromMin;
-    if (isUnbounded(toMin))
-      ++s.minInfinite;
+      finite -= static_cast<__int128>(a) * was;
+    if (isUnbounded(is))
+      ++infinite;
     else
-      s.minFinite += static_cast<__int128>(a) * toMin;
-  }
-  if (!isUnbounded(fromMax) && !isUnbounded(toMax)) {
-    s.maxFinite += static_cast<__int128>(a) * (toMax - fromMax);
-  } else {
-    if (isUnbounded(fromMax))
-      --s.maxInfinite;
-    else
-      s.maxFinite -= static_cast<__int128>(a) * fromMax;
-    if (isUnbounded(toMax))
-      ++s.maxInfinite;
-    else
-      s.maxFinite += static_cast<__int128>(a) * toMax;
-  }
+      finite += static_cast<__int128>(a) * is;
+  };
+  shift(s.minFinite, s.minInfinite, fromMin, toMin);
+  shift(s.maxFinite, s.maxInfinite, fromMax, toMax);
   if (a % 2 != 0) {
     const int before = from.lo == from.hi ? static_cast<int>(from.lo & 1L) : from.parity;
     const int after = to.lo == to.hi ? static_cast<int>(to.lo & 1L) : to.parity;
