@@ -204,7 +204,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   dive.nodes = kDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 1000;
   const std::vector<long> idealHints = extendPoint(p, ideal);
   auto tryDive = [&](double cap, const std::vector<long>& hints, const char* how,
-                     bool allTimeLeft = false) {
+                     bool allTimeLeft = false, long nodes = 0) {
     if (point || (limits.stop() && !small)) return false;
     // Each try gets a fifth of the time left, and no more than its size warrants (a dive that
     // succeeds takes well under a millisecond per variable), so a thrashing dive leaves room
@@ -219,6 +219,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
                                 SolveClock::now() + warranted});
     // The last resort has no node budget: only the time bounds it.
     if (allTimeLeft) attempt.nodes = std::numeric_limits<long>::max();
+    if (nodes > 0) attempt.nodes = nodes;  // a budget of its own (0: the dive's)
     const SearchResult r = feasibilityDive(reduced, cap, attempt, &hints);
     if (r.best) point = r.best, method = how;
     return std::isinf(cap) && r.status == SearchStatus::Infeasible;
@@ -299,11 +300,10 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // With parity rows the dive from the goals succeeds in under a node per variable or thrashes
   // (a random part of 23 classes: 1,023 nodes and 10 ms without a point, where the lift then
   // took 0.2 ms): a short first dive there.
-  const long diveNodes = dive.nodes;
-  if (hasParity) dive.nodes = kParityDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 50;
-  const bool diveRefuted = tryDive(INFINITY, idealHints, "dive");
-  dive.nodes = diveNodes;
-  if (diveRefuted) return infeasible("feasibility dive");
+  const long firstNodes =
+      hasParity ? kParityDiveNodesPerVariable * static_cast<long>(p.vars.size()) + 50 : 0;
+  if (tryDive(INFINITY, idealHints, "dive", false, firstNodes))
+    return infeasible("feasibility dive");
   trace.step("dive", point ? largestRatio(p, *point) : 0);
   if (hasParity && !liftFirst && tryLift("parity lift")) return infeasible("parity lift");
   if (!point && !limits.stop() && lpFits) {

@@ -48,34 +48,36 @@ Propagator::Propagator(const SearchProblem& problem)
   for (size_t r = 0; r < problem.rows.size(); ++r)
     for (const auto& [v, a] : problem.rows[r].terms) {
       occurrences_[next[static_cast<size_t>(v)]++] = {static_cast<int>(r), a};
-      account(static_cast<int>(r), a, domains_[static_cast<size_t>(v)], +1);
+      account(static_cast<int>(r), a, domains_[static_cast<size_t>(v)]);
     }
 }
 
-void Propagator::account(int row, long a, const Domain& d, int sign) {
+int Propagator::knownParity(const Domain& d) {
+  return d.lo == d.hi ? static_cast<int>(d.lo & 1L) : d.parity;
+}
+
+void Propagator::account(int row, long a, const Domain& d) {
   RowState& s = rows_[static_cast<size_t>(row)];
   const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
   if (isUnbounded(forMin))
-    s.minInfinite += sign;
+    ++s.minInfinite;
   else
-    s.minFinite += sign * static_cast<__int128>(a) * forMin;
+    s.minFinite += static_cast<__int128>(a) * forMin;
   if (isUnbounded(forMax))
-    s.maxInfinite += sign;
+    ++s.maxInfinite;
   else
-    s.maxFinite += sign * static_cast<__int128>(a) * forMax;
+    s.maxFinite += static_cast<__int128>(a) * forMax;
   if (a % 2 != 0) {
-    // A term's parity is known where its domain is one value or carries a parity.
-    const int known = d.lo == d.hi ? static_cast<int>(d.lo & 1L) : d.parity;
-    if (known >= 0)
-      s.fixedOddParity ^= known;  // XOR adds and removes alike
+    if (const int known = knownParity(d); known >= 0)
+      s.fixedOddParity ^= known;
     else
-      s.openOdd += sign;
+      ++s.openOdd;
   }
 }
 
 void Propagator::reaccount(int row, long a, const Domain& from, const Domain& to) {
-  // account(from, -1) then account(to, +1), in one pass: a bound that stays finite moves the
-  // row's sum by the difference (most changes), the rest as account does.
+  // The term's part taken out at `from` and put back at `to`, in one pass: a bound that stays
+  // finite moves the row's sum by the difference (most changes).
   RowState& s = rows_[static_cast<size_t>(row)];
   const bool up = a > 0;
   const long fromMin = up ? from.lo : from.hi, toMin = up ? to.lo : to.hi;
@@ -97,9 +99,8 @@ void Propagator::reaccount(int row, long a, const Domain& from, const Domain& to
   shift(s.minFinite, s.minInfinite, fromMin, toMin);
   shift(s.maxFinite, s.maxInfinite, fromMax, toMax);
   if (a % 2 != 0) {
-    const int before = from.lo == from.hi ? static_cast<int>(from.lo & 1L) : from.parity;
-    const int after = to.lo == to.hi ? static_cast<int>(to.lo & 1L) : to.parity;
-    if (before >= 0) s.fixedOddParity ^= before;
+    const int before = knownParity(from), after = knownParity(to);
+    if (before >= 0) s.fixedOddParity ^= before;  // XOR adds and removes alike
     if (after >= 0) s.fixedOddParity ^= after;
     s.openOdd += (after < 0) - (before < 0);
   }

@@ -87,7 +87,11 @@ class Propagator {
   };
 
   void apply(int v, Domain next, bool record);
-  void account(int row, long a, const Domain& d, int sign);
+  /// A term's parity is known where its domain is one value or carries a parity (-1: not).
+  static int knownParity(const Domain& d);
+  /// A term a x with x in `d` joins the row's sums.
+  void account(int row, long a, const Domain& d);
+  /// The same term's part moves from domain `from` to `to`.
   void reaccount(int row, long a, const Domain& from, const Domain& to);
   bool propagateRow(int row);
 

@@ -18,7 +18,6 @@ constexpr Wide kOpen = static_cast<Wide>(1) << 100;  // an open row side, in pre
 constexpr long kLargestOffset = 1L << 40;            // merges past this are left as rows
 
 bool open(Wide b) { return b <= -kOpen || b >= kOpen; }
-
 long gcdLong(long a, long b) { return std::gcd(a < 0 ? -a : a, b < 0 ? -b : b); }
 
 struct ClassData {
