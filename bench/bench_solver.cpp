@@ -79,12 +79,17 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems, int se
     const std::vector<std::pair<int, int>> shapes = {{3, 1},    {4, 2},   {8, 2},   {12, 3},
                                                      {30, 3},   {60, 4},  {120, 6}, {250, 8},
                                                      {500, 10}, {800, 16}};
-    uint32_t seed = 11;
+    // Seeds 11-20 one a shape; with --seeds K, K a shape (the first as before, then seeds
+    // from 2000 on).
+    uint32_t seed = 11, more = 2000;
     for (const auto& [blocks, layers] : shapes) {
-      bench::AssemblyShape shape;
-      shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = seed++;
-      bench::GeneratedProblem g = bench::assemblyProblem(shape);
-      out.push_back({"mixed", g.problem.name, std::move(g.problem)});
+      for (int k = 0; k < seeds; ++k) {
+        bench::AssemblyShape shape;
+        shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = k == 0 ? seed : more++;
+        bench::GeneratedProblem g = bench::assemblyProblem(shape);
+        out.push_back({"mixed", g.problem.name, std::move(g.problem)});
+      }
+      ++seed;
     }
     // The same kind with no curve fixed or bounded (a model before the user pins anything):
     // every row homogeneous, so twice any point of the equalities keeps every paved face.
@@ -229,7 +234,8 @@ int main(int argc, char** argv) {
   app.add_option("--time-limit", limit, "our time limit per solve, seconds")
       ->check(CLI::PositiveNumber);
   app.add_option("--iia", driver, "IIA's driver program (the anchor's build.sh makes it)");
-  app.add_option("--seeds", seeds, "random problems per shape of the random set")
+  app.add_option("--seeds", seeds,
+                 "problems per shape of the random set and of the mixed set's pinned assemblies")
       ->check(CLI::Range(1, 1000));
   app.add_option("--only", only, "only problems whose name contains this");
   app.add_option("--write", write, "also write each problem as an ia-problem/1 file here");

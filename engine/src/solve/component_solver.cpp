@@ -25,15 +25,16 @@
 #include "solve/parity_lift_dive.h"
 #include "solve/relaxation_dive.h"
 #include "solve/relaxation_point.h"
+#include "solve/solver_trace.h"
 
 namespace iastudio {
 
 namespace {
 
-/// IASTUDIO_SOLVER_TRACE=1 prints each step of each component with its time (to stderr).
+/// IASTUDIO_SOLVER_TRACE=1 prints each step of each component with its time (solver_trace.h).
 class Trace {
  public:
-  explicit Trace(const SearchProblem& p) : on_(std::getenv("IASTUDIO_SOLVER_TRACE") != nullptr) {
+  explicit Trace(const SearchProblem& p) : on_(solverTraceLevel() >= 1) {
     if (on_)
       std::fprintf(stderr, "component: %zu variables, %zu rows\n", p.vars.size(), p.rows.size());
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -12,10 +13,12 @@
 #include "solve/equality_elimination.h"
 #include "solve/feasibility_dive.h"
 #include "solve/goal_ratios.h"
+#include "solve/local_refutation.h"
 #include "solve/lp_feasibility.h"
 #include "solve/ratio_entries.h"
 #include "solve/relaxation_dive.h"
 #include "solve/relaxation_point.h"
+#include "solve/solver_trace.h"
 
 namespace iastudio {
 
@@ -38,6 +41,7 @@ class LevelSearch {
         limits_(limits),
         reduced_(eliminateEqualities(p)),
         prop_(reduced_.problem),
+        local_(p),
         x_(start) {
     entries_ = ratioEntries(p);
     entriesOf_.resize(p.vars.size());
@@ -260,9 +264,25 @@ class LevelSearch {
   }
 
   /// A point of the problem within domains `base` and these caps, found from the current point
-  /// outward (its values are the dive's first tries); Found replaces the current point.
+  /// outward (its values are the dive's first tries); Found replaces the current point. With
+  /// IASTUDIO_SOLVER_TRACE=2 each box's answer, nodes and time go to stderr.
   Check check(const std::vector<std::pair<long, long>>& base,
               const std::vector<std::pair<int, double>>& caps) {
+    if (!traceChecks_) return decide(base, caps);
+    const auto started = SolveClock::now();
+    const long nodes = nodes_;
+    const Check c = decide(base, caps);
+    std::fprintf(stderr, "    level search: box of %zu caps: %s, %ld nodes, %.4f s%s\n",
+                 caps.size(),
+                 c == Check::Found  ? "point"
+                 : c == Check::None ? "refuted"
+                                    : "undecided",
+                 nodes_ - nodes, std::chrono::duration<double>(SolveClock::now() - started).count(),
+                 proved_ ? "" : " (unproved)");
+    return c;
+  }
+  Check decide(const std::vector<std::pair<long, long>>& base,
+               const std::vector<std::pair<int, double>>& caps) {
     std::vector<std::pair<long, long>> d = base;
     for (const auto& [e, cap] : caps) intersect(d, e, cap);
     for (const auto& [lo, hi] : d)
@@ -274,6 +294,14 @@ class LevelSearch {
     const bool warm = open && !prop_.stalled();
     if (!warm) prop_.undo(mark);
     if (!open) return Check::None;
+    // The box as propagated, and where the current point lies outside it: the rows near there
+    // may refute it alone (local_refutation.h).
+    std::vector<std::pair<long, long>> box = d;
+    std::vector<int> outside;
+    for (size_t k = 0; k < d.size(); ++k) {
+      if (warm) box[k] = {prop_.lo(static_cast<int>(k)), prop_.hi(static_cast<int>(k))};
+      if (x_[k] < box[k].first || x_[k] > box[k].second) outside.push_back(static_cast<int>(k));
+    }
     const std::vector<long> hints = extendPoint(p_, x_);
     std::optional<SearchProblem> boxed;
     auto inBox = [&]() -> const SearchProblem& {
@@ -284,21 +312,28 @@ class LevelSearch {
       }
       return *boxed;
     };
-    // Where the dive has neither found a point nor refuted the box after a short while, the
-    // relaxation's neighbourhood usually has one (random parts of 793 variables: 15 ms, where
-    // 20,000 dive nodes took 0.15-0.28 s and found none); where it has not, the dive goes on
-    // (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
-    bool paused = false, near = false;
+    // Where the dive has neither found a point nor refuted the box after a short while, the rows
+    // near where the point must change may refute it alone (random-general-local-300-1076: a
+    // box that 20,000 nodes, the relaxation and lp_solve left undecided, refuted in 3 ms), and
+    // else the relaxation's neighbourhood usually has a point (random parts of 793 variables:
+    // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
+    // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
+    bool paused = false, near = false, refuted = false;
     const DivePause pause{quickNodes(), [&] {
                             paused = true;
-                            return near = nearRelaxation(inBox(), d);
+                            if ((refuted = local_.refuted(box, outside, limits_.limits)))
+                              return true;
+                            return near = limits_.relaxation && nearRelaxation(inBox(), d);
                           }};
-    const Check c = dive(d, hints, limits_.relaxation ? &pause : nullptr, warm);
+    const Check c = dive(d, hints, &pause, warm);
     if (warm) prop_.undo(mark);
+    if (refuted) return Check::None;
     if (near) return Check::Found;
     if (c != Check::Unknown) return c;
-    if (limits_.relaxation && !paused && !limits_.limits.stop() && nearRelaxation(inBox(), d))
-      return Check::Found;
+    if (!paused && !limits_.limits.stop()) {  // the dive stopped before its pause
+      if (local_.refuted(box, outside, limits_.limits)) return Check::None;
+      if (limits_.relaxation && nearRelaxation(inBox(), d)) return Check::Found;
+    }
     // lp_solve proves; without proof it and the dive's full budget cost more than the box is
     // worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without them).
     if (p_.vars.size() > limits_.lpVariables || !proved_) return Check::Unknown;
@@ -411,6 +446,8 @@ class LevelSearch {
   const LevelSearchLimits& limits_;
   Eliminated reduced_;
   Propagator prop_;  ///< over reduced_, at the settled levels
+  LocalRefutation local_;
+  const bool traceChecks_ = solverTraceLevel() >= 2;
   std::vector<long> x_;
   const std::vector<long> start_ = x_;
   std::vector<Entry> entries_;

@@ -13,10 +13,11 @@
 // a choice later levels decide), the lexicographic branch and bound finishes the search inside
 // the levels settled so far, where its bound is far tighter than on the whole problem.
 //
-// A box no check decides (a dive, then the box's continuous relaxation and dives near it, then
-// lp_solve) ends the proof, not the search: after the branch and bound, an undecided box counts
-// as empty, so a level stays where no check could lower it and the next one starts, as IIA's
-// own heuristic levels do. Stopped then reports the levels settled with proof.
+// A box no check decides (a dive; where it pauses undecided, the rows near the variables the
+// point must move, alone (local_refutation.h), then the box's continuous relaxation and dives
+// near it; then lp_solve) ends the proof, not the search: after the branch and bound, an undecided
+// box counts as empty, so a level stays where no check could lower it and the next one starts, as
+// IIA's own heuristic levels do. Stopped then reports the levels settled with proof.
 //
 // Every capped box is a finite domain per entry, which is what makes propagation strong there;
 // the branch and bound's bound (each variable's best ratio alone) is weak on rows that couple
