@@ -72,6 +72,9 @@ class LevelSearch {
       for (int e : open)
         if (compareRatios(ratio(e, x_), t) == 0) floor = std::max(floor, leastRatio(e));
       bool bisect = true;
+      // The one entry at t tried alone below t before the strict box, and its answer.
+      int alone = -1;
+      Check aloneAnswer = Check::Unknown;
       for (;;) {
         if (compareRatios(floor, t) >= 0) break;  // nothing lies between: t is proved
         const double strict = below(t);
@@ -83,6 +86,30 @@ class LevelSearch {
         }
         const double cap =
             bisect && !std::isinf(t) && t > floor * kBisectAbove ? std::sqrt(floor * t) : strict;
+        if (cap == strict && alone < 0) {
+          // One entry at t: its box alone below t (the others at or under t) holds the strict
+          // box, so where it is empty both are, and the entry is forced, in one check instead
+          // of two (the strict box, then the entry alone).
+          const int lone = loneEntryAt(open, t);
+          if (lone >= 0) {
+            const std::vector<long> keep = x_;
+            alone = lone, aloneAnswer = check(domain_, {{lone, strict}});
+            if (aloneAnswer == Check::None) {
+              floor = t;
+              break;
+            }
+            if (aloneAnswer == Check::Found) {
+              const double lowered = top(open);
+              if (compareRatios(lowered, t) < 0) {  // a point of the strict box as well
+                alone = -1;
+                t = lowered;
+                narrow(open, t);
+                continue;
+              }
+              x_ = keep;  // a witness that the entry can leave t, not a better point
+            }
+          }
+        }
         const Check c = check(under(open, cap), {});
         if (c == Check::Found) {
           // A point under the cap lowers t, unless ratios beyond what a domain bound can hold
@@ -91,6 +118,7 @@ class LevelSearch {
           if (compareRatios(lowered, t) >= 0 || limits_.limits.stop()) return finish(out);
           t = lowered;
           narrow(open, t);
+          alone = -1;
           continue;
         }
         if (c == Check::Unknown) {
@@ -128,8 +156,13 @@ class LevelSearch {
         size_t freed = 0;
         for (int e : trying) {
           if (witnessed[static_cast<size_t>(e)]) continue;
+          const bool answered = alone == e;  // before the strict box
+          if (answered && aloneAnswer == Check::Found) {
+            witnessed[static_cast<size_t>(e)] = 1;
+            continue;
+          }
           const std::vector<long> keep = x_;
-          const Check c = check(domain_, {{e, below(t)}});
+          const Check c = answered ? aloneAnswer : check(domain_, {{e, below(t)}});
           if (c == Check::Unknown && proved_) {
             for (int o : trying) witnessed[static_cast<size_t>(o)] = 0;
             for (int o : at) forced[static_cast<size_t>(o)] = 0;
@@ -193,6 +226,16 @@ class LevelSearch {
     const Entry& en = entries_[static_cast<size_t>(e)];
     const GoalMember& m = en.alone.goals[0];
     return goalRatio(m.goal, m.scale * x[static_cast<size_t>(en.var)] + m.offset);
+  }
+  /// The one open entry whose ratio is t at the current point, -1 when none or several.
+  int loneEntryAt(const std::vector<int>& open, double t) const {
+    int lone = -1;
+    for (int e : open)
+      if (compareRatios(ratio(e, x_), t) == 0) {
+        if (lone >= 0) return -1;
+        lone = e;
+      }
+    return lone;
   }
   double top(const std::vector<int>& open) const {
     double t = 1;
