@@ -59,7 +59,7 @@ add_library(iastudio_engine STATIC
   src/solve/level_bound.cpp
   src/solve/level_search.cpp
   src/solve/least_squares_hints.cpp
-  src/solve/local_refutation.cpp
+  src/solve/local_box_search.cpp
   src/solve/relaxation_dive.cpp
   src/solve/relaxation_point.cpp
   src/solve/lexicographic_search.cpp

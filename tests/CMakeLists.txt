@@ -39,7 +39,7 @@ add_executable(iastudio_engine_tests
   engine/solve/row_components_test.cpp
   engine/solve/curve_limits_test.cpp
   engine/solve/level_search_test.cpp
-  engine/solve/local_refutation_test.cpp
+  engine/solve/local_box_search_test.cpp
   engine/solve/least_squares_hints_test.cpp
   engine/solve/relaxation_point_test.cpp
   engine/solve/lexicographic_search_test.cpp

@@ -17,16 +17,22 @@ constexpr long kWide = 1L << 24;
 
 /// floor(room / a) and ceil(room / a) as domain bounds. Nearly every coefficient is +-1 and
 /// nearly every sum fits 64 bits: 128-bit division (a library call) only where needed.
-long floorBound(__int128 room, long a) {
-  if (a == 1) return clampToBound(room);
-  if (a == -1) return clampToBound(-room);
+/// Inlined into propagateRow's loop: a call per term was an eighth of the level search's time.
+[[gnu::noinline]] long floorBoundSlow(__int128 room, long a) {
   if (room >= -kNoBound && room <= kNoBound) {
     const long n = static_cast<long>(room), q = n / a;
     return (n % a != 0 && ((n < 0) != (a < 0))) ? q - 1 : q;
   }
   return clampToBound(floorDiv(room, a));
 }
-long ceilBound(__int128 room, long a) { return -floorBound(-room, a); }
+[[gnu::always_inline]] inline long floorBound(__int128 room, long a) {
+  if (a == 1) return clampToBound(room);
+  if (a == -1) return clampToBound(-room);
+  return floorBoundSlow(room, a);
+}
+[[gnu::always_inline]] inline long ceilBound(__int128 room, long a) {
+  return -floorBound(-room, a);
+}
 
 }  // namespace
 

@@ -13,7 +13,7 @@
 #include "solve/equality_elimination.h"
 #include "solve/feasibility_dive.h"
 #include "solve/goal_ratios.h"
-#include "solve/local_refutation.h"
+#include "solve/local_box_search.h"
 #include "solve/lp_feasibility.h"
 #include "solve/ratio_entries.h"
 #include "solve/relaxation_dive.h"
@@ -27,6 +27,11 @@ namespace {
 // lp_solve decides a box the dive could not within this fraction of the time left.
 constexpr int kLpShare = 8;
 constexpr int kLpMilliseconds = 200;
+// Parts this large look for a box's point near the current one before the dive (random parts
+// of about 800 variables: the 1,000-variable draws' median 0.37 -> 0.21 s); on parts of about
+// 250 the dive is cheap and the other points it finds led further (one draw of 300 variables
+// lost its proof with the search from 150 variables up).
+constexpr size_t kLocalPointVariables = 500;
 
 using Entry = RatioEntry;
 
@@ -338,7 +343,7 @@ class LevelSearch {
     if (!warm) prop_.undo(mark);
     if (!open) return Check::None;
     // The box as propagated, and where the current point lies outside it: the rows near there
-    // may refute it alone (local_refutation.h).
+    // may refute it alone (local_box_search.h).
     std::vector<std::pair<long, long>> box = d;
     std::vector<int> outside;
     for (size_t k = 0; k < d.size(); ++k) {
@@ -361,6 +366,15 @@ class LevelSearch {
     // else the relaxation's neighbourhood usually has a point (random parts of 793 variables:
     // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
     // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
+    // On a large part a dive node costs most (assembly-120x6's 2,386 variables: 0.2-0.5 ms):
+    // the point near the current one, changed only around the variables that must move, first.
+    if (p_.vars.size() >= kLocalPointVariables) {
+      if (std::optional<std::vector<long>> y = local_.pointNear(box, outside, x_, limits_.limits)) {
+        if (warm) prop_.undo(mark);
+        x_ = std::move(*y);
+        return Check::Found;
+      }
+    }
     bool paused = false, near = false, refuted = false;
     const DivePause pause{quickNodes(), [&] {
                             paused = true;
@@ -489,7 +503,7 @@ class LevelSearch {
   const LevelSearchLimits& limits_;
   Eliminated reduced_;
   Propagator prop_;  ///< over reduced_, at the settled levels
-  LocalRefutation local_;
+  LocalBoxSearch local_;
   const bool traceChecks_ = solverTraceLevel() >= 2;
   std::vector<long> x_;
   const std::vector<long> start_ = x_;

@@ -14,7 +14,7 @@
 // the levels settled so far, where its bound is far tighter than on the whole problem.
 //
 // A box no check decides (a dive; where it pauses undecided, the rows near the variables the
-// point must move, alone (local_refutation.h), then the box's continuous relaxation and dives
+// point must move, alone (local_box_search.h), then the box's continuous relaxation and dives
 // near it; then lp_solve) ends the proof, not the search: after the branch and bound, an undecided
 // box counts as empty, so a level stays where no check could lower it and the next one starts, as
 // IIA's own heuristic levels do. Stopped then reports the levels settled with proof.
