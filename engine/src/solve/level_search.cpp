@@ -98,7 +98,17 @@ class LevelSearch {
           const int lone = loneEntryAt(open, t);
           if (lone >= 0) {
             const std::vector<long> keep = x_;
+            // On the short budget of an unproved search: when it cannot decide, the strict box
+            // (smaller) may, and the entry's own box gets its full budget later as before
+            // (assembly-250x8: both undecided at 1.5 s each).
+            quick_ = true;
             alone = lone, aloneAnswer = check(domain_, {{lone, strict}});
+            quick_ = false;
+            // Without proof an undecided box counts as empty, and so then does the strict box
+            // inside it: the level stays, the entry forced, as the strict box and then the
+            // entry's own would have left them (assembly-250x8: 0.8 s each).
+            if (aloneAnswer == Check::Unknown && !proved_) break;
+            if (aloneAnswer == Check::Unknown) alone = -1;
             if (aloneAnswer == Check::None) {
               floor = t;
               break;
@@ -393,7 +403,7 @@ class LevelSearch {
     }
     // lp_solve proves; without proof it and the dive's full budget cost more than the box is
     // worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without them).
-    if (p_.vars.size() > limits_.lpVariables || !proved_) return Check::Unknown;
+    if (p_.vars.size() > limits_.lpVariables || !proved_ || quick_) return Check::Unknown;
     // The dive could not decide: lp_solve's branch and bound, complete, and bounded by the
     // relaxation, which sees combinations of rows that propagation does not.
     const LpPoint lp = lpSolvePoint(inBox(), shareOfTimeLeft(), true);
@@ -415,8 +425,8 @@ class LevelSearch {
     for (size_t k = 0; k < d.size(); ++k) vars[k].lo = d[k].first, vars[k].hi = d[k].second;
     SearchLimits limits = limits_.limits;
     // Without proof a dive only looks for a point, and the relaxation has had its try by then.
-    limits.nodes =
-        proved_ ? limits_.nodesPerCheck : std::min(limits_.nodesPerCheck, quickNodes() + 1);
+    limits.nodes = proved_ && !quick_ ? limits_.nodesPerCheck
+                                      : std::min(limits_.nodesPerCheck, quickNodes() + 1);
     const SearchResult r = warm ? feasibilityDive(reduced_, prop_, limits, &hints, pause)
                                 : feasibilityDive(reduced_, INFINITY, limits, &hints, pause);
     for (size_t k = 0; k < d.size(); ++k) vars[k].lo = p_.vars[k].lo, vars[k].hi = p_.vars[k].hi;
@@ -515,6 +525,7 @@ class LevelSearch {
   std::vector<std::pair<long, long>> domain_;  ///< per variable: its bounds and settled caps
   size_t settledEntries_ = 0;  ///< entries settled at their level (forced), from the top
   bool proved_ = true;         ///< every level so far settled with proof
+  bool quick_ = false;         ///< checks on the short budget of an unproved search
   long nodes_ = 0;
   std::unique_ptr<RelaxationPoint> relaxation_;  ///< over p_, made when first needed
   bool relaxationTried_ = false;
