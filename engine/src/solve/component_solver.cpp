@@ -278,11 +278,13 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // Not where the T-join's stopped search left a point already (a paved part of 5,046 classes:
   // its point of max f 5 was replaced, the bisection took 2.3 s to get back to 5 and the vector
   // ended worse from rank 5).
-  if (!lpFits && !point) {
+  auto tryNearRelaxation = [&]() {
+    if (point || limits.stop()) return;
     if ((point = nearRelaxation(INFINITY, shareOfTimeLeft(limits, 4))))
       method = "near the relaxation";
     trace.step("near the relaxation", point ? largestRatio(p, *point) : 0);
-  }
+  };
+  if (!lpFits) tryNearRelaxation();
   // On a larger part with parity rows the dive from the goals mostly thrashes where the parity
   // lift finds a point in milliseconds (assembly-30x3's part of 268 classes: a dive of 1,268
   // nodes took 79 ms without a point, the lift 1.8 ms): the lift first there. On smaller parts
@@ -298,6 +300,11 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     return lifted.refuted;
   };
   if (liftFirst && tryLift("parity lift")) return infeasible("parity lift");
+  // Within lp_solve's reach too, where the lift found none: the relaxation's neighbourhood
+  // before a dive from the goals (assembly-120x6-2030's 2,372 classes: a point in 0.06 s where
+  // the dive, lp_solve's relaxation and the dive from it failed and the local search took
+  // 4.5 s; optimal in 1.1 s, before 8.6 s).
+  if (lpFits && liftFirst) tryNearRelaxation();
   // With parity rows the dive from the goals succeeds in under a node per variable or thrashes
   // (a random part of 23 classes: 1,023 nodes and 10 ms without a point, where the lift then
   // took 0.2 ms): a short first dive there.
