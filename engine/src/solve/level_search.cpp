@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -32,6 +33,10 @@ constexpr int kLpMilliseconds = 200;
 // 250 the dive is cheap and the other points it finds led further (one draw of 300 variables
 // lost its proof with the search from 150 variables up).
 constexpr size_t kLocalPointVariables = 500;
+// The branch and bound where a level cannot be settled gets its full budget on parts up to this
+// size, a tenth beyond: there it never finished (random, perturbed, real-file and assembly sets:
+// 8 calls, none finished; assembly-120x6-2032's 2,561 variables: 2.5 s for its 20,000 nodes).
+constexpr size_t kFullFallbackVariables = 1000;
 
 using Entry = RatioEntry;
 
@@ -484,8 +489,16 @@ class LevelSearch {
     for (size_t k = 0; k < q.vars.size(); ++k)
       q.vars[k].lo = domain_[k].first, q.vars[k].hi = domain_[k].second;
     SearchLimits limits = limits_.limits;
-    limits.nodes = limits_.fallbackNodes;
+    limits.nodes = p_.vars.size() > kFullFallbackVariables ? limits_.fallbackNodes / 10
+                                                           : limits_.fallbackNodes;
+    const auto started = SolveClock::now();
     const SearchResult r = lexicographicSearch(q, limits, &x_);
+    if (traceChecks_)
+      std::fprintf(
+          stderr,
+          "    level search: branch and bound in the settled levels: %s, %ld nodes, %.4f s\n",
+          r.status == SearchStatus::Optimal ? "optimal" : "stopped", r.nodes,
+          std::chrono::duration<double>(SolveClock::now() - started).count());
     nodes_ += r.nodes;
     if (r.best && satisfies(p_, *r.best)) x_ = *r.best;
     if (r.status == SearchStatus::Optimal) return true;
