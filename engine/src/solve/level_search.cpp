@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -375,12 +374,6 @@ class LevelSearch {
       }
       return *boxed;
     };
-    // Where the dive has neither found a point nor refuted the box after a short while, the rows
-    // near where the point must change may refute it alone (random-general-local-300-1076: a
-    // box that 20,000 nodes, the relaxation and lp_solve left undecided, refuted in 3 ms), and
-    // else the relaxation's neighbourhood usually has a point (random parts of 793 variables:
-    // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
-    // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
     // On a large part a dive node costs most (assembly-120x6's 2,386 variables: 0.2-0.5 ms):
     // the point near the current one, changed only around the variables that must move, first.
     if (p_.vars.size() >= kLocalPointVariables) {
@@ -390,6 +383,12 @@ class LevelSearch {
         return Check::Found;
       }
     }
+    // Where the dive has neither found a point nor refuted the box after a short while, the rows
+    // near where the point must change may refute it alone (random-general-local-300-1076: a
+    // box that 20,000 nodes, the relaxation and lp_solve left undecided, refuted in 3 ms), and
+    // else the relaxation's neighbourhood usually has a point (random parts of 793 variables:
+    // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
+    // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
     bool paused = false, near = false, refuted = false;
     const DivePause pause{quickNodes(), [&] {
                             paused = true;

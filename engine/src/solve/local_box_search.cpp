@@ -52,6 +52,7 @@ void LocalBoxSearch::grow(const std::vector<int>& seeds, const SearchLimits& lim
     queue.push_back(v);
   };
   for (int v : seeds) add(v);
+  size_t tried = 0;  // members at the last visit
   for (const size_t size : kSizes) {
     if (limits.stop()) break;
     // Each row reached brings all its variables.
@@ -66,8 +67,10 @@ void LocalBoxSearch::grow(const std::vector<int>& seeds, const SearchLimits& lim
         for (const auto& [w, a] : p_.rows[static_cast<size_t>(r)].terms) add(w);
       }
     }
-    // The whole part reached: nothing larger to try.
-    if (visit(members) || members.size() == p_.vars.size()) break;
+    // No larger than the last (the seeds' rows reach no further): nothing new to try.
+    if (members.size() == tried) break;
+    tried = members.size();
+    if (visit(members) || members.size() == p_.vars.size()) break;  // or the whole part
   }
   for (int v : members) local_[static_cast<size_t>(v)] = -1;
   for (int r : seenRows) rowSeen_[static_cast<size_t>(r)] = 0;
