@@ -225,6 +225,10 @@ iastudio_cli_test(import_crashing_step_missing_reference 1 "error: [^\n]*vector-
 # Found by the robustness campaign (bench/bench_robustness.cpp): a refused number said nothing.
 iastudio_cli_test(solve_problem_bound_beyond_range 1 "error: x1: bound 1099511627777 outside \\+-2\\^40"
   solve-problem ${DATA}/fuzz/problem-bound-beyond-range.json)
+# Found by the fuzz stage: a goal of 1.6e17 made the level search lower its level one interval at
+# a time past its time limit (11 s at --time-limit 1; the test allows 1.5 s for the sanitizer build).
+iastudio_cli_test(solve_problem_huge_goal_keeps_time_limit 0 "feasible-not-proved-optimal in (0\\.[0-9]+|1\\.[0-4][0-9]*) s"
+  solve-problem ${DATA}/fuzz/problem-huge-goal.json --time-limit 1)
 iastudio_cli_test(solve_denormal_size 1 "error: curve 1: a goal of inf intervals \\(length 4 / size [^)]*\\) is beyond the largest supported, 2\\^40"
   solve example:l-block --settings ${DATA}/fuzz/settings-denormal-size.json)
 iastudio_cli_test(solve_tiny_size_option 1 "error: curve 1: a goal of 4e\\+300 intervals"

@@ -119,7 +119,8 @@ class LevelSearch {
             }
             if (aloneAnswer == Check::Found) {
               const double lowered = top(open);
-              if (compareRatios(lowered, t) < 0) {  // a point of the strict box as well
+              if (compareRatios(lowered, t) < 0) {              // a point of the strict box as well
+                if (limits_.limits.stop()) return finish(out);  // as below
                 alone = -1;
                 t = lowered;
                 narrow(open, t);
