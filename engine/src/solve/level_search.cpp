@@ -365,7 +365,6 @@ class LevelSearch {
       if (warm) box[k] = {prop_.lo(static_cast<int>(k)), prop_.hi(static_cast<int>(k))};
       if (x_[k] < box[k].first || x_[k] > box[k].second) outside.push_back(static_cast<int>(k));
     }
-    const std::vector<long> hints = extendPoint(p_, x_);
     std::optional<SearchProblem> boxed;
     auto inBox = [&]() -> const SearchProblem& {
       if (!boxed) {
@@ -390,6 +389,7 @@ class LevelSearch {
     // else the relaxation's neighbourhood usually has a point (random parts of 793 variables:
     // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
     // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
+    const std::vector<long> hints = extendPoint(p_, x_);  // made only where the dive runs
     bool paused = false, near = false, refuted = false;
     const DivePause pause{quickNodes(), [&] {
                             paused = true;

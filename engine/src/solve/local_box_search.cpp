@@ -76,6 +76,17 @@ void LocalBoxSearch::grow(const std::vector<int>& seeds, const SearchLimits& lim
   for (int r : seenRows) rowSeen_[static_cast<size_t>(r)] = 0;
 }
 
+std::vector<SearchVariable> LocalBoxSearch::variablesInBox(
+    const std::vector<int>& members, const std::vector<std::pair<long, long>>& box) const {
+  std::vector<SearchVariable> vars;
+  for (int v : members) {
+    SearchVariable var = p_.vars[static_cast<size_t>(v)];
+    var.lo = box[static_cast<size_t>(v)].first, var.hi = box[static_cast<size_t>(v)].second;
+    vars.push_back(std::move(var));
+  }
+  return vars;
+}
+
 std::vector<int> LocalBoxSearch::rowsNear(const std::vector<int>& members) const {
   std::vector<int> near;
   for (int v : members)
@@ -92,11 +103,7 @@ bool LocalBoxSearch::refuted(const std::vector<std::pair<long, long>>& box,
   grow(seeds, limits, [&](const std::vector<int>& members) {
     // Its variables in the box, every row wholly inside it.
     SearchProblem piece;
-    for (int v : members) {
-      SearchVariable var = p_.vars[static_cast<size_t>(v)];
-      var.lo = box[static_cast<size_t>(v)].first, var.hi = box[static_cast<size_t>(v)].second;
-      piece.vars.push_back(std::move(var));
-    }
+    piece.vars = variablesInBox(members, box);
     for (const int r : rowsNear(members)) {
       const SearchRow& row = p_.rows[static_cast<size_t>(r)];
       bool inside = true;
@@ -124,13 +131,11 @@ std::optional<std::vector<long>> LocalBoxSearch::pointNear(
   grow(seeds, limits, [&](const std::vector<int>& members) {
     // Its variables in the box, every row it touches with the others held at x.
     SearchProblem piece;
+    piece.vars = variablesInBox(members, box);
     std::vector<long> hints;
-    for (int v : members) {
-      SearchVariable var = p_.vars[static_cast<size_t>(v)];
-      var.lo = box[static_cast<size_t>(v)].first, var.hi = box[static_cast<size_t>(v)].second;
-      hints.push_back(std::clamp(x[static_cast<size_t>(v)], var.lo, var.hi));
-      piece.vars.push_back(std::move(var));
-    }
+    for (size_t i = 0; i < members.size(); ++i)
+      hints.push_back(
+          std::clamp(x[static_cast<size_t>(members[i])], piece.vars[i].lo, piece.vars[i].hi));
     for (const int r : rowsNear(members)) {
       const SearchRow& row = p_.rows[static_cast<size_t>(r)];
       SearchRow copy;

@@ -44,6 +44,9 @@ class LocalBoxSearch {
   /// far and returns whether to stop.
   template <typename Visit>
   void grow(const std::vector<int>& seeds, const SearchLimits& limits, Visit visit);
+  /// The members' variables with their domains in the box.
+  std::vector<SearchVariable> variablesInBox(const std::vector<int>& members,
+                                             const std::vector<std::pair<long, long>>& box) const;
   /// The rows with a term in the members, sorted.
   std::vector<int> rowsNear(const std::vector<int>& members) const;
 
