@@ -42,7 +42,7 @@ struct Case {
 };
 
 std::vector<Case> cases(const std::string& set, const fs::path& problems, int seeds,
-                        const std::string& folder) {
+                        const std::string& folder, const std::vector<int>& sizes) {
   std::vector<Case> out;
   if (set == "files") {
     // Every ia-problem/1 file of a folder (e.g. the real files' problems that
@@ -111,7 +111,7 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems, int se
     // 1000 on), for the spread of times over problems of one kind, not one draw.
     uint32_t seed = 31, more = 1000;
     for (const auto& [unit, local] : {std::pair{true, true}, {true, false}, {false, true}})
-      for (int n : {30, 100, 300, 1000}) {
+      for (int n : sizes) {
         for (int k = 0; k < seeds; ++k) {
           bench::RandomShape shape;
           shape.variables = n, shape.unitCoefficients = unit, shape.local = local;
@@ -227,6 +227,7 @@ int main(int argc, char** argv) {
   double limit = 60;
   std::string problems = IASTUDIO_BENCH_PROBLEMS_DIR;
   std::string folder;
+  std::vector<int> sizes{30, 100, 300, 1000};
   app.add_option("--set", set, "all, cubit, perturbed, mixed, random, or files (--files)")
       ->check(CLI::IsMember({"all", "cubit", "perturbed", "mixed", "random", "files"}));
   app.add_option("--files", folder, "the folder of ia-problem/1 files of --set files");
@@ -237,6 +238,8 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds,
                  "problems per shape of the random set and of the mixed set's pinned assemblies")
       ->check(CLI::Range(1, 1000));
+  app.add_option("--sizes", sizes, "variables of the random set's shapes (30 100 300 1000)")
+      ->check(CLI::Range(2, 100000));
   app.add_option("--only", only, "only problems whose name contains this");
   app.add_option("--write", write, "also write each problem as an ia-problem/1 file here");
   app.add_option("--problems", problems, "the folder holding cubit/");
@@ -256,7 +259,7 @@ int main(int argc, char** argv) {
     std::cerr << "--set files needs --files DIR\n";
     return 2;
   }
-  for (const Case& c : cases(set, problems, seeds, folder)) {
+  for (const Case& c : cases(set, problems, seeds, folder, sizes)) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     const fs::path file = scratch / (c.name + ".json");
     { std::ofstream(file) << problemToJson(c.problem); }

@@ -36,6 +36,12 @@ constexpr size_t kLocalPointVariables = 500;
 // size, a tenth beyond: there it never finished (random, perturbed, real-file and assembly sets:
 // 8 calls, none finished; assembly-120x6-2032's 2,561 variables: 2.5 s for its 20,000 nodes).
 constexpr size_t kFullFallbackVariables = 1000;
+// Parts up to this size pause the dive after earlyNodes() for lp_solve (random-unit-anywhere-
+// 70-1031's part of 53 variables: each of its boxes took the dive's 20,000 nodes, 0.4 s, where
+// lp_solve decides one in milliseconds; 6 s in all).
+constexpr size_t kLpEarlyVariables = 300;
+constexpr long kLpEarlyNodes = 200;
+constexpr std::chrono::milliseconds kLpEarlyLeast{20};
 
 using Entry = RatioEntry;
 
@@ -390,17 +396,34 @@ class LevelSearch {
     // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
     // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
     const std::vector<long> hints = extendPoint(p_, x_);  // made only where the dive runs
-    bool paused = false, near = false, refuted = false;
-    const DivePause pause{quickNodes(), [&] {
+    // On a small part lp_solve's branch and bound often decides in milliseconds a box that the
+    // dive takes its whole budget on: there the dive pauses early for it as well, and lp_solve
+    // gets as long as the dive has had, at least kLpEarlyLeast (where it cannot decide, the dive
+    // goes on). The lone entry's short budget too: there lp_solve costs as little.
+    const bool lpEarly =
+        p_.vars.size() <= kLpEarlyVariables && p_.vars.size() <= limits_.lpVariables && proved_;
+    const auto diveStarted = SolveClock::now();
+    bool paused = false, found = false, refuted = false;
+    const DivePause pause{lpEarly ? std::min(quickNodes(), earlyNodes()) : quickNodes(), [&] {
                             paused = true;
+                            if (lpEarly) {
+                              SearchLimits asLong = limits_.limits;
+                              const auto now = SolveClock::now();
+                              asLong.deadline = std::min(
+                                  asLong.deadline, now + std::max<SolveClock::duration>(
+                                                             now - diveStarted, kLpEarlyLeast));
+                              const Check l = lpCheck(inBox(), asLong);
+                              refuted = l == Check::None, found = l == Check::Found;
+                              if (l != Check::Unknown) return true;
+                            }
                             if ((refuted = local_.refuted(box, outside, limits_.limits)))
                               return true;
-                            return near = limits_.relaxation && nearRelaxation(inBox(), d);
+                            return found = limits_.relaxation && nearRelaxation(inBox(), d);
                           }};
     const Check c = dive(d, hints, &pause, warm);
     if (warm) prop_.undo(mark);
     if (refuted) return Check::None;
-    if (near) return Check::Found;
+    if (found) return Check::Found;
     if (c != Check::Unknown) return c;
     if (!paused && !limits_.limits.stop()) {  // the dive stopped before its pause
       if (local_.refuted(box, outside, limits_.limits)) return Check::None;
@@ -409,11 +432,15 @@ class LevelSearch {
     // lp_solve proves; without proof it and the dive's full budget cost more than the box is
     // worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without them).
     if (p_.vars.size() > limits_.lpVariables || !proved_ || quick_) return Check::Unknown;
-    // The dive could not decide: lp_solve's branch and bound, complete, and bounded by the
-    // relaxation, which sees combinations of rows that propagation does not.
-    const LpPoint lp = lpSolvePoint(inBox(), shareOfTimeLeft(), true);
+    return lpCheck(inBox(), shareOfTimeLeft());
+  }
+
+  /// lp_solve's branch and bound on the box, complete, and bounded by the relaxation, which sees
+  /// combinations of rows that propagation does not; Found makes its point the current one.
+  Check lpCheck(const SearchProblem& boxed, const SearchLimits& limits) {
+    const LpPoint lp = lpSolvePoint(boxed, limits, true);
     if (lp.provedInfeasible) return Check::None;
-    if (lp.x && satisfies(inBox(), *lp.x)) {
+    if (lp.x && satisfies(boxed, *lp.x)) {
       x_ = *lp.x;
       return Check::Found;
     }
@@ -421,6 +448,7 @@ class LevelSearch {
   }
 
   long quickNodes() const { return limits_.quickNodes + static_cast<long>(p_.vars.size()); }
+  long earlyNodes() const { return kLpEarlyNodes + 2 * static_cast<long>(p_.vars.size()); }
 
   /// A complete dive in domains `d` on the budget of nodes per check: Found, None when it
   /// exhausts its tree, Unknown when it stops.

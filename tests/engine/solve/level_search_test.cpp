@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
+#include "generators/problem_generators.h"
 #include "iastudio/ratio.h"
 #include "solve/feasibility_dive.h"
+#include "solve/presolve.h"
+#include "solve/row_components.h"
 #include "support/search_enumeration.h"
 #include "support/search_variables.h"
 
@@ -162,4 +166,29 @@ TEST(LevelSearch, WithoutProofItNeverSaysOptimalOn300RandomProblems) {
   EXPECT_GT(stoppedButImproved, 4);
   std::cout << optimal << " proved, " << undecided << " stopped (" << stoppedButImproved
             << " of them improved)\n";
+}
+
+TEST(LevelSearch, OnASmallPartLpSolveDecidesTheBoxesTheDiveCannot) {
+  // The largest part of a generated random problem of 70 variables (unit coefficients, rows
+  // anywhere: 53 classes after presolve) whose boxes the dive alone never decided within its
+  // 20,000 nodes (5-6 s in all). Paused early for lp_solve, the search proves the optimum in
+  // fewer dive nodes than one box's budget.
+  bench::RandomShape shape;
+  shape.variables = 70, shape.local = false, shape.unitCoefficients = true, shape.seed = 1031;
+  const Presolved pre = presolve(bench::randomProblem(shape).problem);
+  ASSERT_FALSE(pre.infeasible);
+  const std::vector<RowComponent> parts = rowComponents(pre.problem);
+  const auto largest = std::max_element(
+      parts.begin(), parts.end(),
+      [](const RowComponent& a, const RowComponent& b) { return a.vars.size() < b.vars.size(); });
+  ASSERT_NE(largest, parts.end());
+  const SearchProblem& p = largest->problem;
+  ASSERT_GE(p.vars.size(), 40u);
+  const SearchResult first = feasibilityDive(p, SearchLimits{});
+  ASSERT_TRUE(first.best.has_value());
+  const SearchResult r = levelSearch(p, *first.best, LevelSearchLimits{});
+  ASSERT_EQ(r.status, SearchStatus::Optimal);
+  ASSERT_TRUE(satisfies(p, *r.best));
+  EXPECT_LT(r.nodes, 20000);
+  std::cout << p.vars.size() << " variables: optimal with " << r.nodes << " dive nodes\n";
 }
