@@ -13,7 +13,7 @@ packages=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
   libvtk9-dev qt6-base-dev libqt6opengl6-dev
   liblpsolve55-dev libgtest-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libboost-dev liblemon-dev
-  libeigen3-dev
+  libeigen3-dev libsuitesparse-dev
   libosmesa6-dev libegl-dev libgl-dev xvfb xauth
   gmsh gmsh-doc clang-format
 )

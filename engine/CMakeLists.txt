@@ -8,6 +8,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Debian ships lp_solve as static libraries only; the PIC one links into anything.
 find_library(LPSOLVE_LIBRARY NAMES liblpsolve55_pic.a lpsolve55_pic REQUIRED)
 find_library(COLAMD_LIBRARY NAMES colamd REQUIRED)  # header-only Boost.Geometry, for projected overlaps
+# SuiteSparse's CHOLMOD (libsuitesparse-dev, which liblpsolve55-dev pulls in): the relaxation's
+# supernodal factorisation (solve/relaxation_point.cpp).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
 
 # One folder per pipeline stage (docs/ARCHITECTURE.md): geometry -> surface -> sweep ->
 # constraints -> solve, with io (file formats) and common (small shared pieces) beside them.
@@ -90,10 +94,11 @@ add_library(iastudio_engine STATIC
 )
 target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
+target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS}
+                                                          ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(iastudio_engine
   PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
           TKShHealing TKXSBase TKSTEP nlohmann_json::nlohmann_json ZLIB::ZLIB Eigen3::Eigen
-          ${LPSOLVE_LIBRARY} ${COLAMD_LIBRARY} ${CMAKE_DL_LIBS} m)
+          ${LPSOLVE_LIBRARY} ${COLAMD_LIBRARY} ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS} m)
 set_target_properties(iastudio_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 iastudio_warnings(iastudio_engine)

@@ -94,8 +94,9 @@ constexpr long kParityDiveNodesPerVariable = 2;
 // 46,897 variables), and its relaxation alone takes 20 s on 6,821 (bench/results-solver.md).
 constexpr size_t kLpVariables = 5000;
 // Parts this large and up to kRelaxationVariables round a relaxation point (relaxation_point.h)
-// where a capped dive fails; beyond it the factorisation's fill costs seconds (17,800 variables:
-// 0.9 s, 46,897: 19 s). A first point comes from it on parts beyond lp_solve's reach.
+// where a capped dive fails; beyond it the factorisation costs seconds (46,897 variables: 2.5 s,
+// 54,831: 4.2 s) and the point near the relaxation was not found even in 60 s (assembly-800x16
+// and free-800x16). A first point comes from it on parts beyond lp_solve's reach.
 constexpr size_t kRelaxationFrom = 1000;
 constexpr size_t kRelaxationVariables = 25000;
 // Nor where a long row makes the factorisation dense: C^T C at most this many entries before

@@ -1,10 +1,12 @@
 #include "solve/relaxation_point.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "solve/goal_ratios.h"
 
@@ -19,6 +21,11 @@ constexpr int kCheckEvery = 25;
 constexpr double kPrimalTolerance = 5e-3, kDualTolerance = 5e-2;
 // The factorisation is made only with this many times its expected cost left.
 constexpr double kFactorRoom = 4;
+// From this size on, CHOLMOD factorises (METIS's ordering, supernodal where the fill is high)
+// in place of Eigen's simplicial LDL^T with AMD: 17,800 variables (assembly-500x10's part)
+// 0.45 s instead of 3.2 s, 21,269 0.70 s instead of 6.2 s, 6,821 0.12 s instead of 0.20; on
+// 2,386 METIS's ordering alone costs more than Eigen's whole factorisation (0.045 s, 0.016).
+constexpr Eigen::Index kCholmodVariables = 4000;
 
 // Finite stand-ins for infinity: the projection on a range clamps to them.
 double rowSide(long b) { return realRowBound(b, kInfinite); }
@@ -31,7 +38,9 @@ struct RelaxationPoint::Impl {
   Eigen::SparseMatrix<double> C;        // the rows, then one identity row per variable
   Eigen::VectorXd lo, hi;               // C's ranges without a cap
   Eigen::VectorXd weight, q, rho;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  // One of the two, by size (kCholmodVariables).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> simplicial;
+  std::unique_ptr<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>>> cholmod;
   Eigen::VectorXd x, z, y;  // the iterate, kept for a warm start
   bool ready = false;
 
@@ -69,8 +78,18 @@ struct RelaxationPoint::Impl {
     C.setFromTriplets(entries.begin(), entries.end());
     Eigen::SparseMatrix<double> K = C.transpose() * rho.asDiagonal() * C;
     for (Eigen::Index k = 0; k < n; ++k) K.coeffRef(k, k) += weight[k] + kSigma;
-    ldlt.compute(K);
-    ready = ldlt.info() == Eigen::Success;
+    if (n < kCholmodVariables) {
+      simplicial.compute(K);
+      ready = simplicial.info() == Eigen::Success;
+    } else {
+      cholmod = std::make_unique<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>>>();
+      cholmod->setMode(Eigen::CholmodAuto);  // CHOLMOD's choice: supernodal where fill is high
+      cholmod_common& common = cholmod->cholmod();
+      common.nmethods = 1, common.method[0].ordering = CHOLMOD_METIS;
+      common.print = 0;  // no message of its own on stdout: ready says whether it worked
+      cholmod->compute(K);
+      ready = cholmod->info() == Eigen::Success;
+    }
     z = (C * x).cwiseMax(lo).cwiseMin(hi);
     y = Eigen::VectorXd::Zero(m);
   }
@@ -111,7 +130,8 @@ struct RelaxationPoint::Impl {
                               const SearchLimits& limits) {
     for (int it = 1; it <= kIterations; ++it) {
       const Eigen::VectorXd rhs = kSigma * x - q + C.transpose() * (rho.cwiseProduct(z) - y).eval();
-      const Eigen::VectorXd xt = ldlt.solve(rhs);
+      const Eigen::VectorXd xt =
+          cholmod ? cholmod->solve(rhs).eval() : simplicial.solve(rhs).eval();
       const Eigen::VectorXd zt = C * xt;
       const Eigen::VectorXd relaxed = kAlpha * zt + (1 - kAlpha) * z;
       const Eigen::VectorXd zn = (relaxed + y.cwiseQuotient(rho)).cwiseMax(l).cwiseMin(u);
@@ -157,8 +177,10 @@ bool RelaxationPoint::worthFactorising(size_t variables, double secondsLeft) {
 }
 
 double RelaxationPoint::factorSeconds(size_t variables) {
-  // 0.1 s at 6,936 variables, 0.9 s at 18,098 (assembly-250x8 and 500x10 presolved).
-  return 0.1 * std::pow(static_cast<double>(variables) / 6936.0, 2.3);
+  // 0.12 s at 6,821 variables, 0.45 at 17,800, 0.70 at 21,269, 2.5 at 46,897, 4.2 at 54,831
+  // (the parts of assembly-250x8, 500x10, free-500x10, 800x16 and free-800x16; 0.013 s at
+  // 2,386 with Eigen's own).
+  return 0.12 * std::pow(static_cast<double>(variables) / 6821.0, 1.7);
 }
 
 }  // namespace iastudio

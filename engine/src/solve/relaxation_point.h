@@ -25,7 +25,7 @@ namespace iastudio {
 
 class RelaxationPoint {
  public:
-  /// Factorises once (about 0.1 s for 7,000 variables, 1 s for 18,000 on 2 cores).
+  /// Factorises once (about 0.12 s for 7,000 variables, 0.5 s for 18,000 on 2 cores).
   explicit RelaxationPoint(const SearchProblem& problem);
   ~RelaxationPoint();
   RelaxationPoint(const RelaxationPoint&) = delete;
