@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 
 #include "solve/goal_ratios.h"
 
@@ -26,6 +27,7 @@ constexpr double kFactorRoom = 4;
 // 0.45 s instead of 3.2 s, 21,269 0.70 s instead of 6.2 s, 6,821 0.12 s instead of 0.20; on
 // 2,386 METIS's ordering alone costs more than Eigen's whole factorisation (0.045 s, 0.016).
 constexpr Eigen::Index kCholmodVariables = 4000;
+std::mutex metisOrdering;
 
 // Finite stand-ins for infinity: the projection on a range clamps to them.
 double rowSide(long b) { return realRowBound(b, kInfinite); }
@@ -87,6 +89,9 @@ struct RelaxationPoint::Impl {
       cholmod_common& common = cholmod->cholmod();
       common.nmethods = 1, common.method[0].ordering = CHOLMOD_METIS;
       common.print = 0;  // no message of its own on stdout: ready says whether it worked
+      // METIS keeps its random generator's state in a global: parts solved on other threads
+      // order their matrices one at a time.
+      const std::lock_guard<std::mutex> lock(metisOrdering);
       cholmod->compute(K);
       ready = cholmod->info() == Eigen::Success;
     }

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "generators/problem_generators.h"
 #include "solve/equality_elimination.h"
@@ -124,4 +126,30 @@ TEST(RelaxationDive, ValuesBeyondAnyBoxLeaveTheirVariablesTheirOwnDomains) {
     ASSERT_TRUE(point.has_value());
     EXPECT_TRUE(satisfies(p, *point));
   }
+}
+
+TEST(RelaxationDive, ALargeAssemblyFactorisedByCholmodHasAnIntegerPointNearItsRelaxation) {
+  // 250 blocks in 8 layers, 6,936 classes after presolve: past the size where CHOLMOD
+  // factorises in place of Eigen's simplicial LDL^T (relaxation_point.cpp). The relaxed point
+  // keeps the rows to within its tolerance and the integer point near it keeps them exactly.
+  const Problem problem = bench::assemblyProblem(250, 8, 18);
+  const Presolved pre = presolve(problem);
+  ASSERT_FALSE(pre.infeasible);
+  ASSERT_GE(pre.problem.vars.size(), 4000u);
+  RelaxationPoint relaxation(pre.problem);
+  ASSERT_TRUE(relaxation.ready());
+  const std::vector<double> x = relaxation.solve(INFINITY, SearchLimits{});
+  ASSERT_EQ(x.size(), pre.problem.vars.size());
+  double worst = 0;
+  for (const SearchRow& r : pre.problem.rows) {
+    double sum = 0;
+    for (const auto& [k, a] : r.terms) sum += static_cast<double>(a) * x[static_cast<size_t>(k)];
+    if (r.lo > -kOpenRow) worst = std::max(worst, static_cast<double>(r.lo) - sum);
+    if (r.hi < kOpenRow) worst = std::max(worst, sum - static_cast<double>(r.hi));
+  }
+  EXPECT_LT(worst, 0.1);
+  std::cout << pre.problem.vars.size() << " classes: rows kept to within " << worst << "\n";
+  const auto point = relaxationDive(pre.problem, x, INFINITY, SearchLimits{});
+  ASSERT_TRUE(point.has_value());
+  EXPECT_TRUE(satisfies(pre.problem, *point));
 }
