@@ -2,11 +2,12 @@
 // Private: a point of a part's continuous relaxation, for parts beyond lp_solve's reach. Every
 // row's range and every domain hold (parities are dropped) and the point is the weighted
 // least-squares one nearest each variable's best value, found by ADMM in the splitting of OSQP
-// (Stellato, Banjac, Goulart, Bemporad and Boyd, 2020): one sparse LDL^T factorisation of
-// P + sigma I + C^T R C, then cheap iterations of a solve, a projection on the ranges and a
-// dual step. It is approximate (a residual of about 1e-3 of a curve's interval), which is all
-// its use needs: the dives of relaxation_dive.h search the integer points in a narrow box
-// around it, and the largest ratio comes out near the relaxation's.
+// (Stellato, Banjac, Goulart, Bemporad and Boyd, 2020): one sparse Cholesky factorisation of
+// P + sigma I + C^T R C (Eigen's LDL^T on smaller parts, CHOLMOD's on larger), then cheap
+// iterations of a solve, a projection on the ranges and a dual step. It is approximate (a residual
+// of about 1e-3 of a curve's interval), which is all its use needs: the dives of relaxation_dive.h
+// search the integer points in a narrow box around it, and the largest ratio comes out near the
+// relaxation's.
 //
 // Decided: the weights are those of least_squares_hints.h (1/goal^2 per goal, a tenth of that
 // for goal-less variables); rho is 1 on inequality rows and domains and 1,000 on equalities, as
