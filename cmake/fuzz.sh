@@ -35,10 +35,14 @@ for seeds in "$root"/tests/fuzz/corpus/*/; do
   corpus="$build/corpus/$name"  # grows across runs; the seeds stay as committed
   mkdir -p "$corpus"
   cp -n "$seeds"* "$corpus"/ 2>/dev/null || true
-  # STEP also starts from the committed models and the crash reproducers of tests/data/fuzz.
+  # STEP also starts from the committed models, and STEP and problem files from the findings
+  # kept as CLI tests in tests/data/fuzz (one copy of each, there).
   if [[ $name == step ]]; then
     cp -n "$root"/assets/l-block.step "$root"/assets/fig10-target-hole.step \
       "$root"/tests/data/fuzz/*.step "$corpus"/
+  fi
+  if [[ $name == problem ]]; then
+    cp -n "$root"/tests/data/fuzz/problem-*.json "$corpus"/
   fi
   echo "fuzz: $name for $seconds s"
   if ! "$build/tests/fuzz/iastudio_fuzz_$name" -max_total_time="$seconds" -timeout=10 \
