@@ -104,6 +104,22 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems, int se
                        "-" + std::to_string(shape.seed);
       out.push_back({"mixed", g.problem.name, std::move(g.problem)});
     }
+    // Mapped caps only, pinned, with holes: the only parity rows are the holes' (a blind
+    // hole's paved disc, a face a hole opens), so the relaxation's rounded point is nearly one
+    // of the rows without their parities.
+    // Seeds 71-76: 500x10 four times (its largest part, 13,000 classes, is the size where the
+    // dives near the relaxation sometimes find no point).
+    seed = 71;
+    for (const auto& [blocks, layers] : std::vector<std::pair<int, int>>{
+             {120, 6}, {250, 8}, {500, 10}, {500, 10}, {500, 10}, {500, 10}}) {
+      bench::AssemblyShape shape;
+      shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = seed++;
+      shape.paved = 0;
+      bench::GeneratedProblem g = bench::assemblyProblem(shape);
+      g.problem.name = "assembly-mapped-" + std::to_string(blocks) + "x" + std::to_string(layers) +
+                       "-" + std::to_string(shape.seed);
+      out.push_back({"mixed", g.problem.name, std::move(g.problem)});
+    }
   }
   if (set == "all" || set == "random") {
     // Unit coefficients (IIA's kind) close together and anywhere, then general ones.

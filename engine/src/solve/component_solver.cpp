@@ -102,12 +102,14 @@ constexpr size_t kRelaxationVariables = 25000;
 // Nor where a long row makes the factorisation dense: C^T C at most this many entries before
 // fill (assembly-250x8's part: 0.2 million; a cap of 3,000 holes paved: 81 million).
 constexpr size_t kRelaxationEntries = 2'000'000;
-// The local search eliminates rows up to this long (feasibility_jump.h).
-constexpr size_t kLongPivotRow = 64;
 // The first local search: at most this many steps per variable (6,821 variables needed 2,900).
 constexpr long kJumpStepsPerVariable = 200;
 // A repair under a cap by the local search: at most this many steps per variable.
 constexpr long kRepairStepsPerVariable = 20;
+// The local search from the relaxation's rounded point: at most this many steps per variable
+// (the points it found took 71-168 steps on parts of 13,056-17,800 variables).
+constexpr long kRelaxationJumpStepsPerVariable = 2;
+constexpr long kRelaxationJumpSteps = 2000;
 // Bisection steps on the largest ratio by capped dives (the last tries just under the best).
 constexpr int kCapSteps = 14;
 
@@ -199,7 +201,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // when first needed.
   std::optional<Eliminated> forJump;
   auto jumpSystem = [&]() -> const Eliminated& {
-    if (!forJump) forJump = eliminateEqualities(p, false, kLongPivotRow);
+    if (!forJump) forJump = eliminateEqualities(p, false, kJumpPivotRow);
     return *forJump;
   };
   SearchLimits dive = limits;
@@ -258,18 +260,37 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
                             const SearchLimits& attempt) -> std::optional<std::vector<long>> {
     RelaxationPoint* r = relaxed();
     if (!r) return std::nullopt;
+    const SolveClock::duration given = attempt.deadline - SolveClock::now();
     const std::vector<double> x = r->solve(cap, attempt);
     if (x.empty()) return std::nullopt;
+    std::vector<long> rounded(x.size(), 0);  // a value far out (or not a number): 0
+    for (size_t k = 0; k < x.size(); ++k)
+      if (std::abs(x[k]) < 1e15) rounded[k] = std::lround(x[k]);
+    std::optional<std::vector<long>> found;
     if (hasParity) {
       // The relaxation drops parities: its rounded point breaks paved faces by the thousand,
       // and the dives near it thrash (assembly-free-500x10's 21,269 classes: no point in 20 s).
-      std::vector<long> rounded(x.size(), 0);  // a value far out (or not a number): 0
-      for (size_t k = 0; k < x.size(); ++k)
-        if (std::abs(x[k]) < 1e15) rounded[k] = std::lround(x[k]);
       ParityLiftDive::Outcome lifted = liftedDive(cap, rounded, &x, attempt);
-      if (lifted.x) return lifted.x;
+      found = std::move(lifted.x);
     }
-    std::optional<std::vector<long>> found = relaxationDive(p, x, cap, attempt);
+    if (!found) found = relaxationDive(p, x, cap, attempt);
+    if (found && !satisfies(p, *found)) found.reset();
+    if (found || limits.stop()) return found;
+    // Where the dives fail the rounded point is often nearly a point of the rows without their
+    // parities: local search makes it one, and with parity rows the lift from there keeps it (a
+    // mapped assembly of 500 blocks with holes: a point 0.4 s into it, where the dives found
+    // none in 11 s). After the dives, whose points are better where they find one (the first on
+    // assembly-free-500x10: 4.2 against 6.4), on a budget of steps and as long again as they had.
+    SearchLimits more = limits;
+    more.deadline = std::min(limits.deadline, SolveClock::now() + std::max(given, {}));
+    more.nodes =
+        kRelaxationJumpSteps + kRelaxationJumpStepsPerVariable * static_cast<long>(p.vars.size());
+    if (hasParity) {
+      if (!lifter) lifter = std::make_unique<ParityLiftDive>(p);
+      found = lifter->jump(cap, rounded, more).x;
+    } else {
+      found = feasibilityJump(jumpSystem(), extendPoint(p, rounded), cap, more).point;
+    }
     if (found && !satisfies(p, *found)) found.reset();
     return found;
   };

@@ -23,6 +23,10 @@
 
 namespace iastudio {
 
+/// The local search's system eliminates equalities up to this long (longer ones stay rows it
+/// repairs like any range): pass it to eliminateEqualities with keepOriginalRows off.
+constexpr size_t kJumpPivotRow = 64;
+
 struct JumpResult {
   std::optional<std::vector<long>> point;  ///< a point of the problem's own variables
   std::vector<long> hints;                 ///< per variable of the eliminated system: best seen

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solve/feasibility_dive.h"
+#include "solve/feasibility_jump.h"
 #include "solve/relaxation_dive.h"
 #include "solve/row_components.h"
 
@@ -61,6 +62,32 @@ ParityLiftDive::Outcome ParityLiftDive::dive(double cap, const std::vector<long>
     }
   }
   std::vector<long> x = liftedPoint(lift, y);
+  if (satisfies(p, x)) out.x = std::move(x);
+  return out;
+}
+
+ParityLiftDive::Outcome ParityLiftDive::jump(double cap, const std::vector<long>& start,
+                                             const SearchLimits& limits) {
+  Outcome out;
+  const SearchProblem& p = problem_;
+  if (!rangesForJump_)
+    rangesForJump_ = eliminateEqualities(withRangesForParities(p), false, kJumpPivotRow);
+  const auto began = SolveClock::now();
+  SearchLimits half = limits;
+  if (limits.deadline > began) half.deadline = began + (limits.deadline - began) / 2;
+  // Without parity rows the eliminated system has no variables beyond the problem's own.
+  const JumpResult ranges = feasibilityJump(*rangesForJump_, start, cap, half);
+  if (!ranges.point || limits.stop()) return out;
+  const std::vector<long>& z = *ranges.point;
+  const ParityLift lift = liftParities(p, equations_, z, cap, &ranges_.problem, &limits);
+  out.refuted = lift.contradiction;
+  if (lift.contradiction || lift.empty) return out;
+  const Eliminated coarse = eliminateEqualities(lift.coarse, false, kJumpPivotRow);
+  if (coarse.infeasible) return out;
+  const JumpResult y =
+      feasibilityJump(coarse, extendPoint(lift.coarse, coarsePoint(lift, z)), INFINITY, limits);
+  if (!y.point) return out;
+  std::vector<long> x = liftedPoint(lift, *y.point);
   if (satisfies(p, x)) out.x = std::move(x);
   return out;
 }

@@ -5,7 +5,8 @@
 // (relaxation_dive.h); without, by a dive on each piece the coarse rows still join (a paved
 // face's "at least 4" no longer joins anything once its curves are at least 1). On a generated
 // assembly of 500 blocks in 10 layers with no curve fixed (a part of 21,269 classes) it gives
-// the first point where the dives on the problem itself found none in 20 s.
+// the first point where the dives on the problem itself found none in 20 s. Or by local search,
+// residues chosen at the parities of a point of the rows without theirs (jump()).
 
 #include <optional>
 #include <vector>
@@ -36,10 +37,19 @@ class ParityLiftDive {
                              const std::vector<double>* relaxed, const SearchLimits& limits,
                              long nodesPerVariable) const;
 
+  /// A point with every ratio at most `cap` by local search (feasibility_jump.h), twice: from
+  /// `start` over the rows without their parities (on half the time), then from the point found
+  /// there over the coarse problem of its lift (the free residues at its own parities), each on
+  /// the limits' steps. Near a relaxation's point the first is quick, and the second starts at a
+  /// point that breaks only the rows around the residues the parity equations changed.
+  [[nodiscard]] Outcome jump(double cap, const std::vector<long>& start,
+                             const SearchLimits& limits);
+
  private:
   const SearchProblem& problem_;
   std::vector<ParityEquation> equations_;
   Eliminated ranges_;
+  std::optional<Eliminated> rangesForJump_;  ///< ranges_'s rows eliminated for jump(), made once
 };
 
 }  // namespace iastudio
