@@ -91,35 +91,29 @@ std::vector<Case> cases(const std::string& set, const fs::path& problems, int se
       }
       ++seed;
     }
-    // The same kind with no curve fixed or bounded (a model before the user pins anything):
-    // every row homogeneous, so twice any point of the equalities keeps every paved face.
-    seed = 61;
-    for (const auto& [blocks, layers] :
-         std::vector<std::pair<int, int>>{{60, 4}, {250, 8}, {500, 10}, {800, 16}}) {
-      bench::AssemblyShape shape;
-      shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = seed++;
-      shape.fixed = shape.bounded = 0;
-      bench::GeneratedProblem g = bench::assemblyProblem(shape);
-      g.problem.name = "assembly-free-" + std::to_string(blocks) + "x" + std::to_string(layers) +
-                       "-" + std::to_string(shape.seed);
-      out.push_back({"mixed", g.problem.name, std::move(g.problem)});
-    }
+    // Named families of the same kind, seeds from `first` on, each shape changed by `change`.
+    auto family = [&](const std::string& prefix, uint32_t first,
+                      const std::vector<std::pair<int, int>>& sizes, auto change) {
+      for (const auto& [blocks, layers] : sizes) {
+        bench::AssemblyShape shape;
+        shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = first++;
+        change(shape);
+        bench::GeneratedProblem g = bench::assemblyProblem(shape);
+        g.problem.name = prefix + std::to_string(blocks) + "x" + std::to_string(layers) + "-" +
+                         std::to_string(shape.seed);
+        out.push_back({"mixed", g.problem.name, std::move(g.problem)});
+      }
+    };
+    // No curve fixed or bounded (a model before the user pins anything): every row
+    // homogeneous, so twice any point of the equalities keeps every paved face.
+    family("assembly-free-", 61, {{60, 4}, {250, 8}, {500, 10}, {800, 16}},
+           [](bench::AssemblyShape& s) { s.fixed = s.bounded = 0; });
     // Mapped caps only, pinned, with holes: the only parity rows are the holes' (a blind
     // hole's paved disc, a face a hole opens), so the relaxation's rounded point is nearly one
-    // of the rows without their parities.
-    // Seeds 71-76: 500x10 four times (its largest part, 13,000 classes, is the size where the
-    // dives near the relaxation sometimes find no point).
-    seed = 71;
-    for (const auto& [blocks, layers] : std::vector<std::pair<int, int>>{
-             {120, 6}, {250, 8}, {500, 10}, {500, 10}, {500, 10}, {500, 10}}) {
-      bench::AssemblyShape shape;
-      shape.blocksPerLayer = blocks, shape.layers = layers, shape.seed = seed++;
-      shape.paved = 0;
-      bench::GeneratedProblem g = bench::assemblyProblem(shape);
-      g.problem.name = "assembly-mapped-" + std::to_string(blocks) + "x" + std::to_string(layers) +
-                       "-" + std::to_string(shape.seed);
-      out.push_back({"mixed", g.problem.name, std::move(g.problem)});
-    }
+    // of the rows without their parities. 500x10 four times (its largest part, 13,000
+    // classes, is the size where the dives near the relaxation sometimes find no point).
+    family("assembly-mapped-", 71, {{120, 6}, {250, 8}, {500, 10}, {500, 10}, {500, 10}, {500, 10}},
+           [](bench::AssemblyShape& s) { s.paved = 0; });
   }
   if (set == "all" || set == "random") {
     // Unit coefficients (IIA's kind) close together and anywhere, then general ones.

@@ -232,10 +232,13 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   const bool hasParity =
       std::any_of(p.rows.begin(), p.rows.end(), [](const SearchRow& r) { return r.even; });
   std::unique_ptr<ParityLiftDive> lifter;  // made when first needed
+  auto lift = [&]() -> ParityLiftDive& {
+    if (!lifter) lifter = std::make_unique<ParityLiftDive>(p);
+    return *lifter;
+  };
   auto liftedDive = [&](double cap, const std::vector<long>& reference,
                         const std::vector<double>* relaxedPoint, const SearchLimits& attempt) {
-    if (!lifter) lifter = std::make_unique<ParityLiftDive>(p);
-    return lifter->dive(cap, reference, relaxedPoint, attempt, kDiveNodesPerVariable);
+    return lift().dive(cap, reference, relaxedPoint, attempt, kDiveNodesPerVariable);
   };
   // The relaxation, made when first needed and where its factorisation fits the time left.
   std::unique_ptr<RelaxationPoint> relaxation;
@@ -286,8 +289,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     more.nodes =
         kRelaxationJumpSteps + kRelaxationJumpStepsPerVariable * static_cast<long>(p.vars.size());
     if (hasParity) {
-      if (!lifter) lifter = std::make_unique<ParityLiftDive>(p);
-      found = lifter->jump(cap, rounded, more).x;
+      found = lift().jump(cap, rounded, more).x;
     } else {
       found = feasibilityJump(jumpSystem(), extendPoint(p, rounded), cap, more).point;
     }
