@@ -15,7 +15,7 @@ packages=(
   liblpsolve55-dev libgtest-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libboost-dev liblemon-dev
   libeigen3-dev libsuitesparse-dev
   libosmesa6-dev libegl-dev libgl-dev xvfb xauth
-  gmsh gmsh-doc clang-format
+  gmsh gmsh-doc clang-format coinor-cbc python3
 )
 
 case "$mode" in

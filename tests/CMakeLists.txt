@@ -286,6 +286,43 @@ iastudio_cli_test(check_mesh_no_gmsh 1 "gmsh not found \\('/nonexistent/gmsh'\\)
 iastudio_cli_test(export_unwritable 1 "error: /nonexistent-dir/cam.geo.brep: cannot write"
                   export example:cam-shaft --format gmsh --output /nonexistent-dir/cam.geo)
 
+# --- claims checked by another solver: CBC (bench/verify-optimality.sh, docs/solver.md) ---
+# The CLI's optimal and infeasible answers on generated, perturbed, real-file and assembly
+# problems, each proved by CBC on its first levels; and the checker's own power: a worse answer
+# and a false infeasible claim are caught.
+find_program(IASTUDIO_CBC cbc)
+find_program(IASTUDIO_PYTHON python3)
+if(IASTUDIO_CBC AND IASTUDIO_PYTHON)
+  set(VERIFY_DATA "${DATA}/verify")
+  file(GLOB verify_problems "${VERIFY_DATA}/*.json.gz")
+  list(LENGTH verify_problems verify_count)
+  add_test(NAME verify.claims_proved_by_cbc
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=bash;${CMAKE_SOURCE_DIR}/bench/verify-optimality.sh;--cli;$<TARGET_FILE:iastudio-cli>;--levels;3;${verify_problems}"
+            -DEXPECT_EXIT=0
+            "-DEXPECT_OUTPUT=files ${verify_count}: every checked level proved ${verify_count}, a level undecided 0, a claimed optimum beaten or a failure 0"
+            -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+  set(verifier "${IASTUDIO_PYTHON};${CMAKE_SOURCE_DIR}/bench/verify-optimality.py;${VERIFY_DATA}/two-curves.json")
+  add_test(NAME verify.worse_answer_caught
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${verifier};${VERIFY_DATA}/two-curves-worse-answer.json"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=COUNTEREXAMPLE better from rank 1: 1.16666667 vs 1.33333333"
+            -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+  add_test(NAME verify.false_infeasible_claim_caught
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${verifier};${VERIFY_DATA}/two-curves-infeasible-claim.json"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=infeasible claimed: COUNTEREXAMPLE"
+            -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+  add_test(NAME verify.optimum_proved
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${verifier};${VERIFY_DATA}/two-curves-optimum.json"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=level 1: ratio 1.16666667, 1 ratios at or above: proved"
+            -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+  set_tests_properties(verify.claims_proved_by_cbc verify.worse_answer_caught
+                       verify.false_infeasible_claim_caught verify.optimum_proved
+                       PROPERTIES LABELS verify TIMEOUT 300)
+else()
+  message(STATUS "CBC or python3 not found: the verify tests are left out (cmake/setup.sh "
+                 "installs coinor-cbc)")
+endif()
+
 # --- headless render regression tests (OSMesa unless said otherwise) ---
 foreach(example through-hole-block blind-hole-block cam-shaft plate-holes-16 fig10-target-hole
                 fig11-a fig11-b fig11-c l-block bolted-plates stacked-blocks-4)

@@ -197,8 +197,12 @@ bool Propagator::propagateRow(int row) {
     // Only even-coefficient terms are open: the sum's parity is known.
     if (s.fixedOddParity != residue) return false;
   }
-  const bool upperUsable = r.hi < kOpenRow && s.minInfinite <= 1;
-  const bool lowerUsable = r.lo > -kOpenRow && s.maxInfinite <= 1;
+  // A side the row's whole range keeps already (its greatest sum at most hi, or its least at
+  // least lo) tightens no term: a fifth of the terms a small part's dives visited.
+  const bool upperUsable =
+      r.hi < kOpenRow && s.minInfinite <= 1 && (s.maxInfinite > 0 || s.maxFinite > r.hi);
+  const bool lowerUsable =
+      r.lo > -kOpenRow && s.maxInfinite <= 1 && (s.minInfinite > 0 || s.minFinite < r.lo);
   if (upperUsable || lowerUsable) {
     for (const auto& [v, a] : r.terms) {
       const Domain& d = domains_[static_cast<size_t>(v)];
