@@ -166,10 +166,13 @@ def write_lp(problem, levels, k, path, at=None):
     return path
 
 
-def run_cbc(cbc, lp, seconds, n):
+def run_cbc(cbc, lp, seconds, n, preprocess=True):
     sol = lp + ".sol"
+    if os.path.exists(sol):
+        os.remove(sol)
+    options = [] if preprocess else ["preprocess", "off"]
     try:  # CBC reads commands from stdin when an argument fails: never let it wait there
-        out = subprocess.run([cbc, lp, "sec", str(seconds), "solve", "solu", sol],
+        out = subprocess.run([cbc, lp] + options + ["sec", str(seconds), "solve", "solu", sol],
                              capture_output=True, text=True, stdin=subprocess.DEVNULL,
                              timeout=2 * seconds + 30)
     except subprocess.TimeoutExpired:
@@ -260,6 +263,13 @@ def main():
                     print(line + f"COUNTEREXAMPLE better from rank {rank + 1}: "
                           f"{theirs[rank]:.9g} vs {mine[rank]:.9g}")
                     return 1
+                # CBC's preprocessing can hand back a point its substitutions made fractional
+                # (an even row's helper at 49.5: random-general-local-50-1048, level 14);
+                # asked again without it, that question was proved infeasible.
+                again, y = run_cbc(args.cbc, lp, args.seconds, len(variables), preprocess=False)
+                if again == "infeasible":
+                    print(line + "proved (without CBC's preprocessing, whose point did not check)")
+                    continue
                 print(line + "CBC's point does not check (treated as undecided)")
                 worst = max(worst, 3)
                 continue
