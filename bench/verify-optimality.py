@@ -63,6 +63,11 @@ def range_at_most(g, t, lo, hi):
     return (a, b) if a <= b else None
 
 
+def goal_ratios(variables, x):
+    """The ratio of each variable with a goal, in column order."""
+    return [ratio(x[j], v["goal"]) for j, v in enumerate(variables) if v.get("goal") is not None]
+
+
 def holds(problem, y):
     for j, v in enumerate(problem["variables"]):
         if v.get("lo") is not None and y[j] < v["lo"]:
@@ -232,11 +237,12 @@ def main():
     if len(x) != len(variables) or not holds(problem, x):
         print("the answer breaks a row or bound (or has the wrong length)")
         return 1
-    ours = [ratio(x[j], v["goal"]) for j, v in enumerate(variables) if v.get("goal") is not None]
+    ours = goal_ratios(variables, x)
     if not ours:
         print("no goals: nothing to check")
         return 0
     levels = levels_of(ours)
+    mine = sorted(ours, reverse=True)
     worst = 0
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(1, min(args.levels, len(levels)) + 1):
@@ -254,9 +260,7 @@ def main():
                 return 5
             status, y = run_cbc(args.cbc, lp, args.seconds, len(variables))
             if status == "feasible":
-                theirs = sorted((ratio(y[j], v["goal"]) for j, v in enumerate(variables)
-                                 if v.get("goal") is not None), reverse=True)
-                mine = sorted(ours, reverse=True)
+                theirs = sorted(goal_ratios(variables, y), reverse=True)
                 rank = next((r for r in range(len(mine))
                              if abs(theirs[r] - mine[r]) > TIE * mine[r]), None)
                 if holds(problem, y) and rank is not None and theirs[rank] < mine[rank]:
