@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <tuple>
@@ -16,6 +17,7 @@
 #include "solve/goal_ratios.h"
 #include "solve/lp_feasibility.h"
 #include "solve/ratio_entries.h"
+#include "solve/solver_trace.h"
 
 namespace iastudio {
 
@@ -60,7 +62,11 @@ class CountedLevels {
       if (compareRatios(u, 1) <= 0) break;  // the rest at ratio 1, which none can go below
       // The prefix's next value: the least t with a point keeping at most `settled` above it.
       double floor = floorAt(settled);
-      bool bisect = true;
+      // The strict question first: past the first levels the current point is nearly always
+      // at the prefix's next value already, where one refuted question proves it and the
+      // bisection's questions between the floor and u are all refuted too (Top.brep's part of
+      // 256 variables: 65 questions, 4 points). Once a point is found below u, bisection.
+      bool bisect = false;
       for (;;) {
         if (limits_.limits.stop()) return finish(out);
         if (compareRatios(floor, u) >= 0) break;  // nothing lies between: u is proved
@@ -69,7 +75,7 @@ class CountedLevels {
             bisect && !std::isinf(u) && u > floor * kBisectAbove ? std::sqrt(floor * u) : strict;
         const Answer a = ask({cap, settled});
         if (a == Answer::Found) {
-          u = valueAt(settled);
+          u = valueAt(settled), bisect = true;
           continue;
         }
         if (a == Answer::Unknown) {
@@ -148,7 +154,20 @@ class CountedLevels {
   }
 
   /// Is there a point keeping every kept level and `extra`? Found replaces the current point.
+  /// With IASTUDIO_SOLVER_TRACE=2 each question, its answer and time go to stderr.
   Answer ask(const Level& extra) {
+    if (!traceQuestions_) return decide(extra);
+    const auto started = SolveClock::now();
+    const Answer a = decide(extra);
+    std::fprintf(stderr, "    counted levels: at most %zu above %.6g: %s, %.4f s\n", extra.count,
+                 extra.level,
+                 a == Answer::Found  ? "point"
+                 : a == Answer::None ? "refuted"
+                                     : "undecided",
+                 std::chrono::duration<double>(SolveClock::now() - started).count());
+    return a;
+  }
+  Answer decide(const Level& extra) {
     SearchProblem q;
     q.vars = p_.vars;
     q.rows = p_.rows;
@@ -268,6 +287,7 @@ class CountedLevels {
   std::vector<std::pair<long, long>> base_;  ///< the domains: bounds, and the level method's
   size_t settledFrom_ = 0;                   ///< the prefix those domains settle
   long nodes_ = 0;
+  const bool traceQuestions_ = solverTraceLevel() >= 2;
 };
 
 }  // namespace

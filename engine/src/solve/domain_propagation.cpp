@@ -58,10 +58,6 @@ Propagator::Propagator(const SearchProblem& problem)
     }
 }
 
-int Propagator::knownParity(const Domain& d) {
-  return d.lo == d.hi ? static_cast<int>(d.lo & 1L) : d.parity;
-}
-
 void Propagator::account(int row, long a, const Domain& d) {
   RowState& s = rows_[static_cast<size_t>(row)];
   const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
@@ -115,10 +111,27 @@ void Propagator::reaccount(int row, long a, const Domain& from, const Domain& to
 void Propagator::apply(int v, Domain next, bool record) {
   Domain& d = domains_[static_cast<size_t>(v)];
   if (record) trail_.push_back({v, d});
+  // What the change does to a term a x, worked out once for all of the variable's rows: with
+  // every bound finite before and after (nearly every change) each row's sums move by a times
+  // a bound's step, and an odd coefficient's parity flips by the same known bits.
+  const bool finite =
+      !isUnbounded(d.lo) && !isUnbounded(d.hi) && !isUnbounded(next.lo) && !isUnbounded(next.hi);
+  const long stepLo = next.lo - d.lo, stepHi = next.hi - d.hi;
+  const int before = knownParity(d), after = knownParity(next);
+  const int parityFlip = (before >= 0 ? before : 0) ^ (after >= 0 ? after : 0);
+  const int openStep = (after < 0) - (before < 0);
   for (const auto& [row, a] : rowsOf(v)) {
-    reaccount(row, a, d, next);
-    if (record && !rows_[static_cast<size_t>(row)].queued) {
-      rows_[static_cast<size_t>(row)].queued = true;
+    RowState& s = rows_[static_cast<size_t>(row)];
+    if (finite) {
+      const __int128 wide = a;
+      s.minFinite += wide * (a > 0 ? stepLo : stepHi);
+      s.maxFinite += wide * (a > 0 ? stepHi : stepLo);
+      if ((a & 1L) != 0) s.fixedOddParity ^= parityFlip, s.openOdd += openStep;
+    } else {
+      reaccount(row, a, d, next);
+    }
+    if (record && !s.queued) {
+      s.queued = true;
       queue_.push_back(row);
     }
   }
@@ -204,12 +217,24 @@ bool Propagator::propagateRow(int row) {
   const bool lowerUsable =
       r.lo > -kOpenRow && s.maxInfinite <= 1 && (s.minInfinite > 0 || s.minFinite < r.lo);
   if (upperUsable || lowerUsable) {
+    // What the row's range leaves beyond its least (greatest) sum: a term whose own spread
+    // |a| (hi - lo) fits in it cannot tighten on that side (its new bound would be lo +
+    // floor(slack / a), no tighter than hi), decided without the division most terms skip.
+    // Tightenings in this pass only shrink the slack: one it then misses, the row's next
+    // visit (queued by that change) sees.
+    const __int128 slackUp = static_cast<__int128>(r.hi) - s.minFinite;
+    const __int128 slackLow = s.maxFinite - static_cast<__int128>(r.lo);
     for (const auto& [v, a] : r.terms) {
       const Domain& d = domains_[static_cast<size_t>(v)];
       const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
+      const __int128 spread = static_cast<__int128>(a > 0 ? a : -a) * (d.hi - d.lo);
+      const bool up = upperUsable && (s.minInfinite == 0 ? spread > slackUp : isUnbounded(forMin));
+      const bool low =
+          lowerUsable && (s.maxInfinite == 0 ? spread > slackLow : isUnbounded(forMax));
+      if (!up && !low) continue;
       long newLo = -kNoBound, newHi = kNoBound;
       // a x <= hi - (min of the others)
-      if (upperUsable && (s.minInfinite == 0 || isUnbounded(forMin))) {
+      if (up) {
         const __int128 others =
             s.minFinite - (isUnbounded(forMin) ? 0 : static_cast<__int128>(a) * forMin);
         const __int128 room = static_cast<__int128>(r.hi) - others;
@@ -219,7 +244,7 @@ bool Propagator::propagateRow(int row) {
           newLo = ceilBound(room, a);
       }
       // a x >= lo - (max of the others)
-      if (lowerUsable && (s.maxInfinite == 0 || isUnbounded(forMax))) {
+      if (low) {
         const __int128 others =
             s.maxFinite - (isUnbounded(forMax) ? 0 : static_cast<__int128>(a) * forMax);
         const __int128 need = static_cast<__int128>(r.lo) - others;

@@ -88,7 +88,9 @@ class Propagator {
 
   void apply(int v, Domain next, bool record);
   /// A term's parity is known where its domain is one value or carries a parity (-1: not).
-  static int knownParity(const Domain& d);
+  static int knownParity(const Domain& d) {
+    return d.lo == d.hi ? static_cast<int>(d.lo & 1L) : d.parity;
+  }
   /// A term a x with x in `d` joins the row's sums.
   void account(int row, long a, const Domain& d);
   /// The same term's part moves from domain `from` to `to`.
