@@ -1,6 +1,7 @@
 #include "solve/equality_elimination.h"
 
 #include <algorithm>
+#include <iterator>
 #include <numeric>
 
 #include "solve/sorted_terms.h"
@@ -47,18 +48,19 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
     }
     rows.push_back(std::move(w));
   }
-  const std::vector<Row> original = keepOriginalRows ? rows : std::vector<Row>{};
+  std::vector<Row> original = keepOriginalRows ? rows : std::vector<Row>{};
   const size_t n = out.problem.vars.size();
   out.dependent.assign(n, 0);
   // The rows each variable is in: rowsOf may hold rows a variable has left since (checked
   // where read), uses counts exactly.
   std::vector<std::vector<int>> rowsOf(n);
   std::vector<size_t> uses(n, 0);
+  for (const Row& row : rows)
+    for (const auto& [k, a] : row.terms) ++uses[static_cast<size_t>(k)];
+  for (size_t k = 0; k < n; ++k) rowsOf[k].reserve(uses[k]);  // one allocation each
   for (size_t r = 0; r < rows.size(); ++r)
-    for (const auto& [k, a] : rows[r].terms) {
+    for (const auto& [k, a] : rows[r].terms)
       rowsOf[static_cast<size_t>(k)].push_back(static_cast<int>(r));
-      ++uses[static_cast<size_t>(k)];
-    }
   // Equalities, shortest first: short rows make sparse pivots.
   std::vector<int> order;
   for (size_t r = 0; r < rows.size(); ++r)
@@ -147,7 +149,9 @@ Eliminated eliminateEqualities(const SearchProblem& p, bool keepOriginalRows,
   // The rows as they were stay too, as redundant copies: bound propagation reads bounds off a row
   // directly, and elimination can spread one row's direct bound over two unbounded variables
   // (a parity row's helper against another's), where propagation no longer finds it.
-  if (keepOriginalRows) rows.insert(rows.end(), original.begin(), original.end());
+  if (keepOriginalRows)
+    rows.insert(rows.end(), std::make_move_iterator(original.begin()),
+                std::make_move_iterator(original.end()));
   out.problem.rows.reserve(rows.size());
   for (Row& w : rows) {
     if (w.terms.empty()) {  // what the elimination left of a row: it holds or it never can

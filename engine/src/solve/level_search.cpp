@@ -64,6 +64,7 @@ class LevelSearch {
     for (size_t e = 0; e < entries_.size(); ++e)
       entriesOf_[static_cast<size_t>(entries_[e].var)].push_back(static_cast<int>(e));
     least_.assign(entries_.size(), 0);
+    withinCap_.assign(entries_.size(), INFINITY);
     forced_.assign(entries_.size(), 0);
     witnessed_.assign(entries_.size(), 0);
     prop_.queueAll();
@@ -81,11 +82,10 @@ class LevelSearch {
       bool again = false;  // the point changed without settling a level: start it afresh
       // The level: the least t such that some point keeps every open entry at or under t. An
       // entry at its least ratio in its settled domain is there in every point: t is proved.
-      double t = top(open), floor = 1;
+      double t = level(open), floor = 1;
       // Every point as good as the current one keeps the open entries at or under t.
       narrow(open, t);
-      for (int e : open)
-        if (compareRatios(ratio(e, x_), t) == 0) floor = std::max(floor, leastRatio(e));
+      for (int e : atLevel_) floor = std::max(floor, leastRatio(e));
       bool bisect = true;
       // The one entry at t tried alone below t before the strict box, and its answer.
       int alone = -1;
@@ -105,7 +105,7 @@ class LevelSearch {
           // One entry at t: its box alone below t (the others at or under t) holds the strict
           // box, so where it is empty both are, and the entry is forced, in one check instead
           // of two (the strict box, then the entry alone).
-          const int lone = loneEntryAt(open, t);
+          const int lone = atLevel_.size() == 1 ? atLevel_[0] : -1;
           if (lone >= 0) {
             const std::vector<long> keep = x_;
             // On the short budget of an unproved search: when it cannot decide, the strict box
@@ -128,7 +128,7 @@ class LevelSearch {
               if (compareRatios(lowered, t) < 0) {              // a point of the strict box as well
                 if (limits_.limits.stop()) return finish(out);  // as below
                 alone = -1;
-                t = lowered;
+                t = level(open);
                 narrow(open, t);
                 continue;
               }
@@ -140,7 +140,7 @@ class LevelSearch {
         if (c == Check::Found) {
           // A point under the cap lowers t, unless ratios beyond what a domain bound can hold
           // (goals near 2^50) blur the cap: then stop rather than go round.
-          const double lowered = top(open);
+          const double lowered = level(open);
           if (compareRatios(lowered, t) >= 0 || limits_.limits.stop()) return finish(out);
           t = lowered;
           narrow(open, t);
@@ -253,15 +253,17 @@ class LevelSearch {
     const GoalMember& m = en.alone.goals[0];
     return goalRatio(m.goal, m.scale * x[static_cast<size_t>(en.var)] + m.offset);
   }
-  /// The one open entry whose ratio is t at the current point, -1 when none or several.
-  int loneEntryAt(const std::vector<int>& open, double t) const {
-    int lone = -1;
-    for (int e : open)
-      if (compareRatios(ratio(e, x_), t) == 0) {
-        if (lone >= 0) return -1;
-        lone = e;
-      }
-    return lone;
+  /// The largest ratio of the open entries at the current point, those at it in atLevel_ (one
+  /// pass of ratios into ratios_, where a level's several scans of every open entry were most
+  /// of the level search's own time on assembly-60x4's 745-variable part).
+  double level(const std::vector<int>& open) {
+    ratios_.resize(open.size());
+    double t = 1;
+    for (size_t k = 0; k < open.size(); ++k) t = std::max(t, ratios_[k] = ratio(open[k], x_));
+    atLevel_.clear();
+    for (size_t k = 0; k < open.size(); ++k)
+      if (compareRatios(ratios_[k], t) == 0) atLevel_.push_back(open[k]);
+    return t;
   }
   double top(const std::vector<int>& open) const {
     double t = 1;
@@ -289,7 +291,8 @@ class LevelSearch {
   std::vector<std::pair<long, long>> under(const std::vector<int>& entries, double cap) const {
     std::vector<std::pair<long, long>> d = domain_;
     for (int e : entries)
-      if (widest(e, d[static_cast<size_t>(entries_[static_cast<size_t>(e)].var)]) > cap)
+      if (withinCap_[static_cast<size_t>(e)] > cap &&
+          widest(e, d[static_cast<size_t>(entries_[static_cast<size_t>(e)].var)]) > cap)
         intersect(d, e, cap);
     return d;
   }
@@ -297,9 +300,17 @@ class LevelSearch {
   void narrow(const std::vector<int>& entries, double cap) {
     changed_.clear();
     for (int e : entries) {
+      // The settled domains only narrow: an entry already within a cap at or under this one
+      // needs neither of its two end ratios worked out again.
+      double& within = withinCap_[static_cast<size_t>(e)];
+      if (within <= cap) continue;
       const int v = entries_[static_cast<size_t>(e)].var;
-      if (widest(e, domain_[static_cast<size_t>(v)]) <= cap) continue;
+      if (const double w = widest(e, domain_[static_cast<size_t>(v)]); w <= cap) {
+        within = w;
+        continue;
+      }
       intersect(domain_, e, cap);
+      within = cap;
       changed_.push_back(v);
     }
     for (int v : changed_) {
@@ -559,10 +570,13 @@ class LevelSearch {
   std::vector<long> x_;
   const std::vector<long> start_ = x_;
   std::vector<Entry> entries_;
-  std::vector<std::vector<int>> entriesOf_;    ///< per variable: its entries
-  std::vector<double> least_;                  ///< per entry: leastRatio, 0 when not known
-  std::vector<int> changed_;                   ///< narrow()'s scratch
-  std::vector<char> forced_, witnessed_;       ///< per entry: run()'s flags, all 0 between levels
+  std::vector<std::vector<int>> entriesOf_;  ///< per variable: its entries
+  std::vector<double> least_;                ///< per entry: leastRatio, 0 when not known
+  std::vector<double> withinCap_;            ///< per entry: a cap its settled domain is within
+  std::vector<double> ratios_;               ///< level()'s scratch: the open entries' ratios
+  std::vector<int> atLevel_;              ///< the open entries at level() (the current point's top)
+  std::vector<int> changed_;              ///< narrow()'s scratch
+  std::vector<char> forced_, witnessed_;  ///< per entry: run()'s flags, all 0 between levels
   std::vector<std::pair<long, long>> domain_;  ///< per variable: its bounds and settled caps
   size_t settledEntries_ = 0;  ///< entries settled at their level (forced), from the top
   bool proved_ = true;         ///< every level so far settled with proof
