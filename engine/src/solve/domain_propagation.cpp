@@ -224,8 +224,18 @@ bool Propagator::propagateRow(int row) {
     // visit (queued by that change) sees.
     const __int128 slackUp = static_cast<__int128>(r.hi) - s.minFinite;
     const __int128 slackLow = s.maxFinite - static_cast<__int128>(r.lo);
+    // With every term finite (nearly every visit), one 64-bit filter first: the smaller usable
+    // slack, held under 2^62 (a term it lets through is decided exactly below), against a unit
+    // coefficient's width (assembly-60x4: 40 instructions a term, most of them two 128-bit
+    // comparisons, for terms that nearly all pass).
+    const bool finite = s.minInfinite == 0 && s.maxInfinite == 0;
+    constexpr __int128 kHeld = __int128{1} << 62;
+    const long filter =
+        static_cast<long>(std::min(upperUsable ? std::min(slackUp, kHeld) : kHeld,
+                                   lowerUsable ? std::min(slackLow, kHeld) : kHeld));
     for (const auto& [v, a] : r.terms) {
       const Domain& d = domains_[static_cast<size_t>(v)];
+      if (finite && (a == 1 || a == -1) && d.hi - d.lo <= filter) continue;
       const long forMin = a > 0 ? d.lo : d.hi, forMax = a > 0 ? d.hi : d.lo;
       const __int128 spread = static_cast<__int128>(a > 0 ? a : -a) * (d.hi - d.lo);
       const bool up = upperUsable && (s.minInfinite == 0 ? spread > slackUp : isUnbounded(forMin));
