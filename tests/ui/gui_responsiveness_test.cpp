@@ -88,13 +88,17 @@ TEST_F(GuiTest, ASlowSolveOnAThousandHolePlateIsCancelledWhileTheViewKeepsPainti
   ASSERT_TRUE(window_->openModel("example:plate-holes-1000"));
   ASSERT_EQ(waitForSolution(*window_).result.x.size(), 3012u);
   settle(300);
-  // Two knapsack-like user rows over hole circles (as on plate-holes-16 in the editing tests):
-  // a solve of seconds, which the exact search cannot prove quickly.
+  // Knapsack-like user rows over hole circles (as on plate-holes-16 in the editing tests), the
+  // last two over curves of the first two as well: a solve of seconds, which the exact search
+  // cannot prove quickly (the CLI with these rows: 15.6 s, unproved; the first two alone took
+  // 1.1 s, then 0.4 s once the search's steps got cheaper, too short to cancel reliably).
   Settings s = window_->session()->settings();
   s.constraints = {
       "97 c13 + 89 c16 + 83 c19 + 79 c22 + 73 c25 + 71 c28 + 67 c31 + 61 c34 + 59 c37 + "
       "53 c40 = 100007",
-      "91 c43 + 87 c46 + 85 c49 + 77 c52 + 43 c55 = 30001 + c58"};
+      "91 c43 + 87 c46 + 85 c49 + 77 c52 + 43 c55 = 30001 + c58",
+      "97 c13 + 101 c43 + 93 c67 + 89 c16 + 83 c46 + 79 c76 + 71 c19 + 67 c49 = 180021",
+      "103 c22 + 95 c52 + 91 c91 + 81 c25 + 77 c55 + 69 c100 = 150009 + c103"};
   PaintCounter counter;
   window_->view()->installEventFilter(&counter);
   GapProbe probe;
