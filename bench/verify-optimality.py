@@ -243,6 +243,17 @@ def main():
         return 0
     levels = levels_of(ours)
     mine = sorted(ours, reverse=True)
+
+    def beaten(line, y):
+        """Whether CBC's point y keeps every row and bound and beats ours (said, with the rank)."""
+        theirs = sorted(goal_ratios(variables, y), reverse=True)
+        rank = next((r for r in range(len(mine)) if abs(theirs[r] - mine[r]) > TIE * mine[r]),
+                    None)
+        if holds(problem, y) and rank is not None and theirs[rank] < mine[rank]:
+            print(line + f"COUNTEREXAMPLE better from rank {rank + 1}: "
+                  f"{theirs[rank]:.9g} vs {mine[rank]:.9g}")
+            return True
+        return False
     worst = 0
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(1, min(args.levels, len(levels)) + 1):
@@ -260,12 +271,7 @@ def main():
                 return 5
             status, y = run_cbc(args.cbc, lp, args.seconds, len(variables))
             if status == "feasible":
-                theirs = sorted(goal_ratios(variables, y), reverse=True)
-                rank = next((r for r in range(len(mine))
-                             if abs(theirs[r] - mine[r]) > TIE * mine[r]), None)
-                if holds(problem, y) and rank is not None and theirs[rank] < mine[rank]:
-                    print(line + f"COUNTEREXAMPLE better from rank {rank + 1}: "
-                          f"{theirs[rank]:.9g} vs {mine[rank]:.9g}")
+                if beaten(line, y):
                     return 1
                 # CBC's preprocessing can hand back a point its substitutions made fractional
                 # (an even row's helper at 49.5: random-general-local-50-1048, level 14);
@@ -274,6 +280,8 @@ def main():
                 if again == "infeasible":
                     print(line + "proved (without CBC's preprocessing, whose point did not check)")
                     continue
+                if again == "feasible" and beaten(line, y):
+                    return 1
                 print(line + "CBC's point does not check (treated as undecided)")
                 worst = max(worst, 3)
                 continue

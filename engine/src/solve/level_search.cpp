@@ -163,10 +163,11 @@ class LevelSearch {
         if (cap == strict) break;
       }
       // Which entries at t are forced to stay there: those whose least ratio is t at once, the
-      // others by trying each alone below t, every open entry at or under t.
-      std::vector<int> at, trying;
-      for (int e : open)
-        if (compareRatios(ratio(e, x_), t) == 0) at.push_back(e);
+      // others by trying each alone below t, every open entry at or under t. level() found
+      // them at the current point: every path that changes the point without restoring it
+      // scans it again, or starts the level afresh (again) with these flags set and cleared.
+      const std::vector<int> at = atLevel_;
+      std::vector<int> trying;
       for (int e : at)
         if (compareRatios(leastRatio(e), t) < 0) trying.push_back(e);
       // Flags per entry, kept between levels and reset for the entries at t only: a level
