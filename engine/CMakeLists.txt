@@ -82,6 +82,7 @@ add_library(iastudio_engine STATIC
   src/solve/row_components.cpp
   src/solve/solve_cache.cpp
   src/solve/solver.cpp
+  src/solve/strong_branching.cpp
   src/io/constraint_json.cpp
   src/io/export.cpp
   src/io/gmsh_check.cpp

@@ -33,6 +33,7 @@ add_executable(iastudio_engine_tests
   engine/solve/goal_ratios_test.cpp
   engine/solve/join_cycles_test.cpp
   engine/solve/ilp_test.cpp
+  engine/solve/strong_branching_test.cpp
   engine/solve/counted_levels_test.cpp
   engine/solve/parity_lift_test.cpp
   engine/solve/parity_lift_dive_test.cpp

@@ -3,6 +3,7 @@
 // includes lp_solve's header is ilp.cpp (it defines TRUE, FALSE, EQ, ... as macros).
 
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -44,5 +45,29 @@ struct IlpResult {
 /// docs/platform.md). The limits' deadline and interrupt stop it through lp_solve's abort
 /// callback (its own timeout is in whole seconds); stopped, it reports TimeLimit.
 [[nodiscard]] IlpResult solveIlp(const IlpModel& model, const SearchLimits& limits);
+
+/// The continuous relaxation of one model (its integer marks ignored), re-solved under changing
+/// column bounds from its last basis: what a branch and bound of its own needs
+/// (strong_branching.h). A warm INFEASIBLE is confirmed from lp_solve's default basis before it
+/// is believed (warm re-solves of integer models misreported it, docs/platform.md).
+class WarmRelaxation {
+ public:
+  WarmRelaxation(const IlpModel& model, const SearchLimits& limits);
+  ~WarmRelaxation();
+  WarmRelaxation(const WarmRelaxation&) = delete;
+  WarmRelaxation& operator=(const WarmRelaxation&) = delete;
+
+  enum class Outcome { Solved, Infeasible, Stopped };
+  /// Solves within column bounds `lo` and `hi` (finite or +-kUnbounded, lo <= hi); Solved
+  /// fills `x`. Stopped: the limits ran out or lp_solve gave no answer it stands by.
+  Outcome solve(const std::vector<double>& lo, const std::vector<double>& hi,
+                std::vector<double>& x);
+  long solves() const { return solves_; }
+
+ private:
+  struct Model;
+  std::unique_ptr<Model> model_;
+  long solves_ = 0;
+};
 
 }  // namespace iastudio

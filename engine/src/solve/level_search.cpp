@@ -24,7 +24,10 @@ namespace iastudio {
 
 namespace {
 
-// lp_solve decides a box the dive could not within this fraction of the time left.
+// Strong branching (strong_branching.h) decides a box the dive could not within this fraction
+// of the time left; parts up to kLpEarlyVariables pause the dive after earlyNodes() for it
+// (random-unit-anywhere-70-1031's part of 53 variables: each box took the dive's 20,000 nodes,
+// 0.4 s, where lp_solve decided one in milliseconds; 6 s in all).
 constexpr int kLpShare = 8;
 constexpr int kLpMilliseconds = 200;
 // Parts this large look for a box's point near the current one before the dive (random parts
@@ -36,9 +39,6 @@ constexpr size_t kLocalPointVariables = 500;
 // size, a tenth beyond: there it never finished (random, perturbed, real-file and assembly sets:
 // 8 calls, none finished; assembly-120x6-2032's 2,561 variables: 2.5 s for its 20,000 nodes).
 constexpr size_t kFullFallbackVariables = 1000;
-// Parts up to this size pause the dive after earlyNodes() for lp_solve (random-unit-anywhere-
-// 70-1031's part of 53 variables: each of its boxes took the dive's 20,000 nodes, 0.4 s, where
-// lp_solve decides one in milliseconds; 6 s in all).
 constexpr size_t kLpEarlyVariables = 300;
 constexpr long kLpEarlyNodes = 200;
 constexpr std::chrono::milliseconds kLpEarlyLeast{20};
@@ -103,8 +103,7 @@ class LevelSearch {
             bisect && !std::isinf(t) && t > floor * kBisectAbove ? std::sqrt(floor * t) : strict;
         if (cap == strict && alone < 0) {
           // One entry at t: its box alone below t (the others at or under t) holds the strict
-          // box, so where it is empty both are, and the entry is forced, in one check instead
-          // of two (the strict box, then the entry alone).
+          // box, so where it is empty both are and the entry is forced, in one check, not two.
           const int lone = atLevel_.size() == 1 ? atLevel_[0] : -1;
           if (lone >= 0) {
             const std::vector<long> keep = x_;
@@ -353,12 +352,13 @@ class LevelSearch {
     const auto started = SolveClock::now();
     const long nodes = nodes_;
     const Check c = decide(base, caps);
-    std::fprintf(stderr, "    level search: box of %zu caps: %s, %ld nodes, %.4f s%s\n",
+    std::fprintf(stderr, "    level search: box of %zu caps: %s by %s, %ld nodes, %.4f s%s\n",
                  caps.size(),
                  c == Check::Found  ? "point"
                  : c == Check::None ? "refuted"
                                     : "undecided",
-                 nodes_ - nodes, std::chrono::duration<double>(SolveClock::now() - started).count(),
+                 decidedBy_, nodes_ - nodes,
+                 std::chrono::duration<double>(SolveClock::now() - started).count(),
                  proved_ ? "" : " (unproved)");
     return c;
   }
@@ -367,14 +367,14 @@ class LevelSearch {
     std::vector<std::pair<long, long>> d = base;
     for (const auto& [e, cap] : caps) intersect(d, e, cap);
     for (const auto& [lo, hi] : d)
-      if (lo > hi) return Check::None;
+      if (lo > hi) return decidedBy_ = "caps", Check::None;
     // Most boxes are refuted by propagation alone: that on the kept propagator, which the dive
     // then starts from (where the propagation stopped short, a dive propagates afresh).
     const size_t mark = prop_.mark();
     const bool open = constrain(d);
     const bool warm = open && !prop_.stalled();
     if (!warm) prop_.undo(mark);
-    if (!open) return Check::None;
+    if (!open) return decidedBy_ = "propagation", Check::None;
     // The box as propagated, and where the current point lies outside it: the rows near there
     // may refute it alone (local_box_search.h).
     std::vector<std::pair<long, long>> box = d;
@@ -398,20 +398,18 @@ class LevelSearch {
       if (std::optional<std::vector<long>> y = local_.pointNear(box, outside, x_, limits_.limits)) {
         if (warm) prop_.undo(mark);
         x_ = std::move(*y);
-        return Check::Found;
+        return decidedBy_ = "local point", Check::Found;
       }
     }
     // Where the dive has neither found a point nor refuted the box after a short while, the rows
     // near where the point must change may refute it alone (random-general-local-300-1076: a
-    // box that 20,000 nodes, the relaxation and lp_solve left undecided, refuted in 3 ms), and
-    // else the relaxation's neighbourhood usually has a point (random parts of 793 variables:
-    // 15 ms, where 20,000 dive nodes took 0.15-0.28 s and found none); where neither, the dive
-    // goes on (assembly-120x6's 2,386 variables: refuted after 1-2.5 s).
+    // box 20,000 nodes, the relaxation and lp_solve left undecided, refuted in 3 ms), else the
+    // relaxation's neighbourhood usually has a point (random parts of 793 variables: 15 ms,
+    // where 20,000 dive nodes took 0.15-0.28 s); where neither, the dive goes on.
     const std::vector<long> hints = extendPoint(p_, x_);  // made only where the dive runs
-    // On a small part lp_solve's branch and bound often decides in milliseconds a box that the
-    // dive takes its whole budget on: there the dive pauses early for it as well, and lp_solve
-    // gets as long as the dive has had, at least kLpEarlyLeast (where it cannot decide, the dive
-    // goes on). The lone entry's short budget too: there lp_solve costs as little.
+    // On a small part strong branching often decides in milliseconds a box the dive takes its
+    // whole budget on: the dive pauses early for it too, for as long as the dive has had, at
+    // least kLpEarlyLeast (undecided, the dive goes on), on the lone entry's short budget too.
     const bool lpEarly =
         p_.vars.size() <= kLpEarlyVariables && p_.vars.size() <= limits_.lpVariables && proved_;
     const auto diveStarted = SolveClock::now();
@@ -426,28 +424,35 @@ class LevelSearch {
                                                              now - diveStarted, kLpEarlyLeast));
                               const Check l = lpCheck(inBox(), asLong);
                               refuted = l == Check::None, found = l == Check::Found;
+                              decidedBy_ = "early strong branching";
                               if (l != Check::Unknown) return true;
                             }
+                            decidedBy_ = "local refutation";
                             if ((refuted = local_.refuted(box, outside, limits_.limits)))
                               return true;
+                            decidedBy_ = "relaxation";
                             return found = limits_.relaxation && nearRelaxation(inBox(), d);
                           }};
     const Check c = dive(d, hints, &pause, warm);
     if (warm) prop_.undo(mark);
     if (refuted) return Check::None;
     if (found) return Check::Found;
+    decidedBy_ = "dive";
     if (c != Check::Unknown) return c;
     if (!paused && !limits_.limits.stop()) {  // the dive stopped before its pause
-      if (local_.refuted(box, outside, limits_.limits)) return Check::None;
-      if (limits_.relaxation && nearRelaxation(inBox(), d)) return Check::Found;
+      if ((decidedBy_ = "local refutation", local_.refuted(box, outside, limits_.limits)))
+        return Check::None;
+      if ((decidedBy_ = "relaxation", limits_.relaxation && nearRelaxation(inBox(), d)))
+        return Check::Found;
     }
-    // lp_solve proves; without proof it and the dive's full budget cost more than the box is
-    // worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without them).
+    // Strong branching proves; without proof it and the dive's full budget cost more than the
+    // box is worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without).
     if (p_.vars.size() > limits_.lpVariables || !proved_ || quick_) return Check::Unknown;
+    decidedBy_ = "strong branching";
     return lpCheck(inBox(), shareOfTimeLeft());
   }
 
-  /// lp_solve's branch and bound on the box, complete, and bounded by the relaxation, which sees
+  /// Strong branching on lp_solve's relaxation of the box (strong_branching.h), which sees
   /// combinations of rows that propagation does not; Found makes its point the current one.
   Check lpCheck(const SearchProblem& boxed, const SearchLimits& limits) {
     const LpPoint lp = lpSolvePoint(boxed, limits, true);
@@ -517,13 +522,10 @@ class LevelSearch {
   }
 
   /// A box no check decided, the first time: the branch and bound inside the settled domains
-  /// (where narrow() keeps the open entries at or under the current level, so every point as
-  /// good as the current one lies there) may still prove the optimum (true). When it does not,
-  /// the search goes on without proof from its best point: an undecided box counts as empty,
-  /// so each level is kept where no check could lower it and the next one starts. The vector
-  /// still improves level by level (on random parts of 800 variables, from the second level on
-  /// it had stayed where the first point left it: 3.76 where IIA's was 3.14); what was settled
-  /// with proof is kept for `stopped`.
+  /// (every point as good as the current one lies there) may still prove the optimum (true).
+  /// Else the search goes on without proof from its best point, an undecided box counted as
+  /// empty, each level kept where no check could lower it (random parts of 800 variables: 3.76
+  /// at rank 2 before, where IIA's was 3.14); what was settled with proof is kept for `stopped`.
   bool giveUpProof() {
     SearchProblem q = p_;
     for (size_t k = 0; k < q.vars.size(); ++k)
@@ -579,9 +581,10 @@ class LevelSearch {
   std::vector<int> changed_;              ///< narrow()'s scratch
   std::vector<char> forced_, witnessed_;  ///< per entry: run()'s flags, all 0 between levels
   std::vector<std::pair<long, long>> domain_;  ///< per variable: its bounds and settled caps
-  size_t settledEntries_ = 0;  ///< entries settled at their level (forced), from the top
-  bool proved_ = true;         ///< every level so far settled with proof
-  bool quick_ = false;         ///< checks on the short budget of an unproved search
+  size_t settledEntries_ = 0;   ///< entries settled at their level (forced), from the top
+  bool proved_ = true;          ///< every level so far settled with proof
+  const char* decidedBy_ = "";  ///< what decided the last box, for the trace
+  bool quick_ = false;          ///< checks on the short budget of an unproved search
   long nodes_ = 0;
   std::unique_ptr<RelaxationPoint> relaxation_;  ///< over p_, made when first needed
   bool relaxationTried_ = false;

@@ -4,12 +4,19 @@
 
 #include "solve/goal_ratios.h"
 #include "solve/ilp.h"
+#include "solve/strong_branching.h"
 
 namespace iastudio {
 
 namespace {
 double bound(long b) { return realDomainBound(b, kUnbounded); }
 double rowBound(long b) { return realRowBound(b, kUnbounded); }
+/// The range of k where sum = 2 k + residue and sum lies on this side of `end` (infinite stays).
+double halfRange(double end, long residue, bool upper) {
+  if (std::isinf(end)) return end;
+  const double k = (end - static_cast<double>(residue)) / 2;
+  return upper ? std::floor(k) : std::ceil(k);
+}
 }  // namespace
 
 namespace {
@@ -26,7 +33,9 @@ IlpModel program(const SearchProblem& p, bool relaxed) {
   for (size_t k = 0; k < p.vars.size(); ++k) {
     const SearchVariable& v = p.vars[k];
     if (v.parity >= 0 && !relaxed) {  // x = 2 q + parity
-      const int q = m.addColumn(-kUnbounded, kUnbounded, true);
+      const auto [lo, hi] = withParity(v.lo, v.hi, v.parity);
+      const int q = m.addColumn(halfRange(bound(lo), v.parity, false),
+                                halfRange(bound(hi), v.parity, true), true);
       m.rows.push_back({{{static_cast<int>(k), 1}, {q, -2}},
                         static_cast<double>(v.parity),
                         static_cast<double>(v.parity)});
@@ -45,7 +54,20 @@ IlpModel program(const SearchProblem& p, bool relaxed) {
     IlpRow row;
     for (const auto& [k, a] : r.terms) row.terms.push_back({k, static_cast<double>(a)});
     if (r.even && !relaxed) {  // sum - 2 k = residue, the range on the sum
-      const int k = m.addColumn(-kUnbounded, kUnbounded, true);
+      // k's bounds from the sum's, where the terms' are finite: lp_solve's warm re-solves
+      // misreport INFEASIBLE with free columns (strong_branching.h's relaxations of random
+      // parts of 78 variables: 78 of 1,530 "none" answers were points from a cold start).
+      double least = 0, most = 0;
+      for (const auto& [k, a] : r.terms) {
+        const auto [lo, hi] =
+            withParity(p.vars[static_cast<size_t>(k)].lo, p.vars[static_cast<size_t>(k)].hi,
+                       p.vars[static_cast<size_t>(k)].parity);
+        least += a > 0 ? a * bound(lo) : a * bound(hi);
+        most += a > 0 ? a * bound(hi) : a * bound(lo);
+      }
+      least = std::max(least, rowBound(r.lo)), most = std::min(most, rowBound(r.hi));
+      const int k =
+          m.addColumn(halfRange(least, r.residue, false), halfRange(most, r.residue, true), true);
       IlpRow parity = row;
       parity.terms.push_back({k, -2});
       parity.lo = parity.hi = r.residue;
@@ -71,7 +93,10 @@ LpRelaxation lpRelaxation(const SearchProblem& p, const SearchLimits& limits) {
 LpPoint lpSolvePoint(const SearchProblem& p, const SearchLimits& limits, bool firstPoint) {
   IlpModel model = program(p, false);
   model.firstPoint = firstPoint;
-  const IlpResult result = solveIlp(model, limits);
+  // A question ("is there a point in this box?") by our strong branching, which proves "none"
+  // where lp_solve's own branch and bound does not (strong_branching.h).
+  const IlpResult result =
+      firstPoint ? strongBranchingPoint(model, limits) : solveIlp(model, limits);
   LpPoint point;
   if (result.status == IlpStatus::Infeasible) point.provedInfeasible = true;
   if (!result.x.empty()) {

@@ -18,7 +18,8 @@ struct LpPoint {
 };
 
 /// With `firstPoint` the search stops at its first integer point: what a question "is there a
-/// point in this box?" needs (the level method's boxes), often far sooner than the best one.
+/// point in this box?" needs (the level method's boxes), often far sooner than the best one;
+/// strong_branching.h searches then, not lp_solve's branch and bound.
 [[nodiscard]] LpPoint lpSolvePoint(const SearchProblem& problem, const SearchLimits& limits,
                                    bool firstPoint = false);
 

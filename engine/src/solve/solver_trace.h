@@ -1,7 +1,8 @@
 #pragma once
 // Private: how much the solver tells on stderr, from IASTUDIO_SOLVER_TRACE (read once): unset
 // or 0 nothing; 1 each step of each component with its time (component_solver.cpp); 2 also each
-// box the level search decides (level_search.cpp). Anything else counts as 1.
+// box the level search decides (level_search.cpp); 3 also each strong-branching search
+// (strong_branching.cpp). Anything else counts as 1.
 
 #include <cstdlib>
 
