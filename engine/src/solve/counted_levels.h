@@ -14,8 +14,9 @@
 // feasibility problem: the part's rows, every entry under t1 as domains, and per kept level an
 // indicator y per entry that can exceed it (y = 0 keeps the entry's value in the range under
 // the level: x + (a - lo) y >= a, x - (hi - b) y <= b) with sum y <= C, answered by a complete
-// dive and, when the dive cannot decide, lp_solve's branch and bound (whose relaxation counts
-// well). An undecided question ends the search unproved with the best point found.
+// dive and, when the dive cannot decide, our strong branching on lp_solve's relaxation
+// (strong_branching.h; the relaxation counts well). An undecided question ends the search
+// unproved with the best point found.
 
 #include <vector>
 
@@ -30,7 +31,7 @@ struct CountedLevelLimits {
   SearchLimits limits;         ///< the whole search's deadline and interrupt
   long nodesPerCheck = 20000;  ///< each question's dive
   int diveMilliseconds = 100;  ///< and its time
-  int lpMilliseconds = 1000;   ///< each question's lp_solve, when the dive cannot decide
+  int lpMilliseconds = 1000;   ///< each question's strong branching, when the dive cannot decide
   /// lp_solve answers questions up to this size only (component_solver.cpp's kLpVariables).
   size_t lpVariables = 5000;
 };
