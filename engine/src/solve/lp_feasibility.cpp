@@ -54,9 +54,8 @@ IlpModel program(const SearchProblem& p, bool relaxed) {
     IlpRow row;
     for (const auto& [k, a] : r.terms) row.terms.push_back({k, static_cast<double>(a)});
     if (r.even && !relaxed) {  // sum - 2 k = residue, the range on the sum
-      // k's bounds from the sum's, where the terms' are finite: lp_solve's warm re-solves
-      // misreport INFEASIBLE with free columns (strong_branching.h's relaxations of random
-      // parts of 78 variables: 78 of 1,530 "none" answers were points from a cold start).
+      // k's bounds from the sum's, where the terms' are finite: a tighter relaxation, and
+      // strong branching on a bounded k needs no cold start (ilp.h's WarmRelaxation).
       double least = 0, most = 0;
       for (const auto& [k, a] : r.terms) {
         const auto [lo, hi] =

@@ -6,9 +6,10 @@
 // the node's bound for good, both sides without one close the node, and else the column whose
 // sides leave the fewest fractional columns is branched on. lp_solve's own branch and bound
 // takes the lowest-indexed fractional column and cannot learn that a branch is empty before it
-// has searched it: on the level method's boxes of random parts of 34-78 variables it left 8 of
-// 10 undecided after 2 s each, which this decides in 1-40 ms (as CBC does with its strong
-// branching, in 0 nodes past its root).
+// has searched it: on 21 of the level method's boxes of random parts of 34-78 variables it left
+// 7 undecided after 2 s each (with any of its node rules), which this decides in 0.1-0.5 s (CBC,
+// with its own strong branching, at or near its root), and the other 14 took it 0.4-120 ms
+// where this takes 1.3-9 ms.
 
 #include "solve/ilp.h"
 #include "solve/search_limits.h"
