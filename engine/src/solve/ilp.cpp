@@ -86,7 +86,6 @@ IlpResult solveIlp(const IlpModel& m, const SearchLimits& limits) {
   lprec* lp = build(m, true, crossed);
   if (crossed) result.status = IlpStatus::Infeasible;
   if (!lp) return result;
-  if (m.firstPoint) set_break_at_first(lp, TRUE);
   put_abortfunc(lp, abortWhenDue, const_cast<SearchLimits*>(&limits));
   const int status = solve(lp);
   if (status == OPTIMAL || status == PRESOLVED) {

@@ -23,8 +23,6 @@ struct IlpModel {
   std::vector<bool> integer;   ///< per column
   std::vector<IlpRow> rows;
   std::vector<std::pair<int, double>> objective;  ///< minimised; empty: any feasible point
-  /// Stop at the first integer point (the objective then only steers the branching).
-  bool firstPoint = false;
   int addColumn(double lo, double hi, bool isInteger) {
     this->lo.push_back(lo);
     this->hi.push_back(hi);

@@ -422,7 +422,7 @@ class LevelSearch {
                               asLong.deadline = std::min(
                                   asLong.deadline, now + std::max<SolveClock::duration>(
                                                              now - diveStarted, kLpEarlyLeast));
-                              const Check l = lpCheck(inBox(), asLong);
+                              const Check l = strongBranchingCheck(inBox(), asLong);
                               refuted = l == Check::None, found = l == Check::Found;
                               decidedBy_ = "early strong branching";
                               if (l != Check::Unknown) return true;
@@ -449,12 +449,12 @@ class LevelSearch {
     // box is worth (random parts of 793 variables: 19 s to the same vector as 8.4 s without).
     if (p_.vars.size() > limits_.lpVariables || !proved_ || quick_) return Check::Unknown;
     decidedBy_ = "strong branching";
-    return lpCheck(inBox(), shareOfTimeLeft());
+    return strongBranchingCheck(inBox(), shareOfTimeLeft());
   }
 
   /// Strong branching on lp_solve's relaxation of the box (strong_branching.h), which sees
   /// combinations of rows that propagation does not; Found makes its point the current one.
-  Check lpCheck(const SearchProblem& boxed, const SearchLimits& limits) {
+  Check strongBranchingCheck(const SearchProblem& boxed, const SearchLimits& limits) {
     const LpPoint lp = lpSolvePoint(boxed, limits, true);
     if (lp.provedInfeasible) return Check::None;
     if (lp.x && satisfies(boxed, *lp.x)) {

@@ -90,8 +90,7 @@ LpRelaxation lpRelaxation(const SearchProblem& p, const SearchLimits& limits) {
 }
 
 LpPoint lpSolvePoint(const SearchProblem& p, const SearchLimits& limits, bool firstPoint) {
-  IlpModel model = program(p, false);
-  model.firstPoint = firstPoint;
+  const IlpModel model = program(p, false);
   // A question ("is there a point in this box?") by our strong branching, which proves "none"
   // where lp_solve's own branch and bound does not (strong_branching.h).
   const IlpResult result =

@@ -149,19 +149,19 @@ class Search {
 }  // namespace
 
 IlpResult strongBranchingPoint(const IlpModel& model, const SearchLimits& limits) {
-  if (solverTraceLevel() < 3) return Search(model, limits).run();
   const auto started = SolveClock::now();
   Search search(model, limits);
   const IlpResult r = search.run();
-  std::fprintf(
-      stderr,
-      "      strong branching: %zu columns, %zu rows: %s, %ld nodes, %ld relaxations, %.4f s\n",
-      model.lo.size(), model.rows.size(),
-      r.status == IlpStatus::Optimal      ? "point"
-      : r.status == IlpStatus::Infeasible ? "none"
-                                          : "undecided",
-      search.nodes(), search.relaxations(),
-      std::chrono::duration<double>(SolveClock::now() - started).count());
+  if (solverTraceLevel() >= 3)
+    std::fprintf(stderr,
+                 "      strong branching: %zu columns, %zu rows: %s, %ld nodes, %ld relaxations, "
+                 "%.4f s\n",
+                 model.lo.size(), model.rows.size(),
+                 r.status == IlpStatus::Optimal      ? "point"
+                 : r.status == IlpStatus::Infeasible ? "none"
+                                                     : "undecided",
+                 search.nodes(), search.relaxations(),
+                 std::chrono::duration<double>(SolveClock::now() - started).count());
   return r;
 }
 
