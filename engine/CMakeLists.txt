@@ -15,16 +15,11 @@ find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
 
 # One folder per pipeline stage (docs/ARCHITECTURE.md): geometry -> surface -> sweep ->
 # constraints -> solve, with io (file formats) and common (small shared pieces) beside them.
-add_library(iastudio_engine STATIC
+add_library(iastudio_engine_core SHARED
   src/common/ratio.cpp
   src/common/sense.cpp
-  src/geometry/examples.cpp
+  src/geometry/geometry_module.cpp
   src/geometry/model.cpp
-  src/geometry/display_mesh.cpp
-  src/geometry/model_builder.cpp
-  src/geometry/merge.cpp
-  src/geometry/model_io.cpp
-  src/geometry/step_healing.cpp
   src/surface/scheme.cpp
   src/surface/scheme_rows.cpp
   src/surface/submap_overlap.cpp
@@ -93,13 +88,42 @@ add_library(iastudio_engine STATIC
   src/io/project.cpp
   src/io/solve_report.cpp
 )
-target_include_directories(iastudio_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(iastudio_engine SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${Boost_INCLUDE_DIRS}
-                                                          ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(iastudio_engine
-  PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
-          TKShHealing TKXSBase TKSTEP nlohmann_json::nlohmann_json ZLIB::ZLIB Eigen3::Eigen
+target_include_directories(iastudio_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(iastudio_engine_core SYSTEM PRIVATE ${Boost_INCLUDE_DIRS}
+                                                               ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(iastudio_engine_core
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB Eigen3::Eigen
           ${LPSOLVE_LIBRARY} ${COLAMD_LIBRARY} ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS} m)
-set_target_properties(iastudio_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
-iastudio_warnings(iastudio_engine)
+# Calls inside the library bind to its own definitions (no interposition: the same code as when
+# it was linked statically, direct calls instead of the PLT).
+target_compile_options(iastudio_engine_core PRIVATE -fno-semantic-interposition)
+target_link_options(iastudio_engine_core PRIVATE LINKER:-Bsymbolic-functions)
+set_target_properties(iastudio_engine_core PROPERTIES OUTPUT_NAME iastudio_engine)
+iastudio_warnings(iastudio_engine_core)
+
+# The OpenCASCADE half (src/geometry/geometry_module.h): a library of its own, opened by the
+# engine on first use, so that a process that never touches geometry never loads OpenCASCADE
+# (30-40 ms of dynamic linking per process start).
+add_library(iastudio_geometry SHARED
+  src/geometry/examples.cpp
+  src/geometry/display_mesh.cpp
+  src/geometry/geometry_module_table.cpp
+  src/geometry/model_builder.cpp
+  src/geometry/merge.cpp
+  src/geometry/model_io.cpp
+  src/geometry/step_healing.cpp
+)
+target_include_directories(iastudio_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(iastudio_geometry SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(iastudio_geometry
+  PUBLIC iastudio_engine_core
+  PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
+          TKShHealing TKXSBase TKSTEP ZLIB::ZLIB)
+target_compile_options(iastudio_geometry PRIVATE -fno-semantic-interposition)
+iastudio_warnings(iastudio_geometry)
+
+# What the rest of the project links: the engine, with the geometry library built beside it.
+add_library(iastudio_engine INTERFACE)
+target_link_libraries(iastudio_engine INTERFACE iastudio_engine_core)
+add_dependencies(iastudio_engine iastudio_geometry)

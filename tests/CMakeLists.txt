@@ -84,7 +84,7 @@ target_include_directories(iastudio_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
                                                          ${CMAKE_SOURCE_DIR}/engine/src)
 # Tests may build odd fixtures (a lone face) with the kernel directly.
 target_include_directories(iastudio_engine_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine iastudio_generators GTest::gtest_main
+target_link_libraries(iastudio_engine_tests PRIVATE iastudio_engine iastudio_geometry iastudio_generators GTest::gtest_main
   TKernel TKMath TKBRep TKTopAlgo TKPrim TKBO TKFillet TKG3d TKGeomBase nlohmann_json::nlohmann_json ZLIB::ZLIB)
 iastudio_warnings(iastudio_engine_tests)
 gtest_discover_tests(iastudio_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -219,6 +219,18 @@ iastudio_cli_test(solve_problem_nan_time_limit 2 "--time-limit: expected seconds
                   solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz --time-limit nan)
 iastudio_cli_test(solve_problem_huge_time_limit 2 "--time-limit: expected seconds, more than 0 and at most 1e6, got '9.3e9'"
                   solve-problem ${PROBLEMS}/scale_fin_pave1_AA.json.gz --time-limit 9.3e9)
+# solve-problem never opens the geometry library, so never loads OpenCASCADE (30-40 ms of
+# dynamic linking); a model command opens it on first use (engine/src/geometry/geometry_module.h).
+add_test(NAME cli.solve_problem_loads_no_kernel
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=env;LD_DEBUG=files;$<TARGET_FILE:iastudio-cli>;solve-problem;${PROBLEMS}/scale_fin_pave1_AA.json.gz"
+          -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=optimal in " "-DREJECT_OUTPUT=libTKernel|libiastudio_geometry"
+          -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+add_test(NAME cli.info_opens_the_kernel_on_use
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=env;LD_DEBUG=files;$<TARGET_FILE:iastudio-cli>;info;example:l-block"
+          -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=example:l-block: 1 volumes.*file=[^\n]*libiastudio_geometry.so[^\n]*dynamically loaded"
+          -P ${CMAKE_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+set_tests_properties(cli.solve_problem_loads_no_kernel cli.info_opens_the_kernel_on_use
+                     PROPERTIES LABELS cli TIMEOUT 120)
 iastudio_cli_test(import_crashing_step 1 "error: [^\n]*vector-direction-is-a-point.step: the STEP file holds no shape the reader could transfer"
                   info ${DATA}/fuzz/vector-direction-is-a-point.step)
 iastudio_cli_test(import_crashing_step_missing_reference 1 "error: [^\n]*vector-direction-missing.step: the STEP file holds no shape the reader could transfer"

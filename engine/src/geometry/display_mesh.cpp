@@ -19,6 +19,7 @@
 
 #include "display_mesh.h"
 #include "geometry_kernel.h"
+#include "geometry_module.h"
 #include "iastudio/error.h"
 
 namespace iastudio {
@@ -168,16 +169,22 @@ const GeometryKernel::Display& madeDisplay(const Model& model) {
 
 }  // namespace
 
-const TriangleMesh& Model::displayMesh(Id surfaceId) const {
+namespace occt {
+
+const TriangleMesh& displayMesh(const Model& model, Id surfaceId) {
   static const TriangleMesh empty;
-  const Surface& s = surface(surfaceId);
-  const GeometryKernel::Display& display = madeDisplay(*this);
+  const Surface& s = model.surface(surfaceId);
+  const GeometryKernel::Display& display = madeDisplay(model);
   const size_t index = static_cast<size_t>(s.id - 1);
   return index < display.meshes.size() ? display.meshes[index] : empty;
 }
 
-void Model::prepareDisplay() const { (void)madeDisplay(*this); }
+void prepareDisplay(const Model& model) { (void)madeDisplay(model); }
 
-const std::vector<std::string>& Model::displayNotes() const { return madeDisplay(*this).notes; }
+const std::vector<std::string>& displayNotes(const Model& model) {
+  return madeDisplay(model).notes;
+}
+
+}  // namespace occt
 
 }  // namespace iastudio

@@ -23,6 +23,7 @@
 #include <map>
 
 #include "geometry/geometry_kernel.h"
+#include "geometry/geometry_module.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
 #include "iastudio/merge.h"
@@ -245,6 +246,8 @@ int parameterOf(const std::string& name, const std::string& prefix) {
 
 }  // namespace
 
+namespace occt {
+
 std::vector<ExampleInfo> listExamples() {
   std::vector<ExampleInfo> result;
   for (const Entry& e : fixedExamples()) result.push_back(e.info);
@@ -282,7 +285,7 @@ Model buildExample(const std::string& name) {
   try {
     Model model = ModelBuilder::build(build(), "example:" + name);
     // The assemblies come merged, as they would be meshed (a single volume is left as built).
-    return model.volumes().size() > 1 ? imprintAndMerge(model).model : model;
+    return model.volumes().size() > 1 ? occt::imprintAndMerge(model).model : model;
   } catch (const Standard_Failure& failure) {
     throw GeometryError("example " + name + ": " + failure.GetMessageString());
   }
@@ -292,5 +295,7 @@ std::optional<Vec3> intendedSweepDirection(const Model& model) {
   if (model.source().rfind("example:", 0) != 0) return std::nullopt;
   return Vec3{0, 0, -1};
 }
+
+}  // namespace occt
 
 }  // namespace iastudio

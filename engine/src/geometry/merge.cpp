@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "geometry/geometry_kernel.h"
+#include "geometry/geometry_module.h"
 #include "iastudio/error.h"
 
 namespace iastudio {
@@ -44,6 +45,8 @@ TopoDS_Shape imageOf(BOPAlgo_MakeConnected& glue, const TopoDS_Shape& solid, Id 
 }
 
 }  // namespace
+
+namespace occt {
 
 std::string contactText(const SurfaceContact& c) {
   std::ostringstream s;
@@ -125,7 +128,7 @@ MergeResult imprintAndMerge(const Model& model) {
 
 std::vector<SurfaceContact> unmergedContacts(const Model& model) {
   if (model.volumes().size() < 2) return {};
-  return imprintAndMerge(model).contacts;
+  return occt::imprintAndMerge(model).contacts;
 }
 
 SharedEntities sharedEntities(const Model& model) {
@@ -136,5 +139,7 @@ SharedEntities sharedEntities(const Model& model) {
     if (curveVolumes(model, c).size() > 1) shared.curves.push_back(c.id);
   return shared;
 }
+
+}  // namespace occt
 
 }  // namespace iastudio

@@ -34,6 +34,7 @@
 #include <sstream>
 
 #include "geometry/geometry_kernel.h"
+#include "geometry/geometry_module.h"
 #include "iastudio/error.h"
 
 namespace iastudio {
@@ -484,11 +485,12 @@ Model ModelBuilder::build(const TopoDS_Shape& shape, const std::string& source) 
   return model;
 }
 
-Vec3 Model::surfaceNormalAt(Id surfaceId, Vec3 p) const {
-  const Surface& s = surface(surfaceId);
-  if (!kernel_) throw GeometryError(displayName(EntityKind::Surface, s.id) + ": no geometry");
+Vec3 occt::surfaceNormalAt(const Model& model, Id surfaceId, Vec3 p) {
+  const Surface& s = model.surface(surfaceId);
+  if (!model.kernel())
+    throw GeometryError(displayName(EntityKind::Surface, s.id) + ": no geometry");
   try {
-    const Vec3 n = faceNormalAt(kernel_->faces[static_cast<size_t>(s.id - 1)], p);
+    const Vec3 n = faceNormalAt(model.kernel()->faces[static_cast<size_t>(s.id - 1)], p);
     if (norm(n) == 0)
       throw GeometryError(displayName(EntityKind::Surface, s.id) + ": normal undefined at " +
                           formatPoint(p));

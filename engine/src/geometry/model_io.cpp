@@ -38,6 +38,7 @@
 #include <sstream>
 
 #include "geometry/geometry_kernel.h"
+#include "geometry/geometry_module.h"
 #include "geometry/step_healing.h"
 #include "iastudio/error.h"
 #include "iastudio/examples.h"
@@ -203,8 +204,6 @@ TopoDS_Shape readKernelFile(const std::string& path, Format format, const std::s
   }
 }
 
-std::atomic<double> gImportTimeout{kDefaultImportTimeout};
-
 /// Reads a STEP copy in a forked child that hands the shape back as BREP (OCCT's own format, the
 /// same shape) and its failure as text through a pipe; the child is killed past the timeout.
 TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy,
@@ -234,7 +233,7 @@ TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy,
     ::_exit(written >= 0 ? 1 : 2);  // no destructors, no atexit: the parent owns the files
   }
   ::close(channel[1]);
-  const double limit = gImportTimeout.load();
+  const double limit = importTimeout();
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(limit));
@@ -282,7 +281,7 @@ TopoDS_Shape readStepIsolated(const std::string& path, const std::string& copy,
 
 }  // namespace
 
-void setImportTimeout(double seconds) { gImportTimeout.store(seconds); }
+namespace occt {
 
 Model importModel(const std::string& path, const std::atomic<bool>* stop) {
   silenceKernelMessages();
@@ -341,12 +340,6 @@ void writeStep(const Model& model, const PendingFile& file) {
   }
 }
 
-void writeStep(const Model& model, const std::string& path) {
-  PendingFile file(path);
-  writeStep(model, file);
-  file.commit();
-}
-
 void writeBrep(const Model& model, const PendingFile& file) {
   const std::string& path = file.path();
   if (!model.kernel()) throw Error("cannot write " + path + ": the model has no geometry");
@@ -358,10 +351,6 @@ void writeBrep(const Model& model, const PendingFile& file) {
   }
 }
 
-void writeBrep(const Model& model, const std::string& path) {
-  PendingFile file(path);
-  writeBrep(model, file);
-  file.commit();
-}
+}  // namespace occt
 
 }  // namespace iastudio
