@@ -72,18 +72,25 @@ Model loadModel(const std::string& spec, const std::atomic<bool>* stop) {
 void writeStep(const Model& model, const PendingFile& file) {
   geometryModule().writeStep(model, file);
 }
-void writeStep(const Model& model, const std::string& path) {
-  PendingFile file(path);
-  writeStep(model, file);
-  file.commit();
-}
 void writeBrep(const Model& model, const PendingFile& file) {
   geometryModule().writeBrep(model, file);
 }
-void writeBrep(const Model& model, const std::string& path) {
+
+namespace {
+/// A write to a path goes through a PendingFile, so that a failed write keeps the old file.
+void writeCommitted(const Model& model, const std::string& path,
+                    void (*write)(const Model&, const PendingFile&)) {
   PendingFile file(path);
-  writeBrep(model, file);
+  write(model, file);
   file.commit();
+}
+}  // namespace
+
+void writeStep(const Model& model, const std::string& path) {
+  writeCommitted(model, path, geometryModule().writeStep);
+}
+void writeBrep(const Model& model, const std::string& path) {
+  writeCommitted(model, path, geometryModule().writeBrep);
 }
 
 const TriangleMesh& Model::displayMesh(Id surface) const {
