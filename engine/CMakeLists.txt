@@ -105,6 +105,8 @@ iastudio_warnings(iastudio_engine_core)
 # The OpenCASCADE half (src/geometry/geometry_module.h): a library of its own, opened by the
 # engine on first use, so that a process that never touches geometry never loads OpenCASCADE
 # (30-40 ms of dynamic linking per process start).
+set(IASTUDIO_OCCT_LIBRARIES TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim
+                            TKBO TKMesh TKShHealing TKXSBase TKSTEP)
 add_library(iastudio_geometry SHARED
   src/geometry/examples.cpp
   src/geometry/display_mesh.cpp
@@ -118,8 +120,7 @@ target_include_directories(iastudio_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_include_directories(iastudio_geometry SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(iastudio_geometry
   PUBLIC iastudio_engine_core
-  PRIVATE TKernel TKMath TKG3d TKBRep TKGeomBase TKGeomAlgo TKTopAlgo TKPrim TKBO TKMesh
-          TKShHealing TKXSBase TKSTEP ZLIB::ZLIB)
+  PRIVATE ${IASTUDIO_OCCT_LIBRARIES} ZLIB::ZLIB)
 target_compile_options(iastudio_geometry PRIVATE -fno-semantic-interposition)
 iastudio_warnings(iastudio_geometry)
 
@@ -127,3 +128,19 @@ iastudio_warnings(iastudio_geometry)
 add_library(iastudio_engine INTERFACE)
 target_link_libraries(iastudio_engine INTERFACE iastudio_engine_core)
 add_dependencies(iastudio_engine iastudio_geometry)
+
+# Programs that always make models (the GUI, the renderers) load the geometry library at start
+# instead, in link order (kept though nothing names its symbols). A library opened later has
+# every library loaded at start searched before its own for each of OpenCASCADE's 67,000 symbol
+# lookups: behind Qt's and VTK's hundred libraries that made `render example:l-block` 166 -> 199 ms.
+# The engine's first geometry call then opens the library already loaded (bench/results-startup.md).
+set(CMAKE_LINK_LIBRARY_USING_NO_AS_NEEDED
+    "LINKER:--push-state,--no-as-needed" "<LINK_ITEM>" "LINKER:--pop-state" PARENT_SCOPE)
+set(CMAKE_LINK_LIBRARY_USING_NO_AS_NEEDED_SUPPORTED TRUE PARENT_SCOPE)
+add_library(iastudio_engine_with_geometry INTERFACE)
+# OpenCASCADE's own libraries by file (their targets link one another, which LINK_LIBRARY refuses).
+list(TRANSFORM IASTUDIO_OCCT_LIBRARIES REPLACE "(.+)" "$<TARGET_LINKER_FILE:\\1>"
+     OUTPUT_VARIABLE occt_files)
+list(JOIN occt_files "," occt_files)
+target_link_libraries(iastudio_engine_with_geometry
+  INTERFACE "$<LINK_LIBRARY:NO_AS_NEEDED,iastudio_geometry,${occt_files}>" iastudio_engine)

@@ -31,7 +31,8 @@ add_library(iastudio_scene STATIC
   scene/marker_actors.cpp
 )
 target_include_directories(iastudio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
-target_link_libraries(iastudio_scene PUBLIC iastudio_engine ${IASTUDIO_VTK_TARGETS} OpenGL::EGL)
+target_link_libraries(iastudio_scene PUBLIC iastudio_engine_with_geometry ${IASTUDIO_VTK_TARGETS}
+                                            OpenGL::EGL)
 vtk_module_autoinit(TARGETS iastudio_scene MODULES ${IASTUDIO_VTK_TARGETS})
 iastudio_warnings(iastudio_scene)
 

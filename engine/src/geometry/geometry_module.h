@@ -9,6 +9,11 @@
 // merge.h, Model's display and normal queries) call through the table that library hands back,
 // opened on the first such call. A solve of an ia-problem file never opens it; a model cannot
 // exist without it, except one read from the engine's own JSON, which has no geometry.
+//
+// Programs that always make models (the GUI, the renderers) link it and OpenCASCADE at start
+// (engine/CMakeLists.txt, iastudio_engine_with_geometry), and the first call finds it loaded: a
+// library opened later has every library loaded at start searched before its own at each of
+// OpenCASCADE's symbol lookups, which behind VTK's and Qt's libraries cost 30 ms more a start.
 
 #include <atomic>
 #include <optional>
