@@ -192,7 +192,9 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
   // domains let propagation bound each row from both sides). Where dives thrash, lp_solve's
   // continuous relaxation, rounded, is a better place to start them from (mapped rows are near
   // totally unimodular). An exhausted uncapped dive is a proof of infeasibility.
+  const auto eliminationStarted = SolveClock::now();
   const Eliminated reduced = eliminateEqualities(p);
+  const SolveClock::duration eliminationTime = SolveClock::now() - eliminationStarted;
   if (reduced.infeasible) return infeasible("elimination");
   trace.step("elimination");
   const LevelBound floor = provedLevelBound(p, INFINITY, limits);
@@ -236,8 +238,14 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (!lifter) lifter = std::make_unique<ParityLiftDive>(p);
     return *lifter;
   };
+  // Making the lift is two more eliminations of the part, which do not look at the clock: not
+  // begun with less time left than that (assembly-500x10 at --time-limit 0.2: 0.07 s past it).
+  auto liftFits = [&]() {
+    return lifter || small || SolveClock::now() + 2 * eliminationTime <= limits.deadline;
+  };
   auto liftedDive = [&](double cap, const std::vector<long>& reference,
                         const std::vector<double>* relaxedPoint, const SearchLimits& attempt) {
+    if (!liftFits()) return ParityLiftDive::Outcome{};
     return lift().dive(cap, reference, relaxedPoint, attempt, kDiveNodesPerVariable);
   };
   // The relaxation, made when first needed and where its factorisation fits the time left.
@@ -289,7 +297,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     more.nodes =
         kRelaxationJumpSteps + kRelaxationJumpStepsPerVariable * static_cast<long>(p.vars.size());
     if (hasParity) {
-      found = lift().jump(cap, rounded, more).x;
+      if (liftFits()) found = lift().jump(cap, rounded, more).x;
     } else {
       found = feasibilityJump(jumpSystem(), extendPoint(p, rounded), cap, more).point;
     }

@@ -36,10 +36,12 @@ void symmetricDifference(const std::vector<int>& a, const std::vector<int>& b,
 /// Solves the equations over GF(2) in place by sparse elimination to reduced row echelon form
 /// (each pivot then in its own equation only, beside free variables), pivoting on the variable
 /// with the most room (its residue is the one that may differ from the reference's), then in
-/// fewest equations to keep fill low. Returns the pivot of each equation (-1: none, the
-/// equation emptied) or nothing when an equation reduces to 0 = 1.
-bool eliminate(std::vector<ParityEquation>& eqs, const std::vector<int>& room,
-               std::vector<int>& pivotOf) {
+/// fewest equations to keep fill low. Sets the pivot of each equation (-1: none, the equation
+/// emptied); Contradiction when an equation reduces to 0 = 1. Stops at the time limit (on
+/// assembly-500x10's 17,800 classes it takes 0.07 s).
+enum class Elimination { Done, Contradiction, Stopped };
+Elimination eliminate(std::vector<ParityEquation>& eqs, const std::vector<int>& room,
+                      std::vector<int>& pivotOf, const SearchLimits* limits) {
   const size_t variables = room.size();
   std::vector<std::vector<int>> eqsOf(variables);  // may hold equations a variable has left
   std::vector<size_t> uses(variables, 0);
@@ -55,10 +57,12 @@ bool eliminate(std::vector<ParityEquation>& eqs, const std::vector<int>& room,
   });
   pivotOf.assign(eqs.size(), -1);
   std::vector<int> scratch;
+  size_t done = 0;
   for (int e : order) {
+    if (limits && (++done & 255) == 0 && limits->stop()) return Elimination::Stopped;
     const ParityEquation& pivotEq = eqs[static_cast<size_t>(e)];
     if (pivotEq.vars.empty()) {
-      if (pivotEq.rhs) return false;
+      if (pivotEq.rhs) return Elimination::Contradiction;
       continue;
     }
     int pivot = pivotEq.vars.front();
@@ -89,7 +93,7 @@ bool eliminate(std::vector<ParityEquation>& eqs, const std::vector<int>& room,
     eqsOf[static_cast<size_t>(pivot)] = {e};
     uses[static_cast<size_t>(pivot)] = 1;
   }
-  return true;
+  return Elimination::Done;
 }
 
 }  // namespace
@@ -148,6 +152,9 @@ ParityLift liftParities(const SearchProblem& p, const std::vector<ParityEquation
   // The domains the rows imply: a curve that fixed ones pin to 1 must stay odd.
   // Propagation is a relaxation: a contradiction here is a proof, as one mod 2 is.
   Propagator propagator(propagated ? *propagated : p);
+  // Its propagations stop short at the time limit (missing a contradiction, never making one):
+  // on assembly-500x10's 17,800 classes the lift ran 0.17 s past a part's share of 0.03 s.
+  if (limits) propagator.watch(*limits);
   for (size_t j = 0; j < n; ++j)
     if (!propagator.restrict(static_cast<int>(j), lo[j], hi[j], p.vars[j].parity)) {
       out.contradiction = true;
@@ -181,9 +188,15 @@ ParityLift liftParities(const SearchProblem& p, const std::vector<ParityEquation
     eq.vars.swap(vars);
   }
   std::vector<int> pivotOf;
-  if (!eliminate(eqs, room, pivotOf)) {
-    out.contradiction = true;
-    return out;
+  switch (eliminate(eqs, room, pivotOf, limits)) {
+    case Elimination::Contradiction:
+      out.contradiction = true;
+      return out;
+    case Elimination::Stopped:
+      out.empty = true;  // no residue in time
+      return out;
+    case Elimination::Done:
+      break;
   }
   // Free variables one at a time, tightest first, each at the reference's parity where the rows
   // let it be (propagated with the parity as part of its domain; else the other parity), each
@@ -250,7 +263,12 @@ ParityLift liftParities(const SearchProblem& p, const std::vector<ParityEquation
       return failures[i] != failures[j] ? failures[i] > failures[j] : room[i] < room[j];
     });
     int failed = -1;
+    size_t chosen = 0;
     for (int v : order) {
+      if (limits && (++chosen & 63) == 0 && limits->stop()) {
+        out.empty = true;  // no residue in time
+        return out;
+      }
       const size_t j = static_cast<size_t>(v);
       const long l = propagator.lo(v), h = propagator.hi(v);
       const int preferred = propagator.parity(v) >= 0 ? propagator.parity(v)

@@ -43,6 +43,7 @@ ParityLiftDive::Outcome ParityLiftDive::dive(double cap, const std::vector<long>
     const std::vector<long> hints = coarsePoint(lift, reference);
     size_t left = p.vars.size();
     for (const RowComponent& piece : rowComponents(withoutUnbreakableRows(lift.coarse))) {
+      if (limits.stop()) return out;
       const Eliminated coarse = eliminateEqualities(piece.problem);
       if (coarse.infeasible) return out;
       SearchLimits pieceLimits = limits;
