@@ -58,6 +58,7 @@ std::vector<long> leastSquaresHints(const SearchProblem& p, const SearchLimits& 
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
     cg.setTolerance(1e-8);
     cg.compute(normal);
+    if (limits.stop()) return {};  // the normal matrix and its preconditioner: 0.1-0.2 s on 47,000
     // In short runs, each resumed from the last, so the clock is looked at every few
     // milliseconds (a 47,000-variable part's solve ran 0.5 s past a 2 s limit in one piece).
     cg.setMaxIterations(kIterationsPerCheck);

@@ -18,6 +18,7 @@
 #include <functional>
 #include <optional>
 #include <queue>
+#include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
@@ -98,9 +99,41 @@ class TerminalTrees {
   /// too) until that returns false.
   template <class Reached>
   void grow(size_t i, Reached reached) {
+    search(i, reached);
+    // Each node's last parent, sorted by node for flipPath: one array a tree (a hash map a tree
+    // took a fifth of a second to free on 3,362 terminals).
+    std::stable_sort(parents_.begin(), parents_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::pair<int, Parent>>& tree = tree_[i];
+    tree.clear();
+    for (size_t k = 0; k < parents_.size(); ++k)
+      if (k + 1 == parents_.size() || parents_[k + 1].first != parents_[k].first)
+        tree.push_back(parents_[k]);
+  }
+
+  /// Flips, in `moves`, the variables on tree i's path to terminal j (paths that overlap cancel).
+  void flipPath(size_t i, size_t j, std::vector<char>& moves) const {
+    const int root = terminals_[i];
+    const std::vector<std::pair<int, Parent>>& tree = tree_[i];
+    for (int u = terminals_[j]; u != root;) {
+      const auto at = std::lower_bound(tree.begin(), tree.end(), u,
+                                       [](const auto& e, int node) { return e.first < node; });
+      if (at == tree.end() || at->first != u) throw std::logic_error("parity join: no tree path");
+      moves[static_cast<size_t>(at->second.variable)] ^= 1;
+      u = at->second.node;
+    }
+  }
+
+ private:
+  struct Parent {
+    int node, variable;
+  };
+
+  template <class Reached>
+  void search(size_t i, Reached reached) {
     for (int u : touched_) dist_[static_cast<size_t>(u)].reset(), done_[static_cast<size_t>(u)] = 0;
     touched_.clear();
-    tree_[i].clear();
+    parents_.clear();
     using Item = std::pair<Weight, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     const int start = terminals_[i];
@@ -121,26 +154,12 @@ class TerminalTrees {
         if (known && *known <= next) continue;
         if (!known) touched_.push_back(a.to);
         known = next;
-        tree_[i][a.to] = {u, a.variable};
+        parents_.push_back({a.to, {u, a.variable}});
         queue.push({next, a.to});
       }
     }
   }
 
-  /// Flips, in `moves`, the variables on tree i's path to terminal j (paths that overlap cancel).
-  void flipPath(size_t i, size_t j, std::vector<char>& moves) const {
-    const int root = terminals_[i];
-    for (int u = terminals_[j]; u != root;) {
-      const Parent& up = tree_[i].at(u);
-      moves[static_cast<size_t>(up.variable)] ^= 1;
-      u = up.node;
-    }
-  }
-
- private:
-  struct Parent {
-    int node, variable;
-  };
   const Graph& graph_;
   const std::vector<Weight>& cost_;
   const std::vector<int>& terminals_;
@@ -148,7 +167,8 @@ class TerminalTrees {
   std::vector<std::optional<Weight>> dist_;
   std::vector<char> done_;
   std::vector<int> touched_;
-  std::vector<std::unordered_map<int, Parent>> tree_;
+  std::vector<std::pair<int, Parent>> parents_;            ///< the search's, in order set
+  std::vector<std::vector<std::pair<int, Parent>>> tree_;  ///< per terminal, sorted by node
 };
 
 /// The variables to move: a minimum-cost T-join, or nullopt when none exists (the terminals of
@@ -156,9 +176,12 @@ class TerminalTrees {
 /// `nearest` closest terminals (a maximum matching of those pairs, cheapest among maximum ones)
 /// and any left over with the closest other one left over: far cheaper on thousands of
 /// terminals, not exact (it serves approximate weights, whose point is not claimed optimal).
+/// At the time limit it stops, `stopped` set, with nullopt (then no proof): the terminals' trees
+/// take most of its time (paved perturbed pave1_EE: 1.3 s for 6,724 rows).
 template <class Weight, class Cost>
 std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vector<Cost>& exactCost,
                                              const std::vector<int>& terminals,
+                                             const SearchLimits& limits, bool& stopped,
                                              size_t nearest = 0) {
   std::vector<Weight> cost(exactCost.size());
   for (size_t k = 0; k < cost.size(); ++k) cost[k] = toWeight<Weight>(exactCost[k]);
@@ -174,6 +197,10 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
   std::unordered_map<size_t, size_t> pairIndex;  // i * t + j -> candidates
   Weight longest = Weight(0);
   for (size_t i = 0; i < t; ++i) {
+    if ((i & 15) == 15 && limits.stop()) {
+      stopped = true;
+      return std::nullopt;
+    }
     size_t settled = 0;
     trees.grow(i, [&](size_t j, const Weight& d) {
       const size_t a = std::min(i, j), b = std::max(i, j);
@@ -183,6 +210,10 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
       }
       return ++settled < wanted;
     });
+  }
+  if (limits.stop()) {
+    stopped = true;
+    return std::nullopt;
   }
   lemon::ListGraph pairs;
   std::vector<lemon::ListGraph::Node> node(t);
@@ -208,6 +239,10 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
   }
   std::vector<char> moves(cost.size(), 0);
   for (size_t i = 0; i < t; ++i) {
+    if ((i & 63) == 63 && limits.stop()) {  // the paths' flips: a third of the trees' time
+      stopped = true;
+      return std::nullopt;
+    }
     const int j = mate[i];
     if (j < static_cast<int>(i)) continue;
     const Pair& c = candidates[pairIndex.at(i * t + static_cast<size_t>(j))];
@@ -216,6 +251,10 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
   // Terminals the near pairs left single: each with the closest other single one.
   for (size_t i = 0; i < t; ++i) {
     if (mate[i] >= 0) continue;
+    if (limits.stop()) {
+      stopped = true;
+      return std::nullopt;
+    }
     int partner = -1;
     trees.grow(i, [&](size_t j, const Weight&) {
       if (j == i || mate[j] >= 0) return true;
@@ -238,7 +277,7 @@ __int128 rowSum(const SearchRow& row, const std::vector<long>& x) {
 /// The parity relaxation at some bounds: its optimum, or a proof that no point has the rows'
 /// parities, or too large to solve here.
 struct Relaxation {
-  enum class Kind { Point, NoParity, TooLarge } kind = Kind::TooLarge;
+  enum class Kind { Point, NoParity, TooLarge, Stopped } kind = Kind::TooLarge;
   std::vector<long> x;
   bool approximate = false;  ///< weights too large to be exact: a good point, not an optimum
 };
@@ -257,6 +296,7 @@ class ParityComponent {
   /// The lexicographic optimum of the parity rows alone within [lo, hi] (ranges left out).
   [[nodiscard]] Relaxation relax(const std::vector<long>& low, const std::vector<long>& high,
                                  const SearchLimits& limits) const {
+    if (limits.stop()) return {Relaxation::Kind::Stopped, {}, false};
     const size_t n = p_.vars.size();
     std::vector<Choice> choice(n);
     for (size_t k = 0; k < n; ++k) {
@@ -296,9 +336,15 @@ class ParityComponent {
         for (double f : c.fBest) ++changes[level(f)];
         for (double f : c.fOther) ++changes[level(f)];
       }
-    std::vector<mp::cpp_int> weightOf(levels.size());
+    // total + 1 is the product of (changes + 1) over the levels: where it is far beyond the
+    // 511 bits of exact weights, they are not worked out (a fifth of a second of big-integer
+    // sums on the perturbed pave1_EE, whose join then weighs ratios approximately anyway).
+    double totalBits = 0;
+    for (long c : changes) totalBits += std::log2(static_cast<double>(c) + 1);
+    const bool exactTooLarge = totalBits > 600;
+    std::vector<mp::cpp_int> weightOf(exactTooLarge ? 0 : levels.size());
     mp::cpp_int total = 0;
-    for (size_t l = 0; l < levels.size(); ++l) {
+    for (size_t l = 0; l < weightOf.size(); ++l) {
       weightOf[l] = total + 1;
       total += changes[l] * weightOf[l];
     }
@@ -309,13 +355,16 @@ class ParityComponent {
     for (size_t k = 0; k < n; ++k) {
       const Choice& c = choice[k];
       if (!c.canMove || oddRows_[k].empty()) continue;
-      for (double f : c.fOther) cost[k] += weightOf[level(f)];
-      for (double f : c.fBest) cost[k] -= weightOf[level(f)];
+      if (!exactTooLarge) {
+        for (double f : c.fOther) cost[k] += weightOf[level(f)];
+        for (double f : c.fBest) cost[k] -= weightOf[level(f)];
+      }
       const auto a = static_cast<size_t>(oddRows_[k][0]);
       const size_t b = oddRows_[k].size() == 2 ? static_cast<size_t>(oddRows_[k][1]) : freeNode;
       graph[a].push_back({static_cast<int>(b), static_cast<int>(k)});
       graph[b].push_back({static_cast<int>(a), static_cast<int>(k)});
     }
+    if (limits.stop()) return {Relaxation::Kind::Stopped, {}, false};
     std::vector<long> x(n, 0);
     for (size_t k = 0; k < n; ++k) x[k] = choice[k].best;
     std::vector<int> terminals;
@@ -327,9 +376,10 @@ class ParityComponent {
       // Every terminal's whole shortest-path tree, as the exact pairing needs: too much memory?
       const bool completeTooLarge = terminals.size() * graph.size() > kMaxTreeEntries;
       // Room for a matching's total (|T|/2 paths, none above `total`), LEMON's dual scale 4, sign.
-      const size_t bits = mp::msb(total + 1) + 1 + mp::msb(mp::cpp_int(terminals.size())) + 8;
+      const size_t bits =
+          exactTooLarge ? 601 : mp::msb(total + 1) + 1 + mp::msb(mp::cpp_int(terminals.size())) + 8;
       std::optional<std::vector<char>> moves;
-      bool approximate = false;
+      bool approximate = false, stopped = false;
       if (bits > 511) {
         // Too many distinct ratios for exact weights: weigh each ratio f by f^a instead, with a
         // such that the largest is about a million (a p-norm, near the lexicographic order at
@@ -348,7 +398,7 @@ class ParityComponent {
           approx[k] = std::max(0.0, approx[k]);
         }
         // Near neighbours only: an exact pairing of thousands of terminals takes minutes.
-        moves = minimumJoin<double>(graph, approx, terminals,
+        moves = minimumJoin<double>(graph, approx, terminals, limits, stopped,
                                     terminals.size() > kNearestTerminals ? kNearestTerminals : 0);
         // Then the join's improving cycles, cancelled in the exact order: with no tie left to
         // hide one, the join is the optimum after all (join_cycles.h).
@@ -356,13 +406,14 @@ class ParityComponent {
       } else if (completeTooLarge) {
         return {};
       } else if (bits <= 63)
-        moves = minimumJoin<long long>(graph, cost, terminals);
+        moves = minimumJoin<long long>(graph, cost, terminals, limits, stopped);
       else if (bits <= 127)
-        moves = minimumJoin<mp::int128_t>(graph, cost, terminals);
+        moves = minimumJoin<mp::int128_t>(graph, cost, terminals, limits, stopped);
       else if (bits <= 255)
-        moves = minimumJoin<mp::int256_t>(graph, cost, terminals);
+        moves = minimumJoin<mp::int256_t>(graph, cost, terminals, limits, stopped);
       else
-        moves = minimumJoin<mp::int512_t>(graph, cost, terminals);
+        moves = minimumJoin<mp::int512_t>(graph, cost, terminals, limits, stopped);
+      if (stopped) return {Relaxation::Kind::Stopped, {}, false};
       if (!moves) return {Relaxation::Kind::NoParity, {}, false};  // structure alone: a proof
       for (size_t k = 0; k < n; ++k)
         if ((*moves)[k]) x[k] = choice[k].other;
@@ -441,13 +492,15 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
   for (const SearchVariable& v : p.vars) rootLo.push_back(v.lo), rootHi.push_back(v.hi);
   std::priority_queue<Node, std::vector<Node>, WorseNode> open;
   std::optional<Node> incumbent;
-  bool tooLarge = false, approximate = false;
+  // stopped: a relaxation cut short by the time limit, its subtree unsearched (no proof after).
+  bool tooLarge = false, approximate = false, stopped = false;
   auto consider = [&](Node node, std::optional<Relaxation> known = std::nullopt) {
     std::vector<long> lo = rootLo, hi = rootHi;
     for (const auto& [k, l, h] : node.bounds)
       lo[static_cast<size_t>(k)] = l, hi[static_cast<size_t>(k)] = h;
     Relaxation relaxed = known ? std::move(*known) : c.relax(lo, hi, limits);
     if (relaxed.kind == Relaxation::Kind::TooLarge) tooLarge = true;
+    if (relaxed.kind == Relaxation::Kind::Stopped) stopped = true;
     approximate = approximate || relaxed.approximate;
     if (relaxed.kind != Relaxation::Kind::Point) return;
     node.x = std::move(relaxed.x);
@@ -497,6 +550,9 @@ ParityJoinResult search(const ParityComponent& c, const SearchLimits& limits) {
     }
   }
   if (tooLarge) return finished(ParityJoinStatus::NotApplicable);
+  if (stopped)
+    return incumbent ? finished(ParityJoinStatus::Stopped, incumbent->x)
+                     : finished(ParityJoinStatus::NoPoint);
   if (!incumbent)
     return finished(approximate ? ParityJoinStatus::NoPoint : ParityJoinStatus::Infeasible);
   return finished(approximate ? ParityJoinStatus::Stopped : ParityJoinStatus::Optimal,

@@ -97,6 +97,10 @@ class Presolver {
       if (classes_[j].lo > classes_[j].hi) return fail({});
     }
     for (size_t r = 0; r < p_.rows.size(); ++r) {
+      if (limits_ && r % 1024 == 1023 && limits_->stop()) {  // the set-up: 40 ms on 155,000 rows
+        out_.stopped = true;
+        return std::move(out_);
+      }
       const ProblemRow& row = p_.rows[r];
       WorkRow w;
       for (const auto& [j, a] : row.terms) ++uses_[static_cast<size_t>(j)];

@@ -51,6 +51,8 @@ constexpr long kLargestCoefficient = 1L << 31;
 constexpr long kLargestValue = 1L << 40;
 // Row terms below which a second thread costs more than it saves.
 constexpr size_t kParallelWork = 2000;
+// Pieces this large are not presolved once the deadline has passed (Solver::run).
+constexpr size_t kLargePieceRows = 1024;
 
 std::string outOfRange(const Problem& p) {
   for (size_t j = 0; j < p.variables.size(); ++j) {
@@ -145,6 +147,13 @@ class Solver {
     limits.interrupt = o_.interrupt;
     for (size_t i = 0; i < pieces_.size(); ++i) {
       Piece& piece = pieces_[i];
+      // Past the deadline a large piece is not begun (its set-up alone is tens of milliseconds
+      // on 100,000 rows); small ones are, as presolve looks at the clock every 1,024 rows only.
+      if (piece.problem.rows.size() >= kLargePieceRows && limits.stop()) {
+        piece.pre.stopped = true;
+        unpresolved(i);
+        continue;
+      }
       piece.pre = presolve(piece.problem, &limits);
       if (piece.pre.stopped) {
         unpresolved(i);

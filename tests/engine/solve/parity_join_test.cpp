@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <functional>
 #include <iostream>
 #include <random>
@@ -12,6 +13,8 @@
 #include "iastudio/problem.h"
 #include "iastudio/problem_json.h"
 #include "iastudio/solver.h"
+#include "solve/parity_join.h"
+#include "solve/presolve.h"
 #include "support/cubit_benchmarks.h"
 
 using namespace iastudio;
@@ -263,4 +266,25 @@ TEST(ParityJoin, NearTiesLeaveTheJoinUnprovedWithItsLargestRatioProved) {
   const auto [p, r] = solvedPerturbed("scale_fin_pave1_DD");
   ASSERT_EQ(r.status, SolveStatus::Feasible) << r.explanation;
   EXPECT_NEAR(r.ratios.front(), r.provedLowerBound, 1e-9);
+}
+
+TEST(ParityJoin, AJoinTheClockStopsClaimsNeitherAnOptimumNorThatNoneExists) {
+  // The perturbed pave1_AA needs the join (its ideal point breaks parities). With its deadline
+  // gone every stage stops, so the root has no relaxation: that must read as no point, never as
+  // a proof that no join exists; with time, the same part has its point.
+  const Problem p =
+      bench::perturbGoals(readProblemFile(iastudio::test::cubitProblem("scale_fin_pave1_AA")), 7);
+  const Presolved pre = presolve(p);
+  ASSERT_FALSE(pre.infeasible);
+  ASSERT_TRUE(parityJoinApplies(pre.problem));
+  SearchLimits gone;
+  gone.deadline = SolveClock::now() - std::chrono::seconds(1);
+  const ParityJoinResult stopped = solveParityJoin(pre.problem, gone);
+  EXPECT_EQ(stopped.status, ParityJoinStatus::NoPoint);
+  EXPECT_TRUE(stopped.x.empty());
+  SearchLimits ample;
+  ample.deadline = SolveClock::now() + std::chrono::seconds(30);
+  const ParityJoinResult done = solveParityJoin(pre.problem, ample);
+  EXPECT_TRUE(done.status == ParityJoinStatus::Optimal || done.status == ParityJoinStatus::Stopped);
+  EXPECT_EQ(done.x.size(), pre.problem.vars.size());
 }
