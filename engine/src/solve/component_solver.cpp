@@ -142,6 +142,13 @@ SearchLimits shareOfTimeLeft(const SearchLimits& limits, int parts) {
   return out;
 }
 
+ComponentOutcome noTimeLeft() {
+  ComponentOutcome out;
+  out.status = SolveStatus::NoSolutionInTime;
+  out.method = "no time left";
+  return out;
+}
+
 ComponentOutcome infeasible(std::string method) {
   ComponentOutcome out;
   out.status = SolveStatus::Infeasible;
@@ -153,16 +160,19 @@ ComponentOutcome infeasible(std::string method) {
 
 ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limits,
                                 const ComponentOptions& options) {
+  // A small part dives and runs its exact search even past its share of the time (each looks
+  // at the clock only every few hundred nodes): its proof costs microseconds, and a part solved
+  // first among large ones must not be left unproved because its share was that small.
+  const bool small = p.vars.size() <= kExactVariables;
+  // A large part whose share is gone is not begun: even its ideal point is tens of milliseconds
+  // on 50,000 classes of many goals.
+  if (!small && limits.stop()) return noTimeLeft();
   std::vector<long> ideal = idealPoint(p);
   if (p.rows.empty()) return optimal(p, std::move(ideal), "each variable alone");
   if (satisfies(p, ideal)) return optimal(p, std::move(ideal), "ideal point");
 
   std::optional<std::vector<long>> point;
   std::string method;
-  // A small part dives and runs its exact search even past its share of the time (each looks
-  // at the clock only every few hundred nodes): its proof costs microseconds, and a part solved
-  // first among large ones must not be left unproved because its share was that small.
-  const bool small = p.vars.size() <= kExactVariables;
   Trace trace(p);
   const bool paved = options.parityJoin && parityJoinApplies(p);
   if (paved) {
@@ -181,12 +191,7 @@ ComponentOutcome solveComponent(const SearchProblem& p, const SearchLimits& limi
     if (joined.status == ParityJoinStatus::Stopped)
       point = std::move(joined.x), method = "parity join";
   }
-  if (!point && !small && limits.stop()) {  // its share was gone before it began
-    ComponentOutcome out;
-    out.status = SolveStatus::NoSolutionInTime;
-    out.method = "no time left";
-    return out;
-  }
+  if (!point && !small && limits.stop()) return noTimeLeft();  // the join took its share
   // A first point. Dives first, each variable starting at its best value (a parity row's
   // helper at the value its row then asks): uncapped, then with every ratio capped (finite
   // domains let propagation bound each row from both sides). Where dives thrash, lp_solve's

@@ -1,6 +1,7 @@
 #include "solve/presolve.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <deque>
 #include <numeric>
 #include <sstream>
@@ -23,7 +24,7 @@ long gcdLong(long a, long b) { return std::gcd(a < 0 ? -a : a, b < 0 ? -b : b); 
 struct ClassData {
   long lo = -kNoBound, hi = kNoBound;
   int parity = -1;
-  std::vector<int> columns;
+  int columns = 1;  // its columns are a list from its own (Presolver::nextColumn_)
   bool alive = true;
   [[nodiscard]] bool isFixed() const { return lo == hi; }
 };
@@ -70,7 +71,6 @@ struct WorkRow {
   Wide lo = -kOpen, hi = kOpen;
   bool even = false;
   int residue = 0;
-  std::vector<int> origins;
   bool alive = true;
   bool slackTaken = false;
 };
@@ -88,11 +88,17 @@ class Presolver {
     links_.resize(n);
     rowsOf_.resize(n);
     uses_.assign(n, 0);
+    nextColumn_.assign(n, -1);
+    lastColumn_.resize(n);
+    std::iota(lastColumn_.begin(), lastColumn_.end(), 0);
+    nextOrigin_.assign(p_.rows.size(), -1);
+    lastOrigin_.resize(p_.rows.size());
+    std::iota(lastOrigin_.begin(), lastOrigin_.end(), 0);
+    byKey_.reserve(p_.rows.size());
     for (size_t j = 0; j < n; ++j) {
       const ProblemVariable& v = p_.variables[j];
       classes_[j].lo = v.lo ? std::max(*v.lo, -kNoBound) : -kNoBound;
       classes_[j].hi = v.hi ? std::min(*v.hi, kNoBound) : kNoBound;
-      classes_[j].columns = {static_cast<int>(j)};
       links_[j] = {static_cast<int>(j), 1, 0};
       if (classes_[j].lo > classes_[j].hi) return fail({});
     }
@@ -121,7 +127,6 @@ class Presolver {
           w.residue = static_cast<int>(((row.rhs % 2) + 2) % 2);
           break;
       }
-      w.origins = {static_cast<int>(r)};
       for (const auto& [cls, a] : w.terms)
         rowsOf_[static_cast<size_t>(cls)].insert(static_cast<int>(r));
       rows_.push_back(std::move(w));
@@ -149,7 +154,14 @@ class Presolver {
   }
   void failRow(int r) {
     out_.infeasible = true;
-    out_.contradictionRows = rows_[static_cast<size_t>(r)].origins;
+    out_.contradictionRows = origins(r);
+  }
+
+  /// The problem rows merged into row r: a list from r itself, as each problem row is in one.
+  [[nodiscard]] std::vector<int> origins(int r) const {
+    std::vector<int> out;
+    for (int o = r; o >= 0; o = nextOrigin_[static_cast<size_t>(o)]) out.push_back(o);
+    return out;
   }
 
   void queue(int r) {
@@ -309,8 +321,7 @@ class Presolver {
     int s = static_cast<int>(-a * b);
     Wide t = b * c;
     int from = y, into = x;
-    if (classes_[static_cast<size_t>(y)].columns.size() >
-        classes_[static_cast<size_t>(x)].columns.size()) {
+    if (classes_[static_cast<size_t>(y)].columns > classes_[static_cast<size_t>(x)].columns) {
       // x = s (y - t) = s y - s t: merge x into y instead.
       from = x, into = y;
       t = -s * t;
@@ -326,12 +337,14 @@ class Presolver {
   void mergeInto(int from, int into, int scale, long offset, int becauseRow) {
     ClassData& f = classes_[static_cast<size_t>(from)];
     f.alive = false;
-    for (int col : f.columns) {
+    for (int col = from; col >= 0; col = nextColumn_[static_cast<size_t>(col)]) {
       Link& l = links_[static_cast<size_t>(col)];
       l = {into, l.scale * scale, l.scale * offset + l.offset};
-      classes_[static_cast<size_t>(into)].columns.push_back(col);
     }
-    f.columns.clear();
+    nextColumn_[static_cast<size_t>(lastColumn_[static_cast<size_t>(into)])] = from;
+    lastColumn_[static_cast<size_t>(into)] = lastColumn_[static_cast<size_t>(from)];
+    classes_[static_cast<size_t>(into)].columns += f.columns;
+    f.columns = 0;
     const std::vector<int> rows = rowsOf_[static_cast<size_t>(from)].rows;
     for (int r : rows) {
       WorkRow& w = rows_[static_cast<size_t>(r)];
@@ -362,9 +375,8 @@ class Presolver {
     if (w.even || w.slackTaken) return false;
     for (const auto& [cls, a] : w.terms) {
       const ClassData& c = classes_[static_cast<size_t>(cls)];
-      if (c.columns.size() != 1 || c.parity >= 0 || (a != 1 && a != -1 && a != 2 && a != -2))
-        continue;
-      const int col = c.columns.front();
+      if (c.columns != 1 || c.parity >= 0 || (a != 1 && a != -1 && a != 2 && a != -2)) continue;
+      const int col = cls;  // a class of one column is that column's own
       const Link& l = links_[static_cast<size_t>(col)];
       if (l.scale != 1 || l.offset != 0 || p_.variables[static_cast<size_t>(col)].goal ||
           uses_[static_cast<size_t>(col)] != 1 || rowsOf_[static_cast<size_t>(cls)].size() != 1)
@@ -387,8 +399,8 @@ class Presolver {
       w.slackTaken = true;
       ColumnSource& source = out_.columns[static_cast<size_t>(col)];
       source.kind = ColumnSource::Kind::Slack;
-      source.row = w.origins.front();
-      for (int origin : w.origins)
+      source.row = r;
+      for (int origin = r; origin >= 0; origin = nextOrigin_[static_cast<size_t>(origin)])
         for (const auto& [j, coefficient] : p_.rows[static_cast<size_t>(origin)].terms)
           if (j == col) source.row = origin;
       classes_[static_cast<size_t>(cls)].alive = false;
@@ -403,16 +415,16 @@ class Presolver {
 
   void mergeDuplicate(int r) {
     WorkRow& w = rows_[static_cast<size_t>(r)];
-    // The row's terms and parity as bytes: rows with the same key differ only in their range.
-    std::string key;
-    key.reserve(2 + w.terms.size() * (sizeof(int) + sizeof(long)));
-    key.push_back(static_cast<char>(w.even));
-    key.push_back(static_cast<char>(w.residue));
-    for (const auto& [cls, a] : w.terms) {
-      key.append(reinterpret_cast<const char*>(&cls), sizeof cls);
-      key.append(reinterpret_cast<const char*>(&a), sizeof a);
-    }
-    const auto [it, inserted] = byKey_.emplace(std::move(key), r);
+    // A hash of the row's terms and parity: rows of one key differ only in their range, or,
+    // rarely, collide, which the comparison below tells (a missed duplicate costs nothing but
+    // a row). No string a row: 155,000 of them were a tenth of presolve's time to free.
+    uint64_t key = 0x9e3779b97f4a7c15ULL *
+                   (1 + 2 * static_cast<uint64_t>(w.even) + static_cast<uint64_t>(w.residue));
+    for (const auto& [cls, a] : w.terms)
+      key = (key ^
+             (static_cast<uint64_t>(static_cast<uint32_t>(cls)) << 32 ^ static_cast<uint64_t>(a))) *
+            0xff51afd7ed558ccdULL;
+    const auto [it, inserted] = byKey_.emplace(key, r);
     if (inserted || it->second == r) return;
     WorkRow& other = rows_[static_cast<size_t>(it->second)];
     if (!other.alive || other.terms != w.terms || other.even != w.even ||
@@ -422,7 +434,8 @@ class Presolver {
     }
     other.lo = std::max(other.lo, w.lo);
     other.hi = std::min(other.hi, w.hi);
-    other.origins.insert(other.origins.end(), w.origins.begin(), w.origins.end());
+    nextOrigin_[static_cast<size_t>(lastOrigin_[static_cast<size_t>(it->second)])] = r;
+    lastOrigin_[static_cast<size_t>(it->second)] = lastOrigin_[static_cast<size_t>(r)];
     kill(r);
     ++out_.sizes.duplicateRows;
     queue(it->second);
@@ -436,14 +449,19 @@ class Presolver {
       varOf[k] = static_cast<int>(out_.problem.vars.size());
       SearchVariable v;
       v.lo = c.lo, v.hi = c.hi, v.parity = c.parity;
-      for (int col : c.columns)
+      std::vector<int> columns;
+      columns.reserve(static_cast<size_t>(c.columns));
+      for (int col = static_cast<int>(k); col >= 0; col = nextColumn_[static_cast<size_t>(col)]) {
+        columns.push_back(col);
         if (const auto& g = p_.variables[static_cast<size_t>(col)].goal)
           v.goals.push_back({*g, links_[static_cast<size_t>(col)].scale,
                              links_[static_cast<size_t>(col)].offset});
+      }
       out_.problem.vars.push_back(std::move(v));
-      out_.varColumns.push_back(c.columns);
+      out_.varColumns.push_back(std::move(columns));
     }
-    for (const WorkRow& w : rows_) {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const WorkRow& w = rows_[r];
       if (!w.alive) continue;
       SearchRow row;
       for (const auto& [cls, a] : w.terms)
@@ -452,7 +470,7 @@ class Presolver {
       row.hi = open(w.hi) ? kOpenRow : static_cast<long>(std::min<Wide>(w.hi, kOpenRow - 1));
       row.even = w.even, row.residue = w.residue;
       out_.problem.rows.push_back(std::move(row));
-      out_.rowOrigins.push_back(w.origins);
+      out_.rowOrigins.push_back(origins(static_cast<int>(r)));
     }
     for (size_t j = 0; j < links_.size(); ++j) {
       ColumnSource& s = out_.columns[j];
@@ -485,7 +503,9 @@ class Presolver {
   std::vector<WorkRow> rows_;
   std::deque<int> pending_;
   std::vector<char> queued_;
-  std::unordered_map<std::string, int> byKey_;
+  std::vector<int> nextColumn_, lastColumn_;  // each class's columns, a list from its own
+  std::vector<int> nextOrigin_, lastOrigin_;  // each row's problem rows, a list from its own
+  std::unordered_map<uint64_t, int> byKey_;
 };
 
 }  // namespace

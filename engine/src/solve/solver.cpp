@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <future>
-#include <map>
 #include <mutex>
 #include <numeric>
 #include <sstream>
@@ -17,6 +17,7 @@
 #include "solve/infeasibility.h"
 #include "solve/presolve.h"
 #include "solve/row_components.h"
+#include "solve/solver_trace.h"
 
 namespace iastudio {
 
@@ -142,6 +143,7 @@ class Solver {
       return finish();
     }
     cut();
+    trace("cut");
     SearchLimits limits;
     limits.deadline = deadline_;
     limits.interrupt = o_.interrupt;
@@ -167,25 +169,45 @@ class Solver {
       }
       split(i);
     }
+    trace("presolve");
     solveParts();
+    trace("parts");
     assemble();
+    trace("assemble");
     return finish();
   }
 
  private:
   /// The problem's connected pieces through its rows (a row without terms is a piece alone).
   void cut() {
-    UnionFind byRows(p_.variables.size());
+    const size_t n = p_.variables.size();
+    UnionFind byRows(n);
     for (const ProblemRow& r : p_.rows)
       for (size_t t = 1; t < r.terms.size(); ++t)
         byRows.join(static_cast<size_t>(r.terms[0].first), static_cast<size_t>(r.terms[t].first));
-    std::map<size_t, size_t> pieceOf;
-    std::vector<int> localColumn(p_.variables.size(), -1);
-    for (size_t j = 0; j < p_.variables.size(); ++j) {
-      const size_t root = byRows.find(j);
-      if (!pieceOf.count(root)) pieceOf[root] = pieces_.size(), pieces_.emplace_back();
-      Piece& piece = pieces_[pieceOf[root]];
-      localColumn[j] = static_cast<int>(piece.columns.size());
+    // Each variable's piece, numbered in the order of their first variables (a vector, not a
+    // map from roots: on 137,000 variables the map alone was 10 ms).
+    std::vector<int> pieceOfRoot(n, -1), pieceOf(n), localColumn(n);
+    std::vector<size_t> columns, rows;
+    for (size_t j = 0; j < n; ++j) {
+      int& piece = pieceOfRoot[byRows.find(j)];
+      if (piece < 0)
+        piece = static_cast<int>(columns.size()), columns.push_back(0), rows.push_back(0);
+      pieceOf[j] = piece;
+      localColumn[j] = static_cast<int>(columns[static_cast<size_t>(piece)]++);
+    }
+    for (const ProblemRow& row : p_.rows)
+      if (!row.terms.empty())
+        ++rows[static_cast<size_t>(pieceOf[static_cast<size_t>(row.terms[0].first)])];
+    pieces_.resize(columns.size());
+    for (size_t i = 0; i < pieces_.size(); ++i) {
+      pieces_[i].columns.reserve(columns[i]);
+      pieces_[i].problem.variables.reserve(columns[i]);
+      pieces_[i].rows.reserve(rows[i]);
+      pieces_[i].problem.rows.reserve(rows[i]);
+    }
+    for (size_t j = 0; j < n; ++j) {
+      Piece& piece = pieces_[static_cast<size_t>(pieceOf[j])];
       piece.columns.push_back(static_cast<int>(j));
       piece.problem.variables.push_back(p_.variables[j]);
     }
@@ -196,14 +218,23 @@ class Solver {
         index = pieces_.size();
         pieces_.emplace_back();
       } else {
-        index = pieceOf[byRows.find(static_cast<size_t>(row.terms.front().first))];
+        index = static_cast<size_t>(pieceOf[static_cast<size_t>(row.terms.front().first)]);
       }
       Piece& piece = pieces_[index];
-      ProblemRow local = row;
-      for (auto& term : local.terms) term.first = localColumn[static_cast<size_t>(term.first)];
-      piece.problem.rows.push_back(std::move(local));
+      ProblemRow& local = piece.problem.rows.emplace_back();
+      local.terms.reserve(row.terms.size());
+      for (const auto& [j, a] : row.terms)
+        local.terms.push_back({localColumn[static_cast<size_t>(j)], a});
+      local.sense = row.sense, local.rhs = row.rhs, local.name = row.name;
       piece.rows.push_back(static_cast<int>(r));
     }
+  }
+
+  /// Trace level 1: the time since the start at each step of the whole solve.
+  void trace(const char* step) const {
+    if (solverTraceLevel() < 1) return;
+    std::fprintf(stderr, "solver: %s done at %.2f ms\n", step,
+                 std::chrono::duration<double, std::milli>(SolveClock::now() - start_).count());
   }
 
   void add(const PresolveSizes& s) {
@@ -469,7 +500,16 @@ class Solver {
 }  // namespace
 
 SolveResult solveProblem(const Problem& problem, const SolveOptions& options) {
-  return Solver(problem, options).run();
+  const auto began = SolveClock::now();
+  SolveResult result;
+  {
+    Solver solver(problem, options);
+    result = solver.run();
+  }
+  if (solverTraceLevel() >= 1)
+    std::fprintf(stderr, "solver: torn down at %.2f ms\n",
+                 std::chrono::duration<double, std::milli>(SolveClock::now() - began).count());
+  return result;
 }
 
 }  // namespace iastudio

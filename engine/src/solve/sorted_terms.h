@@ -10,19 +10,22 @@ namespace iastudio {
 
 using Terms = std::vector<std::pair<int, long>>;
 
-/// The terms sorted by variable, each variable's coefficients summed, zeros dropped.
+/// The terms sorted by variable, each variable's coefficients summed, zeros dropped. In place:
+/// presolve makes one a row, and on 155,000 rows the allocations were a tenth of its set-up.
 [[nodiscard]] inline Terms sortedTerms(Terms terms) {
-  std::sort(terms.begin(), terms.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  Terms out;
-  for (const auto& [k, a] : terms) {
-    if (!out.empty() && out.back().first == k)
-      out.back().second += a;
+  const auto byVariable = [](const auto& a, const auto& b) { return a.first < b.first; };
+  if (!std::is_sorted(terms.begin(), terms.end(), byVariable))
+    std::sort(terms.begin(), terms.end(), byVariable);
+  size_t kept = 0;
+  for (size_t i = 0; i < terms.size(); ++i) {
+    if (kept > 0 && terms[kept - 1].first == terms[i].first)
+      terms[kept - 1].second += terms[i].second;
     else
-      out.push_back({k, a});
-    if (out.back().second == 0) out.pop_back();
+      terms[kept++] = terms[i];
+    if (terms[kept - 1].second == 0) --kept;
   }
-  return out;
+  terms.resize(kept);
+  return terms;
 }
 
 /// The first term of sorted terms whose variable is k or later.

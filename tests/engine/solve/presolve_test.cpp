@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace iastudio;
 
 namespace {
@@ -137,4 +139,30 @@ TEST(Presolve, AGoallessColumnGetsABoundOnlyWhereLargerValuesOnlyHelpItsRows) {
   EXPECT_EQ(domainOf(3).hi, 2 + 64);  // x1 - t <= 2 needs t >= 2 at x1 = 4, the >= row 1
   EXPECT_TRUE(isUnbounded(domainOf(4).hi));
   EXPECT_EQ(pre.sizes.capped, 2u);
+}
+
+TEST(Presolve, MergedRowsAndClassesKeepEveryProblemRowAndColumn) {
+  // a + b + c >= 3, then the same terms unsorted (>= 4) and with d - d among them (<= 9): one
+  // row, 4 <= a + b + c <= 9, read back to all three. d = e = f: one class of three columns.
+  Problem p;
+  for (int j = 0; j < 6; ++j) p.variables.push_back(var(0, 5, 2.0 + j));
+  p.rows = {row({{0, 1}, {1, 1}, {2, 1}}, Sense::GreaterEqual, 3),
+            row({{2, 1}, {0, 1}, {1, 1}}, Sense::GreaterEqual, 4),
+            row({{1, 1}, {3, 1}, {0, 1}, {3, -1}, {2, 1}}, Sense::LessEqual, 9),
+            row({{3, 1}, {4, -1}}, Sense::Equal, 0), row({{4, 1}, {5, -1}}, Sense::Equal, 0)};
+  const Presolved pre = presolve(p);
+  ASSERT_FALSE(pre.infeasible);
+  EXPECT_EQ(pre.sizes.duplicateRows, 2u);
+  ASSERT_EQ(pre.problem.rows.size(), 1u);
+  EXPECT_EQ(pre.problem.rows[0].lo, 4);
+  EXPECT_EQ(pre.problem.rows[0].hi, 9);
+  std::vector<int> origins = pre.rowOrigins[0];
+  std::sort(origins.begin(), origins.end());
+  EXPECT_EQ(origins, (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(pre.problem.vars.size(), 4u);
+  std::vector<std::vector<int>> columns = pre.varColumns;
+  for (auto& c : columns) std::sort(c.begin(), c.end());
+  std::sort(columns.begin(), columns.end());
+  EXPECT_EQ(columns, (std::vector<std::vector<int>>{{0}, {1}, {2}, {3, 4, 5}}));
+  EXPECT_EQ(pre.problem.vars[3].goals.size(), 3u);
 }
