@@ -5,7 +5,6 @@
 #include <deque>
 #include <numeric>
 #include <sstream>
-#include <unordered_map>
 
 #include "solve/goalless_bounds.h"
 #include "solve/sorted_terms.h"
@@ -66,6 +65,44 @@ struct RowSet {
   [[nodiscard]] auto end() const { return rows.end(); }
 };
 
+/// Row numbers by a 64-bit key, open addressing in two flat arrays: a hash map's node a row
+/// was as many allocations again as the rows themselves, each to free at the end.
+class RowsByKey {
+ public:
+  explicit RowsByKey(size_t expected) { resize(std::max<size_t>(16, 2 * expected)); }
+  /// The row under `key`, made `row` where there was none (then `inserted`).
+  int& find(uint64_t key, int row, bool& inserted) {
+    if (2 * (used_ + 1) > keys_.size()) resize(2 * keys_.size());
+    size_t i = slot(key);
+    inserted = rows_[i] < 0;
+    if (inserted) keys_[i] = key, rows_[i] = row, ++used_;
+    return rows_[i];
+  }
+
+ private:
+  size_t slot(uint64_t key) const {
+    const size_t mask = keys_.size() - 1;
+    size_t i = static_cast<size_t>(key ^ (key >> 29)) & mask;
+    while (rows_[i] >= 0 && keys_[i] != key) i = (i + 1) & mask;
+    return i;
+  }
+  void resize(size_t atLeast) {
+    size_t size = 16;
+    while (size < atLeast) size *= 2;
+    std::vector<uint64_t> keys = std::move(keys_);
+    std::vector<int> rows = std::move(rows_);
+    keys_.assign(size, 0), rows_.assign(size, -1);
+    for (size_t i = 0; i < rows.size(); ++i)
+      if (rows[i] >= 0) {
+        const size_t j = slot(keys[i]);
+        keys_[j] = keys[i], rows_[j] = rows[i];
+      }
+  }
+  std::vector<uint64_t> keys_;
+  std::vector<int> rows_;  // -1: an empty slot
+  size_t used_ = 0;
+};
+
 struct WorkRow {
   Terms terms;  // (class, coefficient), sorted by class
   Wide lo = -kOpen, hi = kOpen;
@@ -77,7 +114,8 @@ struct WorkRow {
 
 class Presolver {
  public:
-  Presolver(const Problem& p, const SearchLimits* limits) : p_(p), limits_(limits) {}
+  Presolver(const Problem& p, const SearchLimits* limits)
+      : p_(p), limits_(limits), byKey_(p.rows.size()) {}
 
   Presolved run() {
     const size_t n = p_.variables.size();
@@ -94,7 +132,6 @@ class Presolver {
     nextOrigin_.assign(p_.rows.size(), -1);
     lastOrigin_.resize(p_.rows.size());
     std::iota(lastOrigin_.begin(), lastOrigin_.end(), 0);
-    byKey_.reserve(p_.rows.size());
     for (size_t j = 0; j < n; ++j) {
       const ProblemVariable& v = p_.variables[j];
       classes_[j].lo = v.lo ? std::max(*v.lo, -kNoBound) : -kNoBound;
@@ -103,10 +140,7 @@ class Presolver {
       if (classes_[j].lo > classes_[j].hi) return fail({});
     }
     for (size_t r = 0; r < p_.rows.size(); ++r) {
-      if (limits_ && r % 1024 == 1023 && limits_->stop()) {  // the set-up: 40 ms on 155,000 rows
-        out_.stopped = true;
-        return std::move(out_);
-      }
+      if (late(r)) return stopped();  // the set-up: 40 ms on 155,000 rows
       const ProblemRow& row = p_.rows[r];
       WorkRow w;
       for (const auto& [j, a] : row.terms) ++uses_[static_cast<size_t>(j)];
@@ -133,10 +167,7 @@ class Presolver {
       queue(static_cast<int>(r));
     }
     for (size_t examined = 1; !pending_.empty() && !out_.infeasible; ++examined) {
-      if (limits_ && examined % 1024 == 0 && limits_->stop()) {
-        out_.stopped = true;
-        return std::move(out_);
-      }
+      if (late(examined)) return stopped();
       const int r = pending_.front();
       pending_.pop_front();
       queued_[static_cast<size_t>(r)] = 0;
@@ -147,6 +178,14 @@ class Presolver {
   }
 
  private:
+  /// Every 1,024th step of a loop, whether the deadline has passed.
+  [[nodiscard]] bool late(size_t step) const {
+    return limits_ && step % 1024 == 1023 && limits_->stop();
+  }
+  Presolved stopped() {
+    out_.stopped = true;
+    return std::move(out_);
+  }
   Presolved fail(std::vector<int> rows) {
     out_.infeasible = true;
     out_.contradictionRows = std::move(rows);
@@ -424,26 +463,31 @@ class Presolver {
       key = (key ^
              (static_cast<uint64_t>(static_cast<uint32_t>(cls)) << 32 ^ static_cast<uint64_t>(a))) *
             0xff51afd7ed558ccdULL;
-    const auto [it, inserted] = byKey_.emplace(key, r);
-    if (inserted || it->second == r) return;
-    WorkRow& other = rows_[static_cast<size_t>(it->second)];
+    bool inserted = false;
+    int& keeper = byKey_.find(key, r, inserted);
+    if (inserted || keeper == r) return;
+    WorkRow& other = rows_[static_cast<size_t>(keeper)];
     if (!other.alive || other.terms != w.terms || other.even != w.even ||
         other.residue != w.residue) {
-      it->second = r;  // the older row changed since: this one takes the key
+      keeper = r;  // the older row changed since: this one takes the key
       return;
     }
     other.lo = std::max(other.lo, w.lo);
     other.hi = std::min(other.hi, w.hi);
-    nextOrigin_[static_cast<size_t>(lastOrigin_[static_cast<size_t>(it->second)])] = r;
-    lastOrigin_[static_cast<size_t>(it->second)] = lastOrigin_[static_cast<size_t>(r)];
+    const int into = keeper;
+    nextOrigin_[static_cast<size_t>(lastOrigin_[static_cast<size_t>(into)])] = r;
+    lastOrigin_[static_cast<size_t>(into)] = lastOrigin_[static_cast<size_t>(r)];
     kill(r);
     ++out_.sizes.duplicateRows;
-    queue(it->second);
+    queue(into);
   }
 
   Presolved finish() {
     std::vector<int> varOf(classes_.size(), -1);
+    // Its loops look at the clock too: on 100,000 classes they take 30-60 ms, and a presolve
+    // that ends past the deadline leaves its parts no time anyway.
     for (size_t k = 0; k < classes_.size(); ++k) {
+      if (late(k)) return stopped();
       const ClassData& c = classes_[k];
       if (!c.alive || c.isFixed()) continue;
       varOf[k] = static_cast<int>(out_.problem.vars.size());
@@ -461,6 +505,7 @@ class Presolver {
       out_.varColumns.push_back(std::move(columns));
     }
     for (size_t r = 0; r < rows_.size(); ++r) {
+      if (late(r)) return stopped();
       const WorkRow& w = rows_[r];
       if (!w.alive) continue;
       SearchRow row;
@@ -473,6 +518,7 @@ class Presolver {
       out_.rowOrigins.push_back(origins(static_cast<int>(r)));
     }
     for (size_t j = 0; j < links_.size(); ++j) {
+      if (late(j)) return stopped();
       ColumnSource& s = out_.columns[j];
       if (s.kind == ColumnSource::Kind::Slack) continue;
       const Link& l = links_[j];
@@ -505,7 +551,7 @@ class Presolver {
   std::vector<char> queued_;
   std::vector<int> nextColumn_, lastColumn_;  // each class's columns, a list from its own
   std::vector<int> nextOrigin_, lastOrigin_;  // each row's problem rows, a list from its own
-  std::unordered_map<uint64_t, int> byKey_;
+  RowsByKey byKey_;
 };
 
 }  // namespace
