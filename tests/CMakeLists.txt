@@ -48,6 +48,7 @@ add_executable(iastudio_engine_tests
   engine/solve/model_problem_test.cpp
   engine/solve/parity_join_test.cpp
   engine/solve/presolve_test.cpp
+  engine/solve/rows_by_key_test.cpp
   engine/solve/refutation_test.cpp
   engine/solve/solve_cache_test.cpp
   engine/solve/solver_limits_test.cpp

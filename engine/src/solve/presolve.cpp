@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "solve/goalless_bounds.h"
+#include "solve/rows_by_key.h"
 #include "solve/sorted_terms.h"
 
 namespace iastudio {
@@ -63,44 +64,6 @@ struct RowSet {
   void clear() { rows.clear(); }
   [[nodiscard]] auto begin() const { return rows.begin(); }
   [[nodiscard]] auto end() const { return rows.end(); }
-};
-
-/// Row numbers by a 64-bit key, open addressing in two flat arrays: a hash map's node a row
-/// was as many allocations again as the rows themselves, each to free at the end.
-class RowsByKey {
- public:
-  explicit RowsByKey(size_t expected) { resize(std::max<size_t>(16, 2 * expected)); }
-  /// The row under `key`, made `row` where there was none (then `inserted`).
-  int& find(uint64_t key, int row, bool& inserted) {
-    if (2 * (used_ + 1) > keys_.size()) resize(2 * keys_.size());
-    size_t i = slot(key);
-    inserted = rows_[i] < 0;
-    if (inserted) keys_[i] = key, rows_[i] = row, ++used_;
-    return rows_[i];
-  }
-
- private:
-  size_t slot(uint64_t key) const {
-    const size_t mask = keys_.size() - 1;
-    size_t i = static_cast<size_t>(key ^ (key >> 29)) & mask;
-    while (rows_[i] >= 0 && keys_[i] != key) i = (i + 1) & mask;
-    return i;
-  }
-  void resize(size_t atLeast) {
-    size_t size = 16;
-    while (size < atLeast) size *= 2;
-    std::vector<uint64_t> keys = std::move(keys_);
-    std::vector<int> rows = std::move(rows_);
-    keys_.assign(size, 0), rows_.assign(size, -1);
-    for (size_t i = 0; i < rows.size(); ++i)
-      if (rows[i] >= 0) {
-        const size_t j = slot(keys[i]);
-        keys_[j] = keys[i], rows_[j] = rows[i];
-      }
-  }
-  std::vector<uint64_t> keys_;
-  std::vector<int> rows_;  // -1: an empty slot
-  size_t used_ = 0;
 };
 
 struct WorkRow {
