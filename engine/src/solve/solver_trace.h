@@ -1,6 +1,7 @@
 #pragma once
 // Private: how much the solver tells on stderr, from IASTUDIO_SOLVER_TRACE (read once): unset
-// or 0 nothing; 1 each step of each component with its time (component_solver.cpp); 2 also each
+// or 0 nothing; 1 each step of the whole solve (solver.cpp: cut, presolve, parts, assemble,
+// teardown) and of each component (component_solver.cpp) with its time; 2 also each
 // box the level search decides (level_search.cpp); 3 also each strong-branching search
 // (strong_branching.cpp). Anything else counts as 1.
 
