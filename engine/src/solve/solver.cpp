@@ -186,7 +186,7 @@ class Solver {
       for (size_t t = 1; t < r.terms.size(); ++t)
         byRows.join(static_cast<size_t>(r.terms[0].first), static_cast<size_t>(r.terms[t].first));
     // Each variable's piece, numbered in the order of their first variables (a vector, not a
-    // map from roots: on 137,000 variables the map alone was 10 ms).
+    // map from roots: a node and a tree search a variable, on 137,000 variables).
     std::vector<int> pieceOfRoot(n, -1), pieceOf(n), localColumn(n);
     std::vector<size_t> columns, rows;
     for (size_t j = 0; j < n; ++j) {
