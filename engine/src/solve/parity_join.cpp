@@ -196,11 +196,9 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
   std::vector<Pair> candidates;
   std::unordered_map<size_t, size_t> pairIndex;  // i * t + j -> candidates
   Weight longest = Weight(0);
+  auto late = [&] { return stopped = limits.stop(); };
   for (size_t i = 0; i < t; ++i) {
-    if ((i & 15) == 15 && limits.stop()) {
-      stopped = true;
-      return std::nullopt;
-    }
+    if ((i & 15) == 15 && late()) return std::nullopt;
     size_t settled = 0;
     trees.grow(i, [&](size_t j, const Weight& d) {
       const size_t a = std::min(i, j), b = std::max(i, j);
@@ -211,10 +209,7 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
       return ++settled < wanted;
     });
   }
-  if (limits.stop()) {
-    stopped = true;
-    return std::nullopt;
-  }
+  if (late()) return std::nullopt;
   lemon::ListGraph pairs;
   std::vector<lemon::ListGraph::Node> node(t);
   for (size_t i = 0; i < t; ++i) node[i] = pairs.addNode();
@@ -239,10 +234,7 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
   }
   std::vector<char> moves(cost.size(), 0);
   for (size_t i = 0; i < t; ++i) {
-    if ((i & 63) == 63 && limits.stop()) {  // the paths' flips: a third of the trees' time
-      stopped = true;
-      return std::nullopt;
-    }
+    if ((i & 63) == 63 && late()) return std::nullopt;  // the flips: a third of the trees' time
     const int j = mate[i];
     if (j < static_cast<int>(i)) continue;
     const Pair& c = candidates[pairIndex.at(i * t + static_cast<size_t>(j))];
@@ -251,10 +243,7 @@ std::optional<std::vector<char>> minimumJoin(const Graph& graph, const std::vect
   // Terminals the near pairs left single: each with the closest other single one.
   for (size_t i = 0; i < t; ++i) {
     if (mate[i] >= 0) continue;
-    if (limits.stop()) {
-      stopped = true;
-      return std::nullopt;
-    }
+    if (late()) return std::nullopt;
     int partner = -1;
     trees.grow(i, [&](size_t j, const Weight&) {
       if (j == i || mate[j] >= 0) return true;

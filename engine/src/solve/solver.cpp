@@ -102,6 +102,13 @@ std::string columnsName(const Problem& p, const std::vector<int>& columns) {
   return text + " (" + std::to_string(columns.size()) + " variables)";
 }
 
+/// Trace level 1: when a step of the whole solve ended, counted from `start`.
+void traceStep(const char* step, SolveClock::time_point start) {
+  if (solverTraceLevel() < 1) return;
+  std::fprintf(stderr, "solver: %s done at %.2f ms\n", step,
+               std::chrono::duration<double, std::milli>(SolveClock::now() - start).count());
+}
+
 /// One connected part of the problem (through its rows), presolved on its own: a contradiction
 /// found by presolve stays local, and the cache keeps the other parts.
 struct Piece {
@@ -143,7 +150,7 @@ class Solver {
       return finish();
     }
     cut();
-    trace("cut");
+    traceStep("cut", start_);
     SearchLimits limits;
     limits.deadline = deadline_;
     limits.interrupt = o_.interrupt;
@@ -169,11 +176,11 @@ class Solver {
       }
       split(i);
     }
-    trace("presolve");
+    traceStep("presolve", start_);
     solveParts();
-    trace("parts");
+    traceStep("parts", start_);
     assemble();
-    trace("assemble");
+    traceStep("assemble", start_);
     return finish();
   }
 
@@ -228,13 +235,6 @@ class Solver {
       local.sense = row.sense, local.rhs = row.rhs, local.name = row.name;
       piece.rows.push_back(static_cast<int>(r));
     }
-  }
-
-  /// Trace level 1: the time since the start at each step of the whole solve.
-  void trace(const char* step) const {
-    if (solverTraceLevel() < 1) return;
-    std::fprintf(stderr, "solver: %s done at %.2f ms\n", step,
-                 std::chrono::duration<double, std::milli>(SolveClock::now() - start_).count());
   }
 
   void add(const PresolveSizes& s) {
@@ -506,9 +506,7 @@ SolveResult solveProblem(const Problem& problem, const SolveOptions& options) {
     Solver solver(problem, options);
     result = solver.run();
   }
-  if (solverTraceLevel() >= 1)
-    std::fprintf(stderr, "solver: torn down at %.2f ms\n",
-                 std::chrono::duration<double, std::milli>(SolveClock::now() - began).count());
+  traceStep("teardown", began);
   return result;
 }
 
